@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.25)
+project(sinew VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- options ------------------------------------------------------------------------------
+option(SINEW_NATIVE "Compile sinew with -march=native (benchmarks)" OFF)
+option(SINEW_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(SINEW_WERROR "Treat warnings as errors (CI)" OFF)
+option(SINEW_BUILD_TESTS "Build the tests" ON)
+option(SINEW_BUILD_PYTHON "Build the Python module" ON)
+option(SINEW_BUILD_BENCH "Build the benchmarks (and `sinew bench`, needs KDL and MuJoCo)" ON)
+option(SINEW_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(console_bridge QUIET)
+
+# Warning and code-generation flags for project targets (not for third-party code).
+add_library(sinew_flags INTERFACE)
+target_compile_options(sinew_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(SINEW_WERROR)
+  target_compile_options(sinew_flags INTERFACE -Werror)
+endif()
+if(SINEW_NATIVE)
+  target_compile_options(sinew_flags INTERFACE -march=native)
+endif()
+if(SINEW_SANITIZE)
+  target_compile_options(sinew_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                               -fno-sanitize-recover=undefined)
+  target_link_options(sinew_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(SINEW_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+if(SINEW_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(SINEW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SINEW_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# ---- install and CMake package ----------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/sinew DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sinew/models)
+install(EXPORT sinewTargets NAMESPACE sinew:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sinew)
+configure_package_config_file(cmake/sinewConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/sinewConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sinew)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sinewConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sinewConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/sinewConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sinew)

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs every dependency of sinew from Debian packages. Idempotent and non-interactive:
+# it only calls apt-get when a package is missing, and runs `apt-get update` first then.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build ccache pkg-config git
+  libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev libconsole-bridge-dev
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  # references for tests and benchmarks only
+  liborocos-kdl-dev libkdl-parser-dev libmujoco-dev
+  # fuzzing (libFuzzer with ASan/UBSan)
+  clang libclang-rt-14-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "bootstrap: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+echo "bootstrap: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "bootstrap: done"
