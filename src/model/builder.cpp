@@ -151,7 +151,8 @@ Model ModelBuilder::build() {
     const int a = m.find_joint(pm.joint), b = m.find_joint(pm.mimicked);
     if (b < 0) throw ModelError(m.name, "joint '" + pm.joint + "' <mimic>", "mimicked joint '" + pm.mimicked + "' does not exist");
     if (a < 0 || m.joints[a].nq != 1 || m.joints[b].nq != 1)
-      throw ModelError(m.name, "joint '" + pm.joint + "' <mimic>", "mimic needs two one-dof joints");
+      throw ModelError(m.name, "joint '" + pm.joint + "' <mimic>",
+                       "mimicked joint '" + pm.mimicked + "' must be a moving one-dof joint, as the mimic joint");
     if (a == b) throw ModelError(m.name, "joint '" + pm.joint + "' <mimic>", "a joint cannot mimic itself");
     m.mimics.push_back({a, b, pm.multiplier, pm.offset});
   }

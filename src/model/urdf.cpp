@@ -82,7 +82,6 @@ struct Loader {
          << 100 * (e[2] - e[0] - e[1]) / e[2] << " %";
       warn(el, os.str());
     }
-    if (in.mass == 0 && scale > 0) warn(el, "zero mass with a non-zero rotational inertia");
     const SE3 X = pose(in.origin, el);
     return {in.mass, X.translation, X.rotation * I * X.rotation.transpose()};
   }
@@ -166,7 +165,8 @@ struct Loader {
         lim.damping = j->dynamics->damping;
         lim.friction = j->dynamics->friction;
       }
-      if (j->mimic) {
+      // A <mimic> on a fixed joint (TALOS "reduced" models keep them) relates nothing: ignored.
+      if (j->mimic && j->type != urdf::Joint::FIXED) {
         finite(el, "<mimic>", {j->mimic->multiplier, j->mimic->offset});
         b.add_mimic(j->name, j->mimic->joint_name, j->mimic->multiplier, j->mimic->offset);
       }

@@ -8,8 +8,8 @@ namespace sinew {
 
 struct UrdfOptions {
   bool free_flyer = false;  ///< add a floating root joint ("root_joint") above the root link
-  /// Turn every warning into an error: an inertia whose principal moments violate the triangle
-  /// inequality, a massless link with rotational inertia. Off by default because real published
+  /// Turn every warning into an error, such as an inertia whose principal moments violate the
+  /// triangle inequality (no mass distribution has them). Off by default because real published
   /// models carry such inertias (the bundled TALOS has one gripper link 2.5 % off): sinew loads
   /// them, records the warning in Model::warnings and `sinew info` prints it.
   bool strict = false;

@@ -1,0 +1,62 @@
+// `sinew bench kin ROBOT`: sinew, KDL and MuJoCo timed in one run on any robot.
+#include <iostream>
+
+#include "cli.hpp"
+#include "sinew/error.hpp"
+#ifdef SINEW_HAVE_BENCH
+#include "kin_bench.hpp"
+#endif
+
+namespace sinew::cli {
+
+namespace {
+struct BenchArgs : RobotArgs {
+  std::string frame;
+  double seconds = 0.2;
+};
+
+void run_kin(const BenchArgs& a) {
+#ifdef SINEW_HAVE_BENCH
+  sinew::bench::KinBenchOptions opt;
+  opt.urdf_path = resolve_robot(a.robot);
+  opt.free_flyer = a.free_flyer;
+  opt.frame = a.frame;
+  opt.seconds_per_case = a.seconds;
+  const auto rows = sinew::bench::run_kin_bench(opt);
+  auto num = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
+  if (a.json) {
+    nlohmann::json out = {{"robot", opt.urdf_path}, {"free_flyer", a.free_flyer}, {"rows", nlohmann::json::array()}};
+    for (const auto& r : rows)
+      out["rows"].push_back({{"algorithm", r.algorithm}, {"sinew_ns", r.sinew_ns}, {"kdl_ns", num(r.kdl_ns)},
+                             {"mujoco_ns", num(r.mujoco_ns)}});
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  std::cout << "kinematics timings for " << opt.urdf_path << " (ns per call, median; lower is better)\n\n";
+  std::printf("  %-22s %10s %10s %10s %12s %12s\n", "algorithm", "sinew", "KDL", "MuJoCo", "sinew/KDL", "sinew/MuJoCo");
+  auto cell = [](const std::optional<double>& x) { return x ? fmt(*x, 1) : std::string("-"); };
+  for (const auto& r : rows) {
+    std::printf("  %-22s %10s %10s %10s %12s %12s\n", r.algorithm.c_str(), fmt(r.sinew_ns, 1).c_str(),
+                cell(r.kdl_ns).c_str(), cell(r.mujoco_ns).c_str(),
+                r.kdl_ns ? fmt(r.sinew_ns / *r.kdl_ns, 2).c_str() : "-",
+                r.mujoco_ns ? fmt(r.sinew_ns / *r.mujoco_ns, 2).c_str() : "-");
+  }
+#else
+  (void)a;
+  throw Error("this sinew was built without the benchmarks (needs Google Benchmark, KDL and MuJoCo)");
+#endif
+}
+}  // namespace
+
+void setup_bench(CLI::App& app) {
+  CLI::App* bench = app.add_subcommand("bench", "time sinew against the reference libraries");
+  bench->require_subcommand(1);
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* kin = bench->add_subcommand("kin", "kinematics: placements, velocities, Jacobians, CoM Jacobian");
+  add_robot_args(*kin, *args);
+  kin->add_option("--frame", args->frame, "end-effector frame (default: chosen from the model)");
+  kin->add_option("--seconds", args->seconds, "time per measured case")->check(CLI::PositiveNumber);
+  kin->callback([args] { run_kin(*args); });
+}
+
+}  // namespace sinew::cli

@@ -1,0 +1,31 @@
+#pragma once
+// Shared pieces of the `sinew` command: robot lookup and the subcommand entry points.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sinew/model/model.hpp"
+
+namespace sinew::cli {
+
+/// Options every robot-taking subcommand has.
+struct RobotArgs {
+  std::string robot;  ///< a URDF path, or the name of a bundled model ("ur5", "panda", ...)
+  bool free_flyer = false;
+  bool strict = false;
+  bool json = false;
+};
+void add_robot_args(CLI::App& cmd, RobotArgs& args);
+/// Path of the URDF the argument names; throws sinew::Error listing the bundled models.
+std::string resolve_robot(const std::string& arg);
+/// Loads the robot (its warnings are listed by `sinew info`, and are errors with --strict).
+Model load_robot(const RobotArgs& args, std::string* path_out = nullptr);
+
+nlohmann::json vector_json(const Eigen::Ref<const VectorX>& v);
+std::string fmt(double x, int precision = 6);
+
+void setup_info(CLI::App& app);
+void setup_fk(CLI::App& app);
+void setup_bench(CLI::App& app);
+
+}  // namespace sinew::cli

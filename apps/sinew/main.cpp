@@ -1,0 +1,26 @@
+// The `sinew` command: robot models, kinematics and benchmarks from a shell.
+//   sinew info ROBOT          kinematic tree, sizes, mass, frames
+//   sinew fk ROBOT --q ...    frame placements
+//   sinew bench kin ROBOT     sinew vs KDL vs MuJoCo timings
+// Every subcommand takes --json. Errors: one line on stderr, exit code 1 (2 for usage errors).
+#include <iostream>
+
+#include "cli.hpp"
+#include "sinew/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sinew: kinematics and dynamics of robots, from a robot description to joint torques"};
+  app.require_subcommand(1);
+  sinew::cli::setup_info(app);
+  sinew::cli::setup_fk(app);
+  sinew::cli::setup_bench(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "sinew: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,70 @@
+// Robot lookup for the command line: a path, or the name of a bundled model.
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "cli.hpp"
+#include "sinew/error.hpp"
+#include "sinew/model/urdf.hpp"
+
+namespace sinew::cli {
+
+namespace fs = std::filesystem;
+
+void add_robot_args(CLI::App& cmd, RobotArgs& a) {
+  cmd.add_option("robot", a.robot, "URDF file, or a bundled model name (ur5, panda, solo12, go2, talos_reduced, ...)")
+      ->required();
+  cmd.add_flag("--free-flyer", a.free_flyer, "add a floating root joint (q gets [x y z qx qy qz qw] first)");
+  cmd.add_flag("--strict", a.strict, "treat loader warnings (e.g. non-physical inertias) as errors");
+  cmd.add_flag("--json", a.json, "machine-readable output");
+}
+
+namespace {
+std::vector<fs::path> model_dirs() {
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("SINEW_MODELS")) dirs.emplace_back(env);
+  dirs.emplace_back(SINEW_BUILD_MODELS_DIR);
+  dirs.emplace_back(SINEW_INSTALL_MODELS_DIR);
+  return dirs;
+}
+}  // namespace
+
+std::string resolve_robot(const std::string& arg) {
+  if (fs::exists(arg)) return arg;
+  for (const auto& dir : model_dirs())
+    for (const std::string& cand : {arg, arg + ".urdf", arg + "_robot.urdf"})
+      if (fs::is_regular_file(dir / cand)) return (dir / cand).string();
+  std::string names;
+  for (const auto& dir : model_dirs()) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().extension() == ".urdf") names += (names.empty() ? "" : ", ") + e.path().stem().string();
+    if (!names.empty()) break;
+  }
+  throw Error("'" + arg + "' is neither a file nor a bundled model (bundled: " + names + ")");
+}
+
+Model load_robot(const RobotArgs& a, std::string* path_out) {
+  const std::string path = resolve_robot(a.robot);
+  if (path_out) *path_out = path;
+  return load_urdf(path, UrdfOptions{a.free_flyer, a.strict});
+}
+
+nlohmann::json vector_json(const Eigen::Ref<const VectorX>& v) {
+  nlohmann::json j = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (std::isfinite(v[i])) j.push_back(v[i]);
+    else j.push_back(nullptr);  // JSON has no infinity: an unbounded limit is null
+  }
+  return j;
+}
+
+std::string fmt(double x, int precision) {
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(precision) << (std::abs(x) < 0.5 * std::pow(10.0, -precision) ? 0.0 : x);
+  return os.str();
+}
+
+}  // namespace sinew::cli

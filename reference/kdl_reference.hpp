@@ -1,0 +1,46 @@
+#pragma once
+// Test and benchmark support (not part of the sinew library): an Orocos KDL chain behind a pimpl.
+//
+// Debian's KDL is a baseline x86-64 build; code that shares Eigen objects with it crashes when
+// compiled with -march=native (Eigen ABI mismatch, see ../shared/bench/dynamics-anchors.md,
+// section 3). So kdl_reference.cpp is the only translation unit that sees KDL, it is compiled
+// without -march=native, and only plain doubles and strings cross this header.
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sinew::reference {
+
+/// A KDL chain from `base` to `tip` of a URDF, built with kdl_parser::treeFromFile and
+/// KDL::Tree::getChain. Segment k (0-based) of the chain ends at the frame of link
+/// segment_names()[k]; its joint is segment_joint_names()[k] (type None for fixed joints).
+class KdlChain {
+ public:
+  /// Throws std::runtime_error when the file cannot be parsed or base/tip are not in the tree.
+  KdlChain(const std::string& urdf_path, const std::string& base, const std::string& tip);
+  ~KdlChain();
+  KdlChain(KdlChain&&) noexcept;
+  KdlChain& operator=(KdlChain&&) noexcept;
+
+  int num_joints() const;    ///< moving joints of the chain (size of q)
+  int num_segments() const;  ///< segments of the chain (fixed joints included)
+  /// Names of the moving joints, in KDL's q order.
+  std::vector<std::string> joint_names() const;
+  /// Per segment: the child link name and the joint name.
+  std::vector<std::string> segment_names() const;
+  std::vector<std::string> segment_joint_names() const;
+
+  /// Pose of the end of the first `segments` segments (-1: the whole chain, i.e. the tip) in the
+  /// base frame, as 12 doubles: rotation row-major (9) then translation (3).
+  /// q has num_joints() entries in joint_names() order. Throws on a KDL solver error.
+  std::vector<double> fk(const std::vector<double>& q, int segments = -1) const;
+  /// KDL Jacobian (ChainJntToJacSolver) of the same frame: 6 x num_joints(), row-major, rows
+  /// [linear; angular], reference point at that frame's origin, axes of the base frame.
+  std::vector<double> jacobian(const std::vector<double>& q, int segments = -1) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sinew::reference

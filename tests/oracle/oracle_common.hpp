@@ -1,0 +1,67 @@
+#pragma once
+// Shared helpers of the oracle tests (sinew against KDL, MuJoCo and finite differences).
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "sinew/kinematics/forward.hpp"
+#include "sinew/kinematics/jacobian.hpp"
+#include "sinew/model/configuration.hpp"
+#include "sinew/model/urdf.hpp"
+
+namespace sinew::oracle {
+
+inline std::string model_path(const std::string& name) { return std::string(SINEW_MODELS_DIR) + "/" + name + ".urdf"; }
+
+/// Every bundled model, and those that are also tested with a free-flyer root.
+inline const std::vector<std::string>& all_models() {
+  static const std::vector<std::string> m{"double_pendulum_simple", "go2", "panda", "simple_humanoid_classical",
+                                          "solo12", "talos_reduced", "ur5_robot"};
+  return m;
+}
+inline const std::vector<std::string>& free_flyer_models() {
+  static const std::vector<std::string> m{"solo12", "go2", "talos_reduced", "simple_humanoid_classical"};
+  return m;
+}
+
+struct ModelCase {
+  std::string name;
+  bool free_flyer = false;
+  std::string label() const { return name + (free_flyer ? "_ff" : ""); }
+};
+inline std::vector<ModelCase> all_model_cases() {
+  std::vector<ModelCase> out;
+  for (const auto& n : all_models()) out.push_back({n, false});
+  for (const auto& n : free_flyer_models()) out.push_back({n, true});
+  return out;
+}
+inline std::string case_name(const ModelCase& c) { return c.label(); }
+
+inline Model load_case(const ModelCase& c) {
+  UrdfOptions o;
+  o.free_flyer = c.free_flyer;
+  return load_urdf(model_path(c.name), o);
+}
+
+/// Index of the Body frame called `name`, -1 if none.
+inline int body_frame(const Model& model, const std::string& name) {
+  for (int f = 0; f < model.nframes(); ++f)
+    if (model.frames[f].type == FrameType::Body && model.frames[f].name == name) return f;
+  return -1;
+}
+
+/// Running maximum of an error, printed at the end of a test so the report shows the margins.
+struct MaxError {
+  std::string what;
+  double value = 0.0;
+  void update(double e) { value = std::max(value, e); }
+  void print(const std::string& model) const { std::printf("[ max error ] %-28s %-40s %.3e\n", model.c_str(), what.c_str(), value); }
+};
+
+template <class A, class B>
+double max_abs_diff(const A& a, const B& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
+
+}  // namespace sinew::oracle
