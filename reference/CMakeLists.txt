@@ -2,7 +2,19 @@
 # Built WITHOUT -march=native: Debian's KDL and MuJoCo are baseline x86-64 builds.
 find_package(mujoco QUIET)
 find_package(orocos_kdl QUIET)
-find_package(kdl_parser QUIET)
+# Not find_package(kdl_parser): its catkin config pulls urdf -> pluginlib -> ament_cmake_core, which
+# runs a Python script needing Debian's ament_package module; with another python3 first on PATH
+# (pyenv) that is a hard configure error even with QUIET. libkdl_parser.so carries its own
+# dependencies (urdf, rosconsole, tinyxml), so the library and its header are all we need.
+find_library(SINEW_KDL_PARSER_LIBRARY kdl_parser)
+find_path(SINEW_KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp)
+if(SINEW_KDL_PARSER_LIBRARY AND SINEW_KDL_PARSER_INCLUDE_DIR)
+  set(kdl_parser_FOUND TRUE)
+  set(kdl_parser_LIBRARIES ${SINEW_KDL_PARSER_LIBRARY})
+  set(kdl_parser_INCLUDE_DIRS ${SINEW_KDL_PARSER_INCLUDE_DIR})
+else()
+  set(kdl_parser_FOUND FALSE)
+endif()
 add_library(sinew_reference STATIC mujoco_urdf.cpp)
 target_include_directories(sinew_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_reference PUBLIC tinyxml2)

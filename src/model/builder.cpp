@@ -20,8 +20,9 @@ JointType fast_path(JointType type, const Vector3& axis) {
 }
 }  // namespace
 
-ModelBuilder::ModelBuilder(std::string name) {
+ModelBuilder::ModelBuilder(std::string name, std::string source) : source_(std::move(source)) {
   model_.name = std::move(name);
+  if (source_.empty()) source_ = model_.name;
   JointModel universe;
   universe.name = "universe";
   model_.joints.push_back(universe);
@@ -42,7 +43,7 @@ int ModelBuilder::add_joint(int parent_frame, JointType type, const std::string&
   j.nv = joint_nv(type);
   if (is_revolute(type) || is_prismatic(type)) {
     const double n = axis.norm();
-    if (!(n > 1e-12) || !std::isfinite(n)) throw ModelError(model_.name, "joint '" + name + "'", "axis has zero length");
+    if (!(n > 1e-12) || !std::isfinite(n)) throw ModelError(source_, "joint '" + name + "'", "axis has zero length");
     j.axis = axis / n;
     j.type = fast_path(type, j.axis);
   } else {
@@ -88,7 +89,7 @@ Model ModelBuilder::build() {
     int k = i - 1;
     while (k > 0 && k != m.joints[i].parent) k = m.joints[k].parent;
     if (k != m.joints[i].parent)
-      throw ModelError(m.name, "joint '" + m.joints[i].name + "'", "joints were not added in depth-first order");
+      throw ModelError(source_, "joint '" + m.joints[i].name + "'", "joints were not added in depth-first order");
   }
   m.nq = m.nv = 0;
   for (int i = 1; i < n; ++i) {
@@ -149,11 +150,11 @@ Model ModelBuilder::build() {
   m.mimics.clear();
   for (const auto& pm : mimics_) {
     const int a = m.find_joint(pm.joint), b = m.find_joint(pm.mimicked);
-    if (b < 0) throw ModelError(m.name, "joint '" + pm.joint + "' <mimic>", "mimicked joint '" + pm.mimicked + "' does not exist");
+    if (b < 0) throw ModelError(source_, "joint '" + pm.joint + "' <mimic>", "mimicked joint '" + pm.mimicked + "' does not exist");
     if (a < 0 || m.joints[a].nq != 1 || m.joints[b].nq != 1)
-      throw ModelError(m.name, "joint '" + pm.joint + "' <mimic>",
+      throw ModelError(source_, "joint '" + pm.joint + "' <mimic>",
                        "mimicked joint '" + pm.mimicked + "' must be a moving one-dof joint, as the mimic joint");
-    if (a == b) throw ModelError(m.name, "joint '" + pm.joint + "' <mimic>", "a joint cannot mimic itself");
+    if (a == b) throw ModelError(source_, "joint '" + pm.joint + "' <mimic>", "a joint cannot mimic itself");
     m.mimics.push_back({a, b, pm.multiplier, pm.offset});
   }
   return std::move(model_);

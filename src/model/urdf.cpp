@@ -241,13 +241,14 @@ Model load_urdf_string(const std::string& xml, const UrdfOptions& options, const
       urdf_model.reset();
     }
     console_bridge::useOutputHandler(previous);
-    if (!urdf_model)
+    // urdfdom logs some errors (an unreadable number) and goes on with a default value: refuse those too.
+    if (!urdf_model || !capture.first_error.empty())
       throw ModelError(source, "<robot>", capture.first_error.empty() ? "not a valid URDF document" : capture.first_error);
   }
   const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
   if (!root) throw ModelError(source, "<robot>", "no root link (the links form a cycle or there are none)");
 
-  Loader L{source, options, ModelBuilder(urdf_model->getName().empty() ? "robot" : urdf_model->getName()), {}};
+  Loader L{source, options, ModelBuilder(urdf_model->getName().empty() ? "robot" : urdf_model->getName(), source), {}};
   L.joint_rank = joint_document_order(xml);
   int root_frame = 0;
   if (options.free_flyer) root_frame = L.b.add_joint(0, JointType::FreeFlyer, "root_joint", SE3::Identity());

@@ -1,1 +1,1 @@
-
+sinew_add_test(test_model test_urdf.cpp test_configuration.cpp test_builders.cpp)

@@ -2,6 +2,7 @@
 // Shared helpers of the oracle tests (sinew against KDL, MuJoCo and finite differences).
 #include <algorithm>
 #include <cstdio>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ inline std::vector<ModelCase> all_model_cases() {
   for (const auto& n : free_flyer_models()) out.push_back({n, true});
   return out;
 }
-inline std::string case_name(const ModelCase& c) { return c.label(); }
+inline void PrintTo(const ModelCase& c, std::ostream* os) { *os << c.label(); }
 
 inline Model load_case(const ModelCase& c) {
   UrdfOptions o;

@@ -24,6 +24,8 @@ struct KdlCase {
   std::uint64_t seed;
 };
 
+void PrintTo(const KdlCase& c, std::ostream* os) { *os << c.model << " " << c.base << "->" << c.tip; }
+
 std::string kdl_case_name(const testing::TestParamInfo<KdlCase>& info) {
   return info.param.model + "_" + info.param.base + "_to_" + info.param.tip;
 }
@@ -62,6 +64,21 @@ class KdlOracle : public testing::TestWithParam<KdlCase> {
       segment_frames_.push_back(f);
     }
     ASSERT_EQ(segs.back(), c.tip);
+    // With a base fixed in the world every sinew column is compared (columns of joints outside the
+    // chain, e.g. the Panda fingers for panda_hand, must then be zero in sinew too). With a moving
+    // base KDL's Jacobian is relative to it, and only the chain's own columns are comparable.
+    if (model_.frames[base_frame_].parent_joint == 0) {
+      for (int k = 0; k < model_.nv; ++k) columns_.push_back(k);
+    } else {
+      columns_ = kdl_to_sinew_v_;
+    }
+  }
+
+  /// Max |A - B| over the compared columns.
+  double jac_diff(const Matrix6X& A, const Matrix6X& B) const {
+    double e = 0;
+    for (int k : columns_) e = std::max(e, (A.col(k) - B.col(k)).cwiseAbs().maxCoeff());
+    return e;
   }
 
   std::vector<double> kdl_q(const VectorX& q) const {
@@ -81,7 +98,7 @@ class KdlOracle : public testing::TestWithParam<KdlCase> {
 
   Model model_;
   std::unique_ptr<reference::KdlChain> chain_;
-  std::vector<int> kdl_to_sinew_q_, kdl_to_sinew_v_, segment_frames_;
+  std::vector<int> kdl_to_sinew_q_, kdl_to_sinew_v_, segment_frames_, columns_;
   int base_frame_ = -1;
 };
 
@@ -121,7 +138,7 @@ TEST_P(KdlOracle, ForwardKinematicsAndJacobiansMatchKdl) {
       const double ep = std::max(max_abs_diff(bMf.rotation, ref.rotation), max_abs_diff(bMf.translation, ref.translation));
       frame_jacobian(model_, data, f, ReferenceFrame::LocalWorldAligned, J);
       const Matrix6X Jref = kdl_jacobian(qk, k);
-      const double ej = max_abs_diff(rotate_rows(Rbt, J), Jref);
+      const double ej = jac_diff(rotate_rows(Rbt, J), Jref);
       (f == tip ? e_pose_tip : e_pose_seg).update(ep);
       (f == tip ? e_jac_tip : e_jac_seg).update(ej);
       ASSERT_LE(ep, kTol) << "pose of '" << model_.frames[f].name << "' at sample " << s << "\nq = " << q.transpose();
@@ -134,7 +151,7 @@ TEST_P(KdlOracle, ForwardKinematicsAndJacobiansMatchKdl) {
     const Matrix6X Jb = kdl_jacobian(qk, -1);  // tip origin, base axes
     // LOCAL: axes of the tip
     frame_jacobian(model_, data, tip, ReferenceFrame::Local, J);
-    const double el = max_abs_diff(J, rotate_rows(bMt.rotation.transpose(), Jb));
+    const double el = jac_diff(J, rotate_rows(bMt.rotation.transpose(), Jb));
     e_jac_local.update(el);
     ASSERT_LE(el, kTol) << "LOCAL Jacobian at sample " << s;
     // WORLD: spatial velocity at the world origin, world axes: [v + p x w; w] with p the tip in the world
@@ -142,12 +159,12 @@ TEST_P(KdlOracle, ForwardKinematicsAndJacobiansMatchKdl) {
     const Vector3 p = oMb.act(bMt.translation);
     for (int k = 0; k < model_.nv; ++k) Jw.col(k).head<3>() += p.cross(Vector3(Jw.col(k).tail<3>()));
     frame_jacobian(model_, data, tip, ReferenceFrame::World, J);
-    const double ew = max_abs_diff(J, Jw);
+    const double ew = jac_diff(J, Jw);
     e_jac_world.update(ew);
     ASSERT_LE(ew, kTol) << "WORLD Jacobian at sample " << s;
     // single-chain path
     compute_frame_jacobian(model_, data_one, q, tip, ReferenceFrame::LocalWorldAligned, J1);
-    const double e1 = std::max(max_abs_diff(rotate_rows(Rbt, J1), Jb),
+    const double e1 = std::max(jac_diff(rotate_rows(Rbt, J1), Jb),
                                max_abs_diff(oMb.actInv(data_one.oMf[tip]).translation, bMt.translation));
     e_one.update(e1);
     ASSERT_LE(e1, kTol) << "compute_frame_jacobian at sample " << s;
@@ -169,12 +186,12 @@ TEST_P(KdlOracle, ChainIsNotDegenerate) {
   for (size_t k = 0; k < kdl_to_sinew_v_.size(); ++k) EXPECT_GT(J.col(kdl_to_sinew_v_[k]).norm(), 1e-6) << k;
 }
 
-INSTANTIATE_TEST_SUITE_P(Arms, KdlOracle,
+INSTANTIATE_TEST_SUITE_P(oracle_kdl, KdlOracle,
                          testing::Values(KdlCase{"ur5_robot", "world", "ee_link", 6, 1001},
                                          KdlCase{"ur5_robot", "base_link", "ee_link", 6, 1002},
                                          KdlCase{"ur5_robot", "shoulder_link", "wrist_3_link", 5, 1003},
                                          KdlCase{"panda", "panda_link0", "panda_hand", 7, 2001},
-                                         KdlCase{"panda", "panda_link2", "panda_hand_tcp", 6, 2002},
+                                         KdlCase{"panda", "panda_link2", "panda_hand_tcp", 5, 2002},
                                          KdlCase{"panda", "panda_link0", "panda_leftfinger", 8, 2003}),
                          kdl_case_name);
 

@@ -1,1 +1,1 @@
-
+sinew_add_test(test_spatial test_spatial.cpp)

@@ -19,7 +19,8 @@ struct JointLimits {
 
 class ModelBuilder {
  public:
-  explicit ModelBuilder(std::string name);
+  /// `source` (a file name) starts every error message; the model name when empty.
+  explicit ModelBuilder(std::string name, std::string source = {});
 
   /// Adds a moving joint with its body frame; returns the new joint's index. parent_frame is
   /// the frame the joint hangs from (0 for the world). The joint type's fast path (x, y, z axis)
@@ -42,6 +43,7 @@ class ModelBuilder {
 
  private:
   Model model_;
+  std::string source_;
   std::vector<JointLimits> limits_;
   struct PendingMimic {
     std::string joint, mimicked;

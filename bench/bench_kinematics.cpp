@@ -1,0 +1,203 @@
+// bench_kinematics: the kinematics rows of kin_bench.hpp for sinew, KDL and MuJoCo on ur5, panda7
+// (panda without its fingers), solo12 and talos_reduced (free flyers), as Google Benchmark cases,
+// then a table of ns per call, the ratios and the targets of ../shared/bench/dynamics-anchors.md.
+//
+//   bench_kinematics [GB flags]           Google Benchmark (median of repetitions), then the table
+//   bench_kinematics --table [--seconds=S] [--models=ur5,panda7,...]
+//                                         run_kin_bench's own protocol (anchors section 4), no GB
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "kin_cases.hpp"
+#include "sinew/error.hpp"
+#include "urdf_edit.hpp"
+
+#ifndef SINEW_MODELS_DIR
+#error "SINEW_MODELS_DIR must name the models directory"
+#endif
+
+namespace {
+
+using namespace sinew::bench;
+
+struct BenchModel {
+  std::string name, file;
+  bool free_flyer;
+  std::vector<std::string> remove;  ///< links and joints removed before loading
+};
+
+const std::vector<BenchModel>& bench_models() {
+  static const std::vector<BenchModel> models = {
+      {"ur5", "ur5_robot.urdf", false, {}},
+      {"panda7",
+       "panda.urdf",
+       false,
+       {"panda_finger_joint1", "panda_finger_joint2", "panda_leftfinger", "panda_rightfinger"}},
+      {"solo12", "solo12.urdf", true, {}},
+      {"talos_reduced", "talos_reduced.urdf", true, {}},
+  };
+  return models;
+}
+
+struct Target {
+  const char* model;
+  const char* algorithm;
+  Library versus;
+  double limit;  ///< sinew / reference must not exceed this
+};
+// dynamics-anchors.md: the ratios that make sinew faster than Pinocchio 3.7 on this machine.
+const Target kTargets[] = {
+    {"panda7", "fk_placements", Library::Kdl, 0.53},
+    {"panda7", "frame_jacobian", Library::Kdl, 0.27},
+    {"talos_reduced", "fk_placements", Library::Mujoco, 0.42},
+    {"talos_reduced", "frame_jacobian", Library::Mujoco, 0.40},
+};
+
+struct Prepared {
+  BenchModel model;
+  std::string urdf;  ///< the file all three libraries load
+  bool temporary = false;
+  KinCases cases;
+  std::vector<KinBenchRow> rows;
+};
+
+std::string fmt(const std::optional<double>& x, const char* f = "%.0f") {
+  if (!x || std::isnan(*x)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, *x);
+  return buf;
+}
+
+std::optional<double> ratio(double a, const std::optional<double>& b) {
+  if (!b || !(*b > 0)) return std::nullopt;
+  return a / *b;
+}
+
+void print_tables(const std::vector<Prepared>& all, const char* how) {
+  std::printf("\n# Kinematics: ns per call (median; %s)\n", how);
+  for (const Prepared& p : all) {
+    std::printf("\n## %s (nq %d, nv %d, EE %s%s)\n\n", p.model.name.c_str(), p.cases.nq, p.cases.nv,
+                p.cases.ee_frame.c_str(), p.model.free_flyer ? ", free flyer" : "");
+    std::printf("| row | sinew | KDL | MuJoCo | sinew/KDL | sinew/MuJoCo |\n|---|---:|---:|---:|---:|---:|\n");
+    for (const KinBenchRow& r : p.rows)
+      std::printf("| %s | %s | %s | %s | %s | %s |\n", r.algorithm.c_str(), fmt(r.sinew_ns).c_str(),
+                  fmt(r.kdl_ns).c_str(), fmt(r.mujoco_ns).c_str(), fmt(ratio(r.sinew_ns, r.kdl_ns), "%.2f").c_str(),
+                  fmt(ratio(r.sinew_ns, r.mujoco_ns), "%.2f").c_str());
+    for (const std::string& n : p.cases.notes) std::printf("\n- %s", n.c_str());
+    std::printf("\n");
+  }
+  std::printf("\n## Targets (dynamics-anchors.md)\n\n| model | row | ratio | value | target | status |\n"
+              "|---|---|---|---:|---:|---|\n");
+  for (const Target& t : kTargets) {
+    std::optional<double> value;
+    for (const Prepared& p : all)
+      if (p.model.name == t.model)
+        for (const KinBenchRow& r : p.rows)
+          if (r.algorithm == t.algorithm) value = ratio(r.sinew_ns, t.versus == Library::Kdl ? r.kdl_ns : r.mujoco_ns);
+    std::printf("| %s | %s | sinew/%s | %s | <= %.2f | %s |\n", t.model, t.algorithm,
+                t.versus == Library::Kdl ? "KDL" : "MuJoCo", fmt(value, "%.3f").c_str(), t.limit,
+                !value ? "not measured" : *value <= t.limit ? "met" : "NOT met");
+  }
+  std::fflush(stdout);
+}
+
+// Collects the median aggregate of every benchmark while printing as usual.
+class MedianCollector : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> median_ns;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+        median_ns[r.run_name.function_name] = r.GetAdjustedRealTime();  // unit: ns (set below)
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+std::string case_name(const Prepared& p, const TimedCase& c) {
+  return "kin/" + p.model.name + "/" + c.algorithm + "/" + library_name(c.library);
+}
+
+bool starts_with(const char* s, const char* prefix) { return std::strncmp(s, prefix, std::strlen(prefix)) == 0; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  bool table_only = false;
+  double seconds = 0.2;
+  std::string only;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--table") == 0) table_only = true;
+    else if (starts_with(argv[i], "--seconds=")) seconds = std::atof(argv[i] + 10);
+    else if (starts_with(argv[i], "--models=")) only = std::string(",") + (argv[i] + 9) + ",";
+    else {
+      std::fprintf(stderr, "unknown argument %s\nusage: %s [--table [--seconds=S]] [--models=a,b] [GB flags]\n",
+                   argv[i], argv[0]);
+      return 2;
+    }
+  }
+
+  std::vector<Prepared> all;
+  try {
+    for (const BenchModel& m : bench_models()) {
+      if (!only.empty() && only.find("," + m.name + ",") == std::string::npos) continue;
+      Prepared p{m, std::string(SINEW_MODELS_DIR) + "/" + m.file, false, {}, {}};
+      if (!m.remove.empty()) {
+        p.urdf = write_urdf_without(p.urdf, m.remove);
+        p.temporary = true;
+      }
+      KinBenchOptions o;
+      o.urdf_path = p.urdf;
+      o.free_flyer = m.free_flyer;
+      o.seconds_per_case = seconds;
+      p.cases = make_kin_cases(o);
+      all.push_back(std::move(p));
+    }
+  } catch (const sinew::Error& e) {
+    std::fprintf(stderr, "bench_kinematics: %s\n", e.what());
+    return 1;
+  }
+
+  if (table_only) {
+    for (Prepared& p : all) {
+      std::vector<std::optional<double>> ns;
+      for (const TimedCase& c : p.cases.cases) ns.push_back(time_case_ns(c, kKinSamples, seconds));
+      p.rows = assemble_rows(p.cases, ns);
+    }
+    print_tables(all, "run_kin_bench protocol: 1000 samples, warm-up, ~1 ms repeats, median of repeats");
+  } else {
+    constexpr benchmark::IterationCount kBatch = 100;
+    for (const Prepared& p : all)
+      for (const TimedCase& c : p.cases.cases)
+        benchmark::RegisterBenchmark(case_name(p, c).c_str(),
+                                     [&c](benchmark::State& st) {
+                                       while (st.KeepRunningBatch(kBatch)) c.run(kBatch);
+                                     })
+            ->Unit(benchmark::kNanosecond)
+            ->MinWarmUpTime(0.05)
+            ->MinTime(0.05)
+            ->Repetitions(9)
+            ->ReportAggregatesOnly(true);
+    MedianCollector reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    for (Prepared& p : all) {
+      std::vector<std::optional<double>> ns;
+      for (const TimedCase& c : p.cases.cases) {
+        const auto it = reporter.median_ns.find(case_name(p, c));
+        ns.push_back(it == reporter.median_ns.end() ? std::nullopt : std::optional<double>(it->second));
+      }
+      p.rows = assemble_rows(p.cases, ns);
+    }
+    print_tables(all, "Google Benchmark, median of 9 repetitions, 1000 samples cycled");
+  }
+  for (const Prepared& p : all)
+    if (p.temporary) std::remove(p.urdf.c_str());
+  benchmark::Shutdown();
+  return 0;
+}
