@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers of the oracle tests (sinew against KDL, MuJoCo and finite differences).
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <ostream>
 #include <string>
@@ -43,6 +44,19 @@ inline Model load_case(const ModelCase& c) {
   UrdfOptions o;
   o.free_flyer = c.free_flyer;
   return load_urdf(model_path(c.name), o);
+}
+
+/// sinew::random_configuration, except that one-dof joints with an empty limit range get a value
+/// uniform in [-pi, pi] (revolute) or [-0.5, 0.5] (prismatic): double_pendulum_simple declares
+/// lower = upper = 0 on both joints, which would pin every sample at q = 0 and test nothing.
+inline void sample_configuration(const Model& model, std::uint64_t& seed, VectorX& q) {
+  random_configuration(model, seed, q);
+  for (int i = 1; i < model.njoints(); ++i) {
+    const JointModel& j = model.joints[i];
+    if (j.nq != 1 || model.upper_position_limit[j.idx_q] - model.lower_position_limit[j.idx_q] > 1e-9) continue;
+    const double u = 2 * uniform01(seed) - 1;
+    q[j.idx_q] = is_revolute(j.type) ? 3.141592653589793 * u : 0.5 * u;
+  }
 }
 
 /// Index of the Body frame called `name`, -1 if none.

@@ -48,7 +48,7 @@ TEST_P(FdOracle, FrameJacobiansMatchCentralDifferences) {
   std::uint64_t seed = 4242;
   VectorX q(m.nq), qp(m.nq), qm(m.nq), dv = VectorX::Zero(nv);
   for (int s = 0; s < kConfigs; ++s) {
-    random_configuration(m, seed, q);
+    sample_configuration(m, seed, q);
     for (int k = 0; k < nv; ++k) {
       dv.setZero();
       dv[k] = kEps;
@@ -102,7 +102,7 @@ TEST_P(FdOracle, JacobianTimeVariationMatchesCentralDifferences) {
   std::uint64_t seed = 9191;
   VectorX q(m.nq), qp(m.nq), qm(m.nq), v(nv);
   for (int s = 0; s < kConfigs; ++s) {
-    random_configuration(m, seed, q);
+    sample_configuration(m, seed, q);
     for (int k = 0; k < nv; ++k) v[k] = 2 * uniform01(seed) - 1;
     integrate(m, q, kEps * v, qp);
     integrate(m, q, -kEps * v, qm);

@@ -146,7 +146,7 @@ TEST_P(KdlOracle, ForwardKinematicsAndJacobiansMatchKdl) {
                           << rotate_rows(Rbt, J) << "\nKDL\n" << Jref;
     }
 
-    // LOCAL and WORLD built from KDL's own pose and Jacobian (base frame = world frame here up to oMb).
+    // LOCAL and WORLD, built from KDL's own tip pose and Jacobian (moved to the world by the base pose oMb).
     const SE3 bMt = pose_from12(chain_->fk(qk));
     const Matrix6X Jb = kdl_jacobian(qk, -1);  // tip origin, base axes
     // LOCAL: axes of the tip

@@ -160,7 +160,7 @@ TEST_P(MujocoOracle, BodyPlacementsJacobiansAndCentreOfMassAgree) {
   std::uint64_t seed = 5150 + static_cast<std::uint64_t>(GetParam().free_flyer);
   VectorX q(model_.nq);
   for (int s = 0; s < kSamples; ++s) {
-    random_configuration(model_, seed, q);
+    sample_configuration(model_, seed, q);
     set_qpos(q);
     mj_kinematics(m_, d_);
     mj_comPos(m_, d_);
@@ -210,7 +210,7 @@ TEST_P(MujocoOracle, BodyVelocitiesAgree) {
   VectorX q(model_.nq), v(model_.nv);
   double res[6];
   for (int s = 0; s < kSamples; ++s) {
-    random_configuration(model_, seed, q);
+    sample_configuration(model_, seed, q);
     for (int k = 0; k < model_.nv; ++k) v[k] = 2 * uniform01(seed) - 1;
     set_qpos(q);
     mj_kinematics(m_, d_);

@@ -1,0 +1,13 @@
+# Python module `sinew` for Debian's /usr/bin/python3 (pybind11 and numpy from Debian).
+if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used for the bindings" FORCE)
+endif()
+find_package(pybind11 REQUIRED CONFIG)
+pybind11_add_module(sinew_py NO_EXTRAS module.cpp bind_spatial.cpp bind_model.cpp bind_kinematics.cpp)
+set_target_properties(sinew_py PROPERTIES OUTPUT_NAME sinew LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(sinew_py PRIVATE sinew sinew_flags)
+set(SINEW_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)
+set(SINEW_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "")
+execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE SINEW_PY_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
+install(TARGETS sinew_py LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)

@@ -1,0 +1,25 @@
+#pragma once
+// Shared declarations of the Python bindings. Arrays: inputs are read in place when they are
+// contiguous float64 (otherwise converted, a copy); every array a binding returns is a copy
+// (column-major Eigen data arrive as ordinary numpy arrays, indexing as in the C++ API).
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <variant>
+
+#include "sinew/model/model.hpp"
+
+namespace sinew::python {
+namespace py = pybind11;
+
+/// A frame given as its index or its name.
+using FrameArg = std::variant<int, std::string>;
+int frame_index(const Model& m, const FrameArg& f);
+int joint_index(const Model& m, const FrameArg& j);
+
+void bind_spatial(py::module_& m);
+void bind_model(py::module_& m);
+void bind_kinematics(py::module_& m);
+
+}  // namespace sinew::python

@@ -1,0 +1,43 @@
+// The `sinew` Python module: errors become Python exceptions with the same message.
+#include "bindings.hpp"
+#include "sinew/error.hpp"
+
+namespace sinew::python {
+
+int frame_index(const Model& m, const FrameArg& f) {
+  if (const auto* s = std::get_if<std::string>(&f)) return m.frame_id(*s);
+  const int i = std::get<int>(f);
+  if (i < 0 || i >= m.nframes()) throw ArgumentError("frame index " + std::to_string(i) + " out of range [0, " + std::to_string(m.nframes()) + ")");
+  return i;
+}
+
+int joint_index(const Model& m, const FrameArg& j) {
+  if (const auto* s = std::get_if<std::string>(&j)) return m.joint_id(*s);
+  const int i = std::get<int>(j);
+  if (i < 0 || i >= m.njoints()) throw ArgumentError("joint index " + std::to_string(i) + " out of range [0, " + std::to_string(m.njoints()) + ")");
+  return i;
+}
+
+}  // namespace sinew::python
+
+PYBIND11_MODULE(sinew, m) {
+  namespace py = pybind11;
+  m.doc() = "sinew: kinematics and dynamics of robots. Quaternions are (x, y, z, w); spatial vectors [linear; angular].";
+  static py::exception<sinew::Error> error(m, "Error", PyExc_RuntimeError);
+  static py::exception<sinew::ModelError> model_error(m, "ModelError", error.ptr());
+  static py::exception<sinew::ArgumentError> argument_error(m, "ArgumentError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const sinew::ModelError& e) {
+      model_error(e.what());
+    } catch (const sinew::ArgumentError& e) {
+      argument_error(e.what());
+    } catch (const sinew::Error& e) {
+      error(e.what());
+    }
+  });
+  sinew::python::bind_spatial(m);
+  sinew::python::bind_model(m);
+  sinew::python::bind_kinematics(m);
+}

@@ -1,0 +1,120 @@
+"""The `sinew` command: JSON fields scripts rely on, human output, one-line errors."""
+import glob
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+CLI = os.environ["SINEW_CLI"]
+MODELS = os.environ["SINEW_MODELS_DIR"]
+BUNDLED = sorted(glob.glob(os.path.join(MODELS, "*.urdf")))
+
+
+def run(*args, check=True):
+    p = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=120)
+    if check:
+        assert p.returncode == 0, p.stderr
+    return p
+
+
+@pytest.mark.parametrize("path", BUNDLED, ids=os.path.basename)
+@pytest.mark.parametrize("ff", [False, True])
+def test_info_json_every_model(path, ff):
+    args = ["info", path, "--json"] + (["--free-flyer"] if ff else [])
+    info = json.loads(run(*args).stdout)
+    assert info["nq"] == sum(j["nq"] for j in info["joints"])
+    assert info["nv"] == sum(j["nv"] for j in info["joints"])
+    assert info["mass"] > 0
+    names = [j["name"] for j in info["joints"]]
+    for j in info["joints"]:
+        assert set(j) >= {"name", "type", "parent", "nq", "nv", "lower", "upper"}
+        assert len(j["lower"]) == j["nq"] and len(j["upper"]) == j["nq"]
+        assert j["parent"] == "universe" or j["parent"] in names
+    # joints are in q order
+    assert [j["idx_q"] for j in info["joints"]] == list(np.cumsum([0] + [j["nq"] for j in info["joints"]])[:-1])
+    assert "universe" in info["frames"]
+    if ff:
+        assert info["joints"][0]["type"] == "free_flyer" and info["joints"][0]["nq"] == 7
+
+
+@pytest.mark.parametrize("path", BUNDLED, ids=os.path.basename)
+def test_fk_json_every_model(path):
+    info = json.loads(run("info", path, "--json", "--free-flyer").stdout)
+    q = np.zeros(info["nq"])
+    q[6] = 1.0  # identity quaternion (x, y, z, w)
+    out = json.loads(run("fk", path, "--free-flyer", "--json", "--q", *map(str, q)).stdout)
+    assert len(out["frames"]) == len(info["frames"])
+    for f in out["frames"]:
+        R = np.array(f["rotation"])
+        np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
+        x, y, z, w = f["quaternion"]
+        assert abs(x * x + y * y + z * z + w * w - 1) < 1e-12
+        assert len(f["translation"]) == 3
+
+
+def test_fk_matches_python_module():
+    import sinew
+    path = os.path.join(MODELS, "ur5_robot.urdf")
+    q = [0.1, -0.5, 0.7, -1.1, 0.3, 0.9]
+    out = json.loads(run("fk", path, "--q", ",".join(map(str, q)), "--frame", "tool0", "--json").stdout)
+    assert [f["name"] for f in out["frames"]] == ["tool0"]
+    m = sinew.load_urdf(path)
+    d = sinew.Data(m)
+    sinew.forward_kinematics(m, d, np.array(q))
+    M = sinew.frame_placement(m, d, "tool0")
+    np.testing.assert_allclose(out["frames"][0]["translation"], M.translation, atol=1e-12)
+    np.testing.assert_allclose(out["frames"][0]["rotation"], M.rotation, atol=1e-12)
+    R = sinew.matrix_from_quaternion(np.array(out["frames"][0]["quaternion"]))
+    np.testing.assert_allclose(R, M.rotation, atol=1e-12)
+
+
+def test_bundled_names_and_human_output():
+    p = run("info", "ur5")
+    assert "shoulder_pan_joint" in p.stdout and "nq = 6" in p.stdout and "total mass" in p.stdout
+    p = run("fk", "panda", "--frame", "panda_hand")
+    assert "panda_hand" in p.stdout and "neutral" in p.stdout
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["fk", "ur5", "--q", "0", "1"], "nq = 6"),
+    (["fk", "ur5", "--frame", "nope"], "unknown frame 'nope'"),
+    (["info", "/nonexistent.urdf"], "neither a file nor a bundled model"),
+    (["fk", "ur5", "--q", "0", "0", "0", "0", "0", "nan"], "not a finite number"),
+    (["fk", "solo12", "--free-flyer", "--q"] + ["0"] * 19, "quaternion"),
+])
+def test_errors_are_one_line_and_nonzero(args, needle):
+    p = run(*args, check=False)
+    assert p.returncode != 0
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1, p.stderr
+    assert needle in lines[0]
+
+
+def test_bad_file_names_the_element(tmp_path):
+    bad = tmp_path / "bad.urdf"
+    bad.write_text('<robot name="r"><link name="a"/><link name="b"><inertial><mass value="-2"/>'
+                   '<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>'
+                   '<joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint></robot>')
+    p = run("info", str(bad), check=False)
+    assert p.returncode == 1
+    assert str(bad) in p.stderr and "link 'b' <inertial>" in p.stderr and "negative" in p.stderr
+
+
+def test_strict_refuses_talos_inertia():
+    assert run("info", "talos_reduced", "--json").returncode == 0
+    p = run("info", "talos_reduced", "--strict", check=False)
+    assert p.returncode == 1 and "triangle inequality" in p.stderr
+
+
+def test_bench_kin_json():
+    p = run("bench", "kin", "ur5", "--json", "--seconds", "0.02", check=False)
+    if p.returncode != 0 and "built without the benchmarks" in p.stderr:
+        pytest.skip("built without benchmarks")
+    assert p.returncode == 0, p.stderr
+    rows = json.loads(p.stdout)["rows"]
+    assert {"fk_placements", "frame_jacobian"} <= {r["algorithm"] for r in rows}
+    for r in rows:
+        assert set(r) >= {"algorithm", "sinew_ns", "kdl_ns", "mujoco_ns"}
+        assert r["sinew_ns"] > 0
