@@ -37,7 +37,10 @@ if(SINEW_WERROR)
   target_compile_options(sinew_flags INTERFACE -Werror)
 endif()
 if(SINEW_NATIVE)
-  target_compile_options(sinew_flags INTERFACE -march=native)
+  # GCC 12 reports false positives (uninitialized, array-bounds) inside its own AVX-512 intrinsics
+  # as Eigen uses them; the baseline build (scripts/build.sh, CI) keeps these warnings as errors.
+  target_compile_options(sinew_flags INTERFACE -march=native -Wno-maybe-uninitialized -Wno-uninitialized
+                                               -Wno-array-bounds)
 endif()
 if(SINEW_SANITIZE)
   target_compile_options(sinew_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer

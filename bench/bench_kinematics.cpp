@@ -181,8 +181,8 @@ int main(int argc, char** argv) {
                                      })
             ->Unit(benchmark::kNanosecond)
             ->MinWarmUpTime(0.05)
-            ->MinTime(0.05)
-            ->Repetitions(9)
+            ->MinTime(0.01)
+            ->Repetitions(21)
             ->ReportAggregatesOnly(true);
     MedianCollector reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
       }
       p.rows = assemble_rows(p.cases, ns);
     }
-    print_tables(all, "Google Benchmark, median of 9 repetitions, 1000 samples cycled");
+    print_tables(all, "Google Benchmark, median of 21 repetitions of 10 ms, 1000 samples cycled");
   }
   for (const Prepared& p : all)
     if (p.temporary) std::remove(p.urdf.c_str());

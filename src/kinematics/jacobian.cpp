@@ -36,12 +36,13 @@ void compute_joint_jacobians_time_variation(const Model& model, Data& data, Cons
 
 namespace {
 void jacobian_at(const Model& model, const Data& data, int joint, const SE3& oMf, ReferenceFrame rf, MatrixRef J) {
-  J.setZero();
+  detail::set_zero(J);
   for (int s : model.supports[joint]) {
     const JointModel& j = model.joints[s];
     for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) {
-      J.col(k) = data.J.col(k);
-      detail::world_column_to(rf, oMf, J.col(k));
+      auto col = J.template block<6, 1>(0, k);
+      col = data.J.template block<6, 1>(0, k);
+      detail::world_column_to(rf, oMf, col);
     }
   }
 }
@@ -62,7 +63,7 @@ void frame_jacobian_time_variation(const Model& model, const Data& data, int fra
   const SE3 oMf = data.oMi[f.parent_joint] * f.placement;
   const Motion& ov = data.ov[f.parent_joint];
   const Vector3 p_dot = ov.linear + ov.angular.cross(oMf.translation);  // world velocity of the frame origin
-  dJ.setZero();
+  detail::set_zero(dJ);
   for (int s : model.supports[f.parent_joint]) {
     const JointModel& j = model.joints[s];
     for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) {
@@ -98,11 +99,11 @@ void compute_frame_jacobian(const Model& model, Data& data, ConstVectorRef q, in
     data.oMi[i] = j.parent == 0 ? data.liMi[i] : data.oMi[j.parent] * data.liMi[i];
   }
   const SE3& oMf = data.oMf[frame] = data.oMi[f.parent_joint] * f.placement;
-  J.setZero();
+  detail::set_zero(J);
   for (int i : chain) {
     const JointModel& j = model.joints[i];
     detail::world_columns(j, data.oMi[i], J);
-    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) detail::world_column_to(rf, oMf, J.col(k));
+    for (int k = j.idx_v; k < j.idx_v + j.nv; ++k) detail::world_column_to(rf, oMf, J.template block<6, 1>(0, k));
   }
 }
 

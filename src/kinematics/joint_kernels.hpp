@@ -1,13 +1,24 @@
 #pragma once
 // Per-joint kernels shared by the kinematics algorithms (internal header): the joint transform
 // liMi = placement * X_J(q), the joint velocity S qd and the columns of S. One switch per call.
+#include <algorithm>
 #include <cmath>
 
+#include "sincos.hpp"
 #include "sinew/model/model.hpp"
 
 namespace sinew::detail {
 
-inline void sin_cos(double x, double& s, double& c) { ::sincos(x, &s, &c); }
+#define SINEW_ALWAYS_INLINE inline __attribute__((always_inline))
+
+SINEW_ALWAYS_INLINE void sin_cos(double x, double& s, double& c) { fast_sincos(x, s, c); }
+
+/// Sets a Jacobian-shaped output to zero (Eigen zeroes a Ref<MatrixX> column by column).
+template <class Mat>
+inline void set_zero(Mat& J) {
+  if (J.outerStride() == J.rows()) std::fill(J.data(), J.data() + J.size(), 0.0);
+  else J.setZero();
+}
 
 /// R = P * Rot(axis k, angle) for k in {x, y, z}, writing only what changes.
 inline void rotate_columns(const Matrix3& P, int k, double s, double c, Matrix3& R) {
@@ -17,7 +28,7 @@ inline void rotate_columns(const Matrix3& P, int k, double s, double c, Matrix3&
   R.col(b) = c * P.col(b) - s * P.col(a);
 }
 
-inline void joint_transform(const JointModel& j, const double* q, SE3& liMi) {
+SINEW_ALWAYS_INLINE void joint_transform(const JointModel& j, const double* q, SE3& liMi) {
   const Matrix3& P = j.placement.rotation;
   const Vector3& t = j.placement.translation;
   switch (j.type) {
@@ -70,7 +81,7 @@ inline void joint_transform(const JointModel& j, const double* q, SE3& liMi) {
 }
 
 /// Adds S * x (x has nv_j entries) to the motion m, in the joint frame.
-inline void add_subspace_motion(const JointModel& j, const double* x, Motion& m) {
+SINEW_ALWAYS_INLINE void add_subspace_motion(const JointModel& j, const double* x, Motion& m) {
   switch (j.type) {
     case JointType::RevoluteX:
     case JointType::RevoluteY:

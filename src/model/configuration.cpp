@@ -29,6 +29,25 @@ Eigen::Vector2d se2_exp_translation(double vx, double vy, double w) {
   const double s = std::sin(w), c = std::cos(w);
   return {(s * vx - (1 - c) * vy) / w, ((1 - c) * vx + s * vy) / w};
 }
+// Planar joint (x, y, yaw) with v = (vx, vy, wz) in the moving frame: SE(2) exponential and logarithm.
+void planar_integrate(const double* q, const double* v, double* out) {
+  const double th = q[2];
+  const Eigen::Vector2d d = se2_exp_translation(v[0], v[1], v[2]);
+  const double c = std::cos(th), s = std::sin(th);
+  out[0] = q[0] + c * d.x() - s * d.y();
+  out[1] = q[1] + s * d.x() + c * d.y();
+  out[2] = th + v[2];
+}
+
+Eigen::Vector3d planar_difference(const double* q0, const double* q1) {
+  const double th = q0[2], w = wrap_angle(q1[2] - th);
+  const double c = std::cos(th), s = std::sin(th);
+  const double dx = c * (q1[0] - q0[0]) + s * (q1[1] - q0[1]);
+  const double dy = -s * (q1[0] - q0[0]) + c * (q1[1] - q0[1]);
+  // V(w)^-1 = [[k, w/2], [-w/2, k]],  k = (w/2) cot(w/2)
+  const double k = std::abs(w) < 1e-6 ? 1.0 - w * w / 12.0 : 0.5 * w / std::tan(0.5 * w);
+  return {k * dx + 0.5 * w * dy, -0.5 * w * dx + k * dy, w};
+}
 }  // namespace
 
 void integrate(const Model& model, ConstVectorRef q, ConstVectorRef v, VectorRef out) noexcept {
@@ -49,15 +68,7 @@ void integrate(const Model& model, ConstVectorRef q, ConstVectorRef v, VectorRef
         set_quat(out, iq + 3, (Q0 * quat_exp(w)).normalized());
         break;
       }
-      case JointType::Planar: {
-        const double th = q[iq + 2];
-        const Eigen::Vector2d d = se2_exp_translation(v[iv], v[iv + 1], v[iv + 2]);
-        const double c = std::cos(th), s = std::sin(th);
-        out[iq] = q[iq] + c * d.x() - s * d.y();
-        out[iq + 1] = q[iq + 1] + s * d.x() + c * d.y();
-        out[iq + 2] = th + v[iv + 2];
-        break;
-      }
+      case JointType::Planar: planar_integrate(q.data() + iq, v.data() + iv, out.data() + iq); break;
       case JointType::Universe: break;
       default: out[iq] = q[iq] + v[iv];
     }
@@ -78,18 +89,7 @@ void difference(const Model& model, ConstVectorRef q0, ConstVectorRef q1, Vector
         out.segment<6>(iv) = log6(M0.actInv(M1)).vector();
         break;
       }
-      case JointType::Planar: {
-        const double th = q0[iq + 2], w = wrap_angle(q1[iq + 2] - th);
-        const double c = std::cos(th), s = std::sin(th);
-        const double dx = c * (q1[iq] - q0[iq]) + s * (q1[iq + 1] - q0[iq + 1]);
-        const double dy = -s * (q1[iq] - q0[iq]) + c * (q1[iq + 1] - q0[iq + 1]);
-        // V(w)^-1 = [[k, w/2], [-w/2, k]],  k = (w/2) cot(w/2)
-        const double k = std::abs(w) < 1e-6 ? 1.0 - w * w / 12.0 : 0.5 * w / std::tan(0.5 * w);
-        out[iv] = k * dx + 0.5 * w * dy;
-        out[iv + 1] = -0.5 * w * dx + k * dy;
-        out[iv + 2] = w;
-        break;
-      }
+      case JointType::Planar: out.segment<3>(iv) = planar_difference(q0.data() + iq, q1.data() + iq); break;
       case JointType::Universe: break;
       default: out[iv] = j.unbounded ? wrap_angle(q1[iq] - q0[iq]) : q1[iq] - q0[iq];
     }
@@ -97,7 +97,7 @@ void difference(const Model& model, ConstVectorRef q0, ConstVectorRef q1, Vector
 }
 
 void interpolate(const Model& model, ConstVectorRef q0, ConstVectorRef q1, double u, VectorRef out) noexcept {
-  // Joint by joint with a small fixed buffer, so no allocation: v for one joint has at most 6 entries.
+  // Joint by joint, so no buffer of size nv is needed (and nothing allocates).
   for (int i = 1; i < model.njoints(); ++i) {
     const JointModel& j = model.joints[i];
     const int iq = j.idx_q;
@@ -117,17 +117,8 @@ void interpolate(const Model& model, ConstVectorRef q0, ConstVectorRef q1, doubl
         break;
       }
       case JointType::Planar: {
-        Eigen::Matrix<double, 3, 1> d;
-        const double th = q0[iq + 2], w = wrap_angle(q1[iq + 2] - th);
-        const double c = std::cos(th), s = std::sin(th);
-        const double dx = c * (q1[iq] - q0[iq]) + s * (q1[iq + 1] - q0[iq + 1]);
-        const double dy = -s * (q1[iq] - q0[iq]) + c * (q1[iq + 1] - q0[iq + 1]);
-        const double k = std::abs(w) < 1e-6 ? 1.0 - w * w / 12.0 : 0.5 * w / std::tan(0.5 * w);
-        d << u * (k * dx + 0.5 * w * dy), u * (-0.5 * w * dx + k * dy), u * w;
-        const Eigen::Vector2d t = se2_exp_translation(d[0], d[1], d[2]);
-        out[iq] = q0[iq] + c * t.x() - s * t.y();
-        out[iq + 1] = q0[iq + 1] + s * t.x() + c * t.y();
-        out[iq + 2] = th + d[2];
+        const Eigen::Vector3d d = u * planar_difference(q0.data() + iq, q1.data() + iq);
+        planar_integrate(q0.data() + iq, d.data(), out.data() + iq);
         break;
       }
       case JointType::Universe: break;

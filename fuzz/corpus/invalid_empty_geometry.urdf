@@ -1,0 +1,1 @@
+<robot name="r"><link name="l"><visual><geometry></geometry></visual><collision><geometry><mesh/></geometry></collision></link></robot>

@@ -1,0 +1,2 @@
+<robot name="r"><link name="base"/><link name="l1"/>
+  <joint name="j1" type="prismatic"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/><limit lower="0" upper="1" effort="-1" velocity="1"/><dynamics damping="-0.5"/></joint></robot>

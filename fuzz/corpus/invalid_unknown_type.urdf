@@ -1,0 +1,1 @@
+<robot name="r"><link name="base"/><link name="l1"/><joint name="j1" type="hinge"><parent link="base"/><child link="l1"/></joint></robot>

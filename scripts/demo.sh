@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs what is needed, builds the `sinew` command, and shows what it does on a bundled robot.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/bootstrap.sh
+export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/sinew-ccache}
+bash scripts/build.sh sinew_cli
+SINEW=${SINEW_BUILD_DIR:-build}/apps/sinew
+say() { printf '\n\033[1m== %s\033[0m\n$ %s\n' "$1" "$2"; }
+
+say "A UR5 arm: its joints, sizes, mass and frames" "sinew info ur5"
+"$SINEW" info ur5
+say "Where is the UR5 tool flange with the elbow bent? (q in radians, model q order)" \
+    "sinew fk ur5 --q 0 -1.57 1.57 0 1.57 0 --frame tool0 --frame wrist_1_link"
+"$SINEW" fk ur5 --q 0 -1.57 1.57 0 1.57 0 --frame tool0 --frame wrist_1_link
+say "The same as JSON, for scripts" "sinew fk ur5 --q 0 -1.57 1.57 0 1.57 0 --frame tool0 --json"
+"$SINEW" fk ur5 --q 0 -1.57 1.57 0 1.57 0 --frame tool0 --json
+say "A quadruped with a floating base: q starts with [x y z qx qy qz qw]" "sinew info solo12 --free-flyer --json | head"
+"$SINEW" info solo12 --free-flyer --json | head -n 12
+echo
+echo "Next: scripts/test.sh runs every test; 'build/apps/sinew bench kin panda' times sinew against KDL and MuJoCo."
