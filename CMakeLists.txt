@@ -49,6 +49,7 @@ if(SINEW_SANITIZE)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(bench/qp)
 if(SINEW_BUILD_TESTS OR SINEW_BUILD_BENCH)
   add_subdirectory(reference)
 endif()

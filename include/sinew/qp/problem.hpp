@@ -1,0 +1,82 @@
+#pragma once
+// A dense convex QP, its settings and its result (the qp layer: Eigen only, no robot types).
+//   minimise 1/2 x^T H x + g^T x
+//   subject to  A x = b,   l <= C x <= u,   x_min <= x <= x_max
+// Any part may be absent (zero rows, or empty bound vectors); one-sided rows and bounds use
+// -inf / +inf. H is symmetric positive semidefinite; only its lower triangle is read.
+// Multipliers follow  H x + g + A^T y + C^T z + w = 0,  with z_i, w_i >= 0 on an active upper
+// side and <= 0 on an active lower side.
+#include <Eigen/Dense>
+#include <limits>
+
+namespace sinew::qp {
+
+using Matrix = Eigen::MatrixXd;
+using Vector = Eigen::VectorXd;
+using IndexVector = Eigen::VectorXi;
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Problem {
+  Matrix H;             ///< n x n, symmetric PSD (lower triangle read)
+  Vector g;             ///< n
+  Matrix A;             ///< m_eq x n
+  Vector b;             ///< m_eq
+  Matrix C;             ///< m_in x n
+  Vector l, u;          ///< m_in each (entries may be infinite)
+  Vector x_min, x_max;  ///< n each, or empty for no bounds
+
+  Problem() = default;
+  /// All blocks sized (H = 0, everything unbounded); fill the values afterwards.
+  Problem(int n, int m_eq, int m_in);
+  int n() const { return static_cast<int>(g.size()); }
+  int m_eq() const { return static_cast<int>(b.size()); }
+  int m_in() const { return static_cast<int>(l.size()); }
+  bool has_bounds() const { return x_min.size() > 0; }
+  /// Throws sinew::ArgumentError naming the first block whose size or values are wrong.
+  void check() const;
+};
+
+enum class Status {
+  Solved,            ///< KKT conditions hold to the tolerances
+  Infeasible,        ///< the constraints have no common point (dual ray found)
+  MaxIterations,     ///< active-set or proximal iteration limit reached; x is the last iterate
+  TimeLimit,         ///< time limit reached; x is the last iterate
+  NotConvex,         ///< H is not positive semidefinite (or has non-finite entries)
+  InvalidInput,      ///< the problem does not fit the workspace, or l > u somewhere
+};
+const char* to_string(Status s) noexcept;
+
+struct Settings {
+  int max_iterations = 1000;        ///< active-set changes per solve (all proximal passes together)
+  double time_limit = kInf;         ///< seconds per solve
+  double feasibility_tol = 1e-10;   ///< a constraint counts as violated beyond this
+  double dependency_tol = 1e-10;    ///< |new direction| / |normal| below this: linearly dependent
+  double dual_tol = 1e-9;           ///< proximal passes stop when rho |x_k+1 - x_k| is below this
+  /// Proximal-point regularisation for a semidefinite H: each pass solves the strictly convex QP
+  /// with H + rho I and g - rho x_k. rho = prox_rho * max(1, max_i H_ii). Used only when the
+  /// Cholesky factor of H fails or is singular to 1e-13 (relative), or when force_prox is set.
+  double prox_rho = 1e-6;
+  int max_prox_iterations = 200;
+  bool force_prox = false;
+  bool warm_start = true;           ///< start from the active set of the previous solve
+};
+
+struct Result {
+  Vector x;              ///< n
+  Vector y;              ///< m_eq: equality multipliers (0 for a redundant row)
+  Vector z;              ///< m_in: row multipliers
+  Vector w;              ///< n: bound multipliers (0 without bounds)
+  IndexVector active_in;     ///< m_in: -1 lower side active, +1 upper side, 0 inactive
+  IndexVector active_bound;  ///< n: the same for the bounds
+  int iterations = 0;        ///< active-set changes (additions and removals)
+  int prox_iterations = 0;   ///< proximal passes (0 when H was strictly convex)
+  Status status = Status::InvalidInput;
+  double objective = 0;          ///< 1/2 x^T H x + g^T x
+  double primal_residual = 0;    ///< max |A x - b|, violation of l <= C x <= u and of the bounds
+  double dual_residual = 0;      ///< max |H x + g + A^T y + C^T z + w|
+
+  Result() = default;
+  Result(int n, int m_eq, int m_in);
+};
+
+}  // namespace sinew::qp

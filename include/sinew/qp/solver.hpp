@@ -1,0 +1,78 @@
+#pragma once
+// Dense QP solver: Goldfarb-Idnani dual active set (Goldfarb and Idnani 1983, "A numerically
+// stable dual method for solving strictly convex quadratic programs", Math. Prog. 27).
+//
+// Why a dual active-set method: the result is exact (KKT to rounding), the start needs no
+// feasible point (the unconstrained minimiser is dual feasible), every step keeps the working
+// set linearly independent, so degenerate and redundant constraints (four friction rows and a
+// bound active at one unloaded contact corner, rank-deficient contact equalities) are handled by
+// the same drop/add rule, and infeasibility shows up as a dual ray. Warm start: the previous
+// working set is factored at once and multipliers of the wrong sign are removed, which leaves a
+// dual-feasible point; a 1 kHz WBC tick then needs 0 to 3 changes.
+//
+// The factorisation is J = L^-T Q, R with  H = L L^T  and  J^T N_W = [R; 0]  (N_W: normals of
+// the working set). The workspace is sized once by the constructor; solve() does not allocate.
+#include <chrono>
+
+#include "sinew/qp/problem.hpp"
+
+namespace sinew::qp {
+
+class Solver {
+ public:
+  /// Workspace for problems with at most n variables, m_eq equalities and m_in rows.
+  Solver(int n, int m_eq, int m_in);
+  Settings settings;
+
+  /// Solves p (its sizes must fit the workspace) into r (sized by Result(n, m_eq, m_in)).
+  /// With settings.warm_start, starts from the previous solve's working set when sizes match.
+  Status solve(const Problem& p, Result& r) noexcept;
+  /// Forget the previous working set (the next solve is cold).
+  void reset() noexcept { warm_q_ = 0; warm_valid_ = false; }
+
+  int max_n() const { return static_cast<int>(J_.rows()); }
+  int max_m_eq() const { return static_cast<int>(At_.cols()); }
+  int max_m_in() const { return static_cast<int>(Ct_.cols()); }
+
+ private:
+  // Constraint code k: [0, me) equality rows, [me, me+mi) rows of C, [me+mi, me+mi+n) bounds.
+  // side +1: the lower side  n^T x >= lo;  side -1: the upper side  -n^T x >= -up.
+  bool factor(const Problem& p) noexcept;
+  void dual_direction(int k, int side) noexcept;        // d = J^T n_k
+  double normal_dot(int k, int side, const Vector& v) const noexcept;
+  double slack(int k, int side) const noexcept;         // n^T x - b (negative: violated)
+  bool add_to_factor(int k, int side) noexcept;         // append (d = J^T n_k); false if dependent
+  double rhs(int k, int side) const noexcept;
+  void remove_from_factor(int pos) noexcept;
+  void primal_dual_from_factor() noexcept;              // x, u of the EQP on the working set
+  bool build_working_set(bool warm) noexcept;           // equalities, then the warm set
+  bool drop_negative_multipliers() noexcept;
+  Status iterate() noexcept;                            // the Goldfarb-Idnani loop
+  bool most_violated(int& k, int& side) const noexcept;
+  bool out_of_time() const noexcept;
+  void fill_result(Result& r) const noexcept;
+
+  const Problem* p_ = nullptr;
+  int n_ = 0, me_ = 0, mi_ = 0;
+  Matrix Lw_;        // Cholesky workspace (n x n)
+  Matrix J_, R_;     // n x n
+  Matrix At_, Ct_;   // A^T, C^T (normals as columns)
+  Vector gk_;        // gradient of the current (proximal) problem
+  Vector x_, d_, zdir_, r_, u_, Cx_, xprev_, tmp_;
+  double rho_ = 0;
+  IndexVector act_, side_;   // working set (q entries)
+  IndexVector in_ws_;        // per constraint code: 1 when in the working set
+  int q_ = 0, n_eq_active_ = 0;
+  IndexVector redundant_;    // equality rows left out as linearly dependent
+  int n_redundant_ = 0;
+  IndexVector warm_act_, warm_side_;
+  int warm_q_ = 0;
+  bool warm_valid_ = false;
+  int iterations_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Residuals and objective of x with multipliers (y, z, w) for p, into r (no allocation).
+void kkt_residuals(const Problem& p, Result& r) noexcept;
+
+}  // namespace sinew::qp

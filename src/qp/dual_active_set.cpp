@@ -1,0 +1,307 @@
+// Goldfarb-Idnani dual active-set method (Goldfarb and Idnani 1983, Math. Prog. 27, 1-33;
+// the same factorisation as Powell's ZQPCVX and quadprog).
+//
+//   H = L L^T,  J = L^-T Q = [J1 J2],  J^T N_W = [R; 0]       (N_W: normals of the working set W)
+//   EQP on W:   x = J1 R^-T b_W - J2 J2^T g,    u = R^-1 (R^-T b_W + J1^T g)
+//   step for a violated constraint p (n_p^T x >= b_p), d = J^T n_p:
+//     primal direction z = J2 d2,  dual direction r = R^-1 d1
+//     full step t2 = -(n_p^T x - b_p) / z^T n_p,  partial step t1 = min_{j in W, r_j > 0} u_j / r_j
+//     x += t z,  u -= t r,  u_p += t;  t = t2: add p to W;  t = t1: drop the blocking j
+//   z = 0 and no r_j > 0 (j an inequality): the constraints are infeasible.
+// Every change of W is one column of Givens rotations on J and R (n^2 work, no refactorisation).
+//
+// Semidefinite H: proximal point (Rockafellar 1976). Pass k solves the strictly convex QP with
+// H + rho I and g - rho x_k, warm-started from pass k-1's working set with the same factor. The
+// passes converge to a solution of the unregularised QP; the dual residual of the original QP
+// after pass k is exactly rho |x_k+1 - x_k|, which is the stopping test. When H is singular and
+// the solution is not unique, the method returns the solution closest (in the proximal sense) to
+// the starting point, not the minimum-norm one.
+//
+// Redundant equalities (linearly dependent on the previous rows, as 4 contact points of one rigid
+// foot) are left out of W; they must hold at the solution to Settings::feasibility_tol x 100
+// (1e-8 by default), otherwise the problem is reported infeasible.
+#include <algorithm>
+#include <cmath>
+
+#include "sinew/qp/solver.hpp"
+
+namespace sinew::qp {
+
+Solver::Solver(int n, int m_eq, int m_in)
+    : Lw_(Matrix::Zero(n, n)), J_(Matrix::Zero(n, n)), R_(Matrix::Zero(n, n)), At_(Matrix::Zero(n, m_eq)),
+      Ct_(Matrix::Zero(n, m_in)), gk_(Vector::Zero(n)), x_(Vector::Zero(n)), d_(Vector::Zero(n)),
+      zdir_(Vector::Zero(n)), r_(Vector::Zero(n)), u_(Vector::Zero(n)), Cx_(Vector::Zero(m_in)),
+      xprev_(Vector::Zero(n)), tmp_(Vector::Zero(n)), act_(IndexVector::Zero(n)), side_(IndexVector::Zero(n)),
+      in_ws_(IndexVector::Zero(m_eq + m_in + n)), redundant_(IndexVector::Zero(m_eq)),
+      warm_act_(IndexVector::Zero(n)), warm_side_(IndexVector::Zero(n)) {}
+
+// ---- constraint access: code k, side +1 (n^T x >= lo) or -1 (-n^T x >= -up) ----
+
+void Solver::dual_direction(int k, int side) noexcept {
+  const auto J = J_.topLeftCorner(n_, n_);
+  auto d = d_.head(n_);
+  if (k < me_) d.noalias() = J.transpose() * At_.col(k).head(n_);
+  else if (k < me_ + mi_) d.noalias() = side * (J.transpose() * Ct_.col(k - me_).head(n_));
+  else d = side * J.row(k - me_ - mi_).transpose();
+}
+
+double Solver::normal_dot(int k, int side, const Vector& v) const noexcept {
+  if (k < me_) return At_.col(k).head(n_).dot(v.head(n_));
+  if (k < me_ + mi_) return side * Ct_.col(k - me_).head(n_).dot(v.head(n_));
+  return side * v[k - me_ - mi_];
+}
+
+double Solver::rhs(int k, int side) const noexcept {
+  if (k < me_) return p_->b[k];
+  if (k < me_ + mi_) return side > 0 ? p_->l[k - me_] : -p_->u[k - me_];
+  const int i = k - me_ - mi_;
+  return side > 0 ? p_->x_min[i] : -p_->x_max[i];
+}
+
+double Solver::slack(int k, int side) const noexcept { return normal_dot(k, side, x_) - rhs(k, side); }
+
+// ---- factorisation updates ----
+
+bool Solver::factor(const Problem& p) noexcept {
+  auto Lb = Lw_.topLeftCorner(n_, n_);
+  const double hmax = std::max(1.0, p.H.diagonal().cwiseAbs().maxCoeff());
+  rho_ = 0;
+  bool ok = false;
+  if (!settings.force_prox) {
+    Lb.triangularView<Eigen::Lower>() = p.H.triangularView<Eigen::Lower>();
+    Eigen::LLT<Eigen::Ref<Matrix>> llt(Lb);
+    ok = llt.info() == Eigen::Success && Lb.diagonal().cwiseAbs2().minCoeff() > 1e-13 * hmax;
+  }
+  if (!ok) {
+    rho_ = settings.prox_rho * hmax;
+    Lb.triangularView<Eigen::Lower>() = p.H.triangularView<Eigen::Lower>();
+    Lb.diagonal().array() += rho_;
+    Eigen::LLT<Eigen::Ref<Matrix>> llt(Lb);
+    if (llt.info() != Eigen::Success) return false;
+  }
+  auto J = J_.topLeftCorner(n_, n_);
+  J.setIdentity();
+  Lb.triangularView<Eigen::Lower>().transpose().solveInPlace(J);  // J = L^-T
+  q_ = 0;
+  return true;
+}
+
+bool Solver::add_to_factor(int k, int side) noexcept {
+  const int n = n_, q = q_;
+  if (q >= n) return false;
+  auto J = J_.topLeftCorner(n, n);
+  const double tail = d_.segment(q, n - q).norm();
+  if (!(tail > settings.dependency_tol * d_.head(n).norm())) return false;
+  for (int j = n - 1; j > q; --j) {  // rotate d[q+1..n) into d[q]
+    if (d_[j] == 0) continue;
+    Eigen::JacobiRotation<double> G;
+    G.makeGivens(d_[j - 1], d_[j], &d_[j - 1]);
+    d_[j] = 0;
+    J.applyOnTheRight(j - 1, j, G);
+  }
+  R_.col(q).head(q + 1) = d_.head(q + 1);
+  act_[q] = k;
+  side_[q] = side;
+  in_ws_[k] = 1;
+  ++q_;
+  return true;
+}
+
+void Solver::remove_from_factor(int pos) noexcept {
+  const int q = q_;
+  auto J = J_.topLeftCorner(n_, n_);
+  in_ws_[act_[pos]] = 0;
+  for (int j = pos; j < q - 1; ++j) {
+    R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
+    act_[j] = act_[j + 1];
+    side_[j] = side_[j + 1];
+    u_[j] = u_[j + 1];
+  }
+  for (int j = pos; j < q - 1; ++j) {  // R is Hessenberg from column pos: zero R(j+1, j)
+    Eigen::JacobiRotation<double> G;
+    G.makeGivens(R_(j, j), R_(j + 1, j), &R_(j, j));
+    R_(j + 1, j) = 0;
+    if (j + 1 < q - 1) R_.middleCols(j + 1, q - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
+    J.applyOnTheRight(j, j + 1, G);
+  }
+  --q_;
+}
+
+void Solver::primal_dual_from_factor() noexcept {
+  const int n = n_, q = q_;
+  const auto J = J_.topLeftCorner(n, n);
+  const auto R = R_.topLeftCorner(q, q).triangularView<Eigen::Upper>();
+  auto v = tmp_.head(q);
+  for (int j = 0; j < q; ++j) v[j] = rhs(act_[j], side_[j]);
+  R.transpose().solveInPlace(v);  // v = R^-T b_W
+  auto h = d_.head(n);
+  h.noalias() = J.transpose() * gk_.head(n);
+  x_.head(n).noalias() = J.leftCols(q) * v;
+  x_.head(n).noalias() -= J.rightCols(n - q) * h.tail(n - q);
+  u_.head(q) = v + h.head(q);
+  R.solveInPlace(u_.head(q));
+}
+
+bool Solver::build_working_set(bool warm) noexcept {
+  n_redundant_ = 0;
+  in_ws_.head(me_ + mi_ + n_).setZero();
+  for (int i = 0; i < me_; ++i) {
+    dual_direction(i, 1);
+    if (!add_to_factor(i, 1)) redundant_[n_redundant_++] = i;
+  }
+  n_eq_active_ = q_;
+  for (int j = 0; warm && j < warm_q_; ++j) {
+    const int k = warm_act_[j], s = warm_side_[j];
+    if (k >= me_ + mi_ && !p_->has_bounds()) continue;
+    if (!std::isfinite(rhs(k, s))) continue;
+    dual_direction(k, s);
+    add_to_factor(k, s);  // a constraint now dependent on the others is simply left out
+  }
+  primal_dual_from_factor();
+  drop_negative_multipliers();
+  for (int j = 0; j < n_redundant_; ++j)
+    if (std::abs(slack(redundant_[j], 1)) > 100 * settings.feasibility_tol * (1 + std::abs(p_->b[redundant_[j]])))
+      return false;
+  return true;
+}
+
+bool Solver::drop_negative_multipliers() noexcept {
+  bool dropped = false;
+  for (;;) {
+    int worst = -1;
+    for (int j = n_eq_active_; j < q_; ++j)
+      if (u_[j] < 0 && (worst < 0 || u_[j] < u_[worst])) worst = j;
+    if (worst < 0) return dropped;
+    remove_from_factor(worst);
+    ++iterations_;
+    dropped = true;
+    primal_dual_from_factor();
+  }
+}
+
+bool Solver::most_violated(int& k, int& side) const noexcept {
+  double worst = settings.feasibility_tol;
+  k = -1;
+  for (int i = 0; i < mi_; ++i) {
+    if (in_ws_[me_ + i]) continue;
+    const double c = Cx_[i];
+    if (p_->l[i] - c > worst) worst = p_->l[i] - c, k = me_ + i, side = 1;
+    if (c - p_->u[i] > worst) worst = c - p_->u[i], k = me_ + i, side = -1;
+  }
+  for (int i = 0; p_->has_bounds() && i < n_; ++i) {
+    if (in_ws_[me_ + mi_ + i]) continue;
+    if (p_->x_min[i] - x_[i] > worst) worst = p_->x_min[i] - x_[i], k = me_ + mi_ + i, side = 1;
+    if (x_[i] - p_->x_max[i] > worst) worst = x_[i] - p_->x_max[i], k = me_ + mi_ + i, side = -1;
+  }
+  return k >= 0;
+}
+
+bool Solver::out_of_time() const noexcept {
+  if (!std::isfinite(settings.time_limit)) return false;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > settings.time_limit;
+}
+
+Status Solver::iterate() noexcept {
+  const int n = n_;
+  for (;;) {
+    if (iterations_ >= settings.max_iterations) return Status::MaxIterations;
+    if (out_of_time()) return Status::TimeLimit;
+    Cx_.head(mi_).noalias() = Ct_.topLeftCorner(n, mi_).transpose() * x_.head(n);
+    int k = -1, side = 1;
+    if (!most_violated(k, side)) return Status::Solved;
+    double up = 0;  // multiplier of the candidate
+    for (;;) {
+      const int q = q_;
+      dual_direction(k, side);
+      const auto J = J_.topLeftCorner(n, n);
+      zdir_.head(n).noalias() = J.rightCols(n - q) * d_.segment(q, n - q);
+      r_.head(q) = d_.head(q);
+      R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r_.head(q));
+      double t1 = kInf;
+      int block = -1;
+      for (int j = n_eq_active_; j < q; ++j)
+        if (r_[j] > 0 && u_[j] / r_[j] < t1) t1 = u_[j] / r_[j], block = j;
+      const bool dependent = q >= n || !(d_.segment(q, n - q).norm() > settings.dependency_tol * d_.head(n).norm());
+      const double t2 = dependent ? kInf : -slack(k, side) / normal_dot(k, side, zdir_);
+      if (block < 0 && dependent) return Status::Infeasible;
+      const double t = std::min(t1, t2);
+      if (!dependent) x_.head(n) += t * zdir_.head(n);
+      u_.head(q) -= t * r_.head(q);
+      up += t;
+      ++iterations_;
+      if (t2 <= t1) {  // full step: the candidate joins the working set
+        add_to_factor(k, side);
+        u_[q_ - 1] = up;
+        break;
+      }
+      remove_from_factor(block);  // partial step: the blocking constraint leaves
+      if (iterations_ >= settings.max_iterations) return Status::MaxIterations;
+    }
+  }
+}
+
+void Solver::fill_result(Result& r) const noexcept {
+  r.x = x_.head(n_);
+  r.y.setZero();
+  r.z.setZero();
+  r.w.setZero();
+  r.active_in.setZero();
+  r.active_bound.setZero();
+  for (int j = 0; j < q_; ++j) {
+    const int k = act_[j], s = side_[j];
+    if (k < me_) r.y[k] = -u_[j];
+    else if (k < me_ + mi_) r.z[k - me_] = -s * u_[j], r.active_in[k - me_] = -s;
+    else r.w[k - me_ - mi_] = -s * u_[j], r.active_bound[k - me_ - mi_] = -s;
+  }
+}
+
+Status Solver::solve(const Problem& p, Result& r) noexcept {
+  start_ = std::chrono::steady_clock::now();
+  iterations_ = 0;
+  r.iterations = r.prox_iterations = 0;
+  const bool fits = p.n() <= max_n() && p.m_eq() <= max_m_eq() && p.m_in() <= max_m_in() && p.n() > 0;
+  const bool warm = settings.warm_start && warm_valid_ && p.n() == n_ && p.m_eq() == me_ && p.m_in() == mi_;
+  p_ = &p;
+  n_ = p.n(), me_ = p.m_eq(), mi_ = p.m_in();
+  if (r.x.size() != n_ || r.y.size() != me_ || r.z.size() != mi_) r = Result(n_, me_, mi_);
+  if (!fits || p.H.rows() != n_ || p.A.cols() != n_ || p.C.cols() != n_ || (p.has_bounds() && p.x_min.size() != n_)) {
+    warm_valid_ = false;
+    return r.status = Status::InvalidInput;
+  }
+  At_.topLeftCorner(n_, me_) = p.A.transpose();
+  Ct_.topLeftCorner(n_, mi_) = p.C.transpose();
+  if (!factor(p)) {
+    warm_valid_ = false;
+    return r.status = Status::NotConvex;
+  }
+  if (!warm) xprev_.head(n_).setZero();
+  else xprev_.head(n_) = x_.head(n_);
+  gk_.head(n_) = p.g;
+  if (rho_ > 0) gk_.head(n_) -= rho_ * xprev_.head(n_);
+  Status s = build_working_set(warm) ? Status::Solved : Status::Infeasible;
+  while (s == Status::Solved) {
+    s = iterate();
+    if (rho_ == 0 || s != Status::Solved) break;
+    ++r.prox_iterations;
+    if (rho_ * (x_.head(n_) - xprev_.head(n_)).lpNorm<Eigen::Infinity>() <= settings.dual_tol) break;
+    if (r.prox_iterations >= settings.max_prox_iterations) {
+      s = Status::MaxIterations;
+      break;
+    }
+    xprev_.head(n_) = x_.head(n_);
+    gk_.head(n_) = p.g - rho_ * xprev_.head(n_);
+    primal_dual_from_factor();
+    drop_negative_multipliers();
+  }
+  // the working set of the next warm start: its inequalities
+  warm_q_ = 0;
+  for (int j = n_eq_active_; j < q_; ++j) warm_act_[warm_q_] = act_[j], warm_side_[warm_q_++] = side_[j];
+  warm_valid_ = s != Status::InvalidInput && s != Status::NotConvex;
+  fill_result(r);
+  r.iterations = iterations_;
+  r.status = s;
+  kkt_residuals(p, r);
+  return s;
+}
+
+}  // namespace sinew::qp

@@ -1,0 +1,82 @@
+// Problem and Result construction, input checks, and the KKT residuals of a solution:
+//   primal: max |A x - b|,  max(l - C x, C x - u, 0),  max(x_min - x, x - x_max, 0)
+//   dual:   max |H x + g + A^T y + C^T z + w|
+// Plain loops over the lower triangle of H, so nothing here allocates.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "sinew/error.hpp"
+#include "sinew/qp/solver.hpp"
+
+namespace sinew::qp {
+
+Problem::Problem(int n, int m_eq, int m_in)
+    : H(Matrix::Zero(n, n)), g(Vector::Zero(n)), A(Matrix::Zero(m_eq, n)), b(Vector::Zero(m_eq)),
+      C(Matrix::Zero(m_in, n)), l(Vector::Constant(m_in, -kInf)), u(Vector::Constant(m_in, kInf)),
+      x_min(Vector::Constant(n, -kInf)), x_max(Vector::Constant(n, kInf)) {}
+
+Result::Result(int n, int m_eq, int m_in)
+    : x(Vector::Zero(n)), y(Vector::Zero(m_eq)), z(Vector::Zero(m_in)), w(Vector::Zero(n)),
+      active_in(IndexVector::Zero(m_in)), active_bound(IndexVector::Zero(n)) {}
+
+namespace {
+void expect(bool ok, const std::string& what) {
+  if (!ok) throw ArgumentError("qp problem: " + what);
+}
+std::string dims(Eigen::Index r, Eigen::Index c) { return std::to_string(r) + " x " + std::to_string(c); }
+}  // namespace
+
+void Problem::check() const {
+  const Eigen::Index nn = g.size();
+  expect(H.rows() == nn && H.cols() == nn, "H is " + dims(H.rows(), H.cols()) + ", g has " + std::to_string(nn) + " entries");
+  expect(A.cols() == nn && A.rows() == b.size(), "A is " + dims(A.rows(), A.cols()) + ", expected " + dims(b.size(), nn));
+  expect(C.cols() == nn && C.rows() == l.size() && u.size() == l.size(),
+         "C is " + dims(C.rows(), C.cols()) + " with " + std::to_string(l.size()) + " lower and " +
+             std::to_string(u.size()) + " upper bounds, expected " + std::to_string(nn) + " columns");
+  expect(x_min.size() == x_max.size() && (x_min.size() == 0 || x_min.size() == nn),
+         "x_min and x_max need " + std::to_string(nn) + " entries each (or none)");
+  expect(H.allFinite() && g.allFinite() && A.allFinite() && b.allFinite() && C.allFinite(),
+         "H, g, A, b and C must be finite");
+  for (Eigen::Index i = 0; i < l.size(); ++i)
+    expect(!std::isnan(l[i]) && !std::isnan(u[i]) && l[i] <= u[i], "row " + std::to_string(i) + " of C has l > u");
+  for (Eigen::Index i = 0; i < x_min.size(); ++i)
+    expect(!std::isnan(x_min[i]) && !std::isnan(x_max[i]) && x_min[i] <= x_max[i],
+           "bound " + std::to_string(i) + " has x_min > x_max");
+}
+
+const char* to_string(Status s) noexcept {
+  switch (s) {
+    case Status::Solved: return "solved";
+    case Status::Infeasible: return "infeasible";
+    case Status::MaxIterations: return "max_iterations";
+    case Status::TimeLimit: return "time_limit";
+    case Status::NotConvex: return "not_convex";
+    case Status::InvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+void kkt_residuals(const Problem& p, Result& r) noexcept {
+  const int n = p.n();
+  double primal = 0, dual = 0, f = 0;
+  for (int i = 0; i < p.m_eq(); ++i) primal = std::max(primal, std::abs(p.A.row(i).dot(r.x) - p.b[i]));
+  for (int i = 0; i < p.m_in(); ++i) {
+    const double c = p.C.row(i).dot(r.x);
+    primal = std::max({primal, p.l[i] - c, c - p.u[i]});
+  }
+  for (int i = 0; i < (p.has_bounds() ? n : 0); ++i) primal = std::max({primal, p.x_min[i] - r.x[i], r.x[i] - p.x_max[i]});
+  for (int i = 0; i < n; ++i) {
+    double Hx = 0;  // (H x)_i from the lower triangle
+    for (int j = 0; j < i; ++j) Hx += p.H(i, j) * r.x[j];
+    for (int j = i; j < n; ++j) Hx += p.H(j, i) * r.x[j];
+    f += r.x[i] * (0.5 * Hx + p.g[i]);
+    const double s = Hx + p.g[i] + p.A.col(i).dot(r.y) + p.C.col(i).dot(r.z) + r.w[i];
+    dual = std::max(dual, std::abs(s));
+  }
+  r.primal_residual = primal;
+  r.dual_residual = dual;
+  r.objective = f;
+}
+
+}  // namespace sinew::qp
