@@ -27,5 +27,6 @@ std::string fmt(double x, int precision = 6);
 void setup_info(CLI::App& app);
 void setup_fk(CLI::App& app);
 void setup_bench(CLI::App& app);
+void setup_rt_check(CLI::App& app);
 
 }  // namespace sinew::cli

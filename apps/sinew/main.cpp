@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   sinew::cli::setup_info(app);
   sinew::cli::setup_fk(app);
   sinew::cli::setup_bench(app);
+  sinew::cli::setup_rt_check(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,178 @@
+// rt layer: histogram percentiles by hand, loop schedule, overrun policies, watchdog, buffers,
+// cyclictest histogram parsing. No test asserts a latency.
+#include <gtest/gtest.h>
+
+#include "sinew/error.hpp"
+#include "sinew/rt/cyclictest.hpp"
+#include "sinew/rt/loop.hpp"
+#include "sinew/rt/spsc_ring.hpp"
+#include "sinew/rt/triple_buffer.hpp"
+
+using namespace sinew::rt;
+
+TEST(Histogram, PercentilesByHand) {
+  Histogram h(100, kMicro);
+  for (int i = 1; i <= 1000; ++i) h.record(Nanos(i % 100) * kMicro + 500);  // 10 samples in each bin 0..99
+  EXPECT_EQ(h.count(), 1000);
+  EXPECT_EQ(h.quantile(0.5), 50 * kMicro);  // 500 samples in bins 0..49, upper edge 50 us
+  EXPECT_EQ(h.quantile(0.99), 99 * kMicro);
+  const Percentiles p = h.percentiles();
+  EXPECT_DOUBLE_EQ(p.max, 99.5);
+  EXPECT_DOUBLE_EQ(p.p999, 99.5);  // last bin's edge is clipped to the exact maximum
+  h.record(5 * kMilli);
+  EXPECT_EQ(h.overflow(), 1);
+  EXPECT_EQ(h.max(), 5 * kMilli);
+  EXPECT_EQ(h.quantile(1.0), 5 * kMilli);
+  h.reset();
+  EXPECT_EQ(h.count(), 0);
+  EXPECT_EQ(h.quantile(0.5), 0);
+}
+
+TEST(Loop, RunsTheCyclesOnAnAbsoluteSchedule) {
+  Loop loop({.period_ns = 250 * kMicro, .cycles = 40}, {{"a", 10 * kMicro}, {"b", 10 * kMicro}});
+  std::int64_t seen = 0;
+  Nanos first = 0, last = 0;
+  const LoopStatus s = loop.run([&](Cycle& c) noexcept {
+    if (c.index == 0) first = c.deadline;
+    last = c.deadline;
+    EXPECT_GE(c.wake, c.deadline);
+    c.mark(0);
+    c.mark(1);
+    ++seen;
+    return true;
+  });
+  EXPECT_EQ(s, LoopStatus::Finished);
+  EXPECT_EQ(seen, 40);
+  EXPECT_EQ(loop.stats().cycles, 40);
+  EXPECT_EQ(loop.stats().latency.count(), 40);
+  EXPECT_EQ(loop.stats().stage[1].count(), 40);
+  if (loop.stats().overruns == 0) {
+    EXPECT_EQ(last - first, 39 * 250 * kMicro);  // deadlines never drift
+  }
+  EXPECT_NE(loop.stats().budget_table(250 * kMicro).find("wake-up latency"), std::string::npos);
+}
+
+TEST(Loop, RejectsBadConfig) {
+  EXPECT_THROW(Loop({.period_ns = 100 * kMicro}), sinew::ArgumentError);
+  EXPECT_THROW(Loop({.period_ns = kMilli, .cycles = -1}), sinew::ArgumentError);
+}
+
+TEST(Loop, StepCanStop) {
+  Loop loop({.period_ns = 250 * kMicro, .cycles = 100});
+  EXPECT_EQ(loop.run([](Cycle& c) noexcept { return c.index < 4; }), LoopStatus::StoppedByStep);
+  EXPECT_EQ(loop.stats().cycles, 5);
+}
+
+namespace {
+// A step that overruns (3.5 periods of compute) on the cycles `slow` says.
+template <class Slow>
+auto overrunning(Slow slow, Nanos period) {
+  return [=](Cycle& c) noexcept {
+    if (slow(c.index)) {
+      const Nanos end = c.wake + period * 7 / 2;
+      while (now_ns() < end) {
+      }
+    }
+    return true;
+  };
+}
+}  // namespace
+
+TEST(Loop, SkipDropsMissedPeriods) {
+  const Nanos T = 250 * kMicro;
+  Loop loop({.period_ns = T, .cycles = 10, .policy = OverrunPolicy::Skip, .watchdog_misses = 0});
+  EXPECT_EQ(loop.run(overrunning([](std::int64_t k) { return k == 2; }, T)), LoopStatus::Finished);
+  EXPECT_GE(loop.stats().overruns, 1);
+  EXPECT_GE(loop.stats().skipped, 3);  // 3.5 periods of compute: at least 3 periods dropped
+  EXPECT_EQ(loop.stats().caught_up, 0);
+}
+
+TEST(Loop, CatchUpRunsLateCyclesBackToBack) {
+  const Nanos T = 250 * kMicro;
+  Loop loop({.period_ns = T, .cycles = 10, .policy = OverrunPolicy::CatchUp, .watchdog_misses = 0});
+  loop.run(overrunning([](std::int64_t k) { return k == 2; }, T));
+  EXPECT_GE(loop.stats().caught_up, 1);
+  EXPECT_EQ(loop.stats().skipped, 0);
+  EXPECT_EQ(loop.stats().cycles, 10);
+}
+
+TEST(Loop, StopPolicyMakesALastSafeCall) {
+  const Nanos T = 250 * kMicro;
+  Loop loop({.period_ns = T, .cycles = 10, .policy = OverrunPolicy::Stop});
+  bool safe = false;
+  auto slow = overrunning([](std::int64_t k) { return k == 1; }, T);
+  EXPECT_EQ(loop.run([&](Cycle& c) noexcept {
+              if (c.stopping) return !(safe = true);
+              return slow(c);
+            }),
+            LoopStatus::StoppedOnOverrun);
+  EXPECT_TRUE(safe);
+  EXPECT_EQ(loop.stats().cycles, 2);
+}
+
+TEST(Loop, WatchdogTripsAfterConsecutiveMisses) {
+  const Nanos T = 250 * kMicro;
+  Loop loop({.period_ns = T, .cycles = 50, .policy = OverrunPolicy::Skip, .watchdog_misses = 3});
+  bool safe = false;
+  auto slow = overrunning([](std::int64_t k) { return k >= 2; }, T);
+  EXPECT_EQ(loop.run([&](Cycle& c) noexcept { return c.stopping ? !(safe = true) : slow(c); }),
+            LoopStatus::WatchdogTripped);
+  EXPECT_TRUE(safe);
+  EXPECT_EQ(loop.stats().watchdog_trips, 1);
+  EXPECT_EQ(loop.stats().cycles, 5);  // cycles 2, 3, 4 missed
+}
+
+TEST(Watchdog, CountsOnlyConsecutiveMisses) {
+  Watchdog w(3);
+  EXPECT_FALSE(w.update(true));
+  EXPECT_FALSE(w.update(true));
+  EXPECT_FALSE(w.update(false));
+  EXPECT_FALSE(w.update(true));
+  EXPECT_FALSE(w.update(true));
+  EXPECT_TRUE(w.update(true));
+  EXPECT_TRUE(w.update(false));  // latched
+  w.reset();
+  EXPECT_FALSE(w.tripped());
+  EXPECT_EQ(Watchdog().limit(), 20);
+}
+
+TEST(SpscRing, FifoFullEmpty) {
+  SpscRing<int, 4> r;
+  int x = 0;
+  EXPECT_FALSE(r.try_pop(x));
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(r.try_push(i));
+  EXPECT_FALSE(r.try_push(99));
+  EXPECT_EQ(r.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_TRUE(r.try_pop(x));
+    EXPECT_EQ(x, i);
+  }
+  EXPECT_FALSE(r.try_pop(x));
+}
+
+TEST(TripleBuffer, ReaderSeesLatest) {
+  TripleBuffer<int> b;
+  EXPECT_FALSE(b.update());
+  b.write(1);
+  b.write(2);
+  EXPECT_TRUE(b.update());
+  EXPECT_EQ(b.read(), 2);
+  EXPECT_FALSE(b.update());
+  EXPECT_EQ(b.read(), 2);
+  b.write(3);
+  EXPECT_TRUE(b.update());
+  EXPECT_EQ(b.read(), 3);
+}
+
+TEST(Cyclictest, ParsesHistfile) {
+  const std::string text =
+      "# Histogram\n000000 000000\n000001 000003\n000002 000006\n000003 000001\n"
+      "# Total: 000000010\n# Min Latencies: 00001\n# Avg Latencies: 00001\n# Max Latencies: 00007\n"
+      "# Histogram Overflows: 00000\n";
+  Histogram h(100, kMicro);
+  ASSERT_TRUE(parse_cyclictest_histogram(text, h));
+  EXPECT_EQ(h.count(), 10);
+  EXPECT_EQ(h.quantile(0.5), 3 * kMicro);
+  EXPECT_EQ(h.max(), 7 * kMicro);
+  EXPECT_FALSE(parse_cyclictest_histogram("# nothing\n", h));
+}
