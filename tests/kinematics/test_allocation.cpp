@@ -2,9 +2,6 @@
 // with a global operator new that counts (house rule 3).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "sinew/kinematics/analysis.hpp"
@@ -12,42 +9,10 @@
 #include "sinew/kinematics/forward.hpp"
 #include "sinew/kinematics/jacobian.hpp"
 #include "sinew/model/urdf.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::aligned_alloc(static_cast<std::size_t>(a), ((n + static_cast<std::size_t>(a) - 1) / static_cast<std::size_t>(a)) * static_cast<std::size_t>(a))) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#include "alloc_counter.hpp"
 
 using namespace sinew;
-
-namespace {
-struct Counter {
-  Counter() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~Counter() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
-}  // namespace
+using sinew::test::Counter;
 
 TEST(Allocation, CounterWorks) {
   Counter c;
