@@ -2,7 +2,9 @@ add_library(sinew SHARED
   spatial/so3.cpp spatial/se3.cpp spatial/se3_lie.cpp
   model/model.cpp model/builder.cpp model/configuration.cpp model/urdf.cpp model/dh.cpp model/poe.cpp
   kinematics/forward.cpp kinematics/jacobian.cpp kinematics/center_of_mass.cpp kinematics/analysis.cpp
-  kinematics/screws.cpp)
+  kinematics/screws.cpp
+  dynamics/rnea.cpp dynamics/crba.cpp dynamics/cholesky.cpp dynamics/aba.cpp dynamics/coriolis.cpp
+  dynamics/energy.cpp dynamics/centroidal.cpp dynamics/actuators.cpp)
 add_library(sinew::sinew ALIAS sinew)
 target_include_directories(sinew PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

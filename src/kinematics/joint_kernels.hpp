@@ -105,6 +105,51 @@ SINEW_ALWAYS_INLINE void add_subspace_motion(const JointModel& j, const double* 
   }
 }
 
+/// out = S^T f (nv_j entries): the part of a joint-frame force the joint's motion works against.
+SINEW_ALWAYS_INLINE void subspace_transpose(const JointModel& j, const Force& f, double* out) {
+  switch (j.type) {
+    case JointType::RevoluteX:
+    case JointType::RevoluteY:
+    case JointType::RevoluteZ: out[0] = f.angular[static_cast<int>(j.type)]; break;
+    case JointType::Revolute: out[0] = j.axis.dot(f.angular); break;
+    case JointType::PrismaticX:
+    case JointType::PrismaticY:
+    case JointType::PrismaticZ: out[0] = f.linear[static_cast<int>(j.type) - 4]; break;
+    case JointType::Prismatic: out[0] = j.axis.dot(f.linear); break;
+    case JointType::Spherical:
+      out[0] = f.angular.x();
+      out[1] = f.angular.y();
+      out[2] = f.angular.z();
+      break;
+    case JointType::FreeFlyer:
+      for (int k = 0; k < 3; ++k) {
+        out[k] = f.linear[k];
+        out[k + 3] = f.angular[k];
+      }
+      break;
+    case JointType::Planar:
+      out[0] = f.linear.x();
+      out[1] = f.linear.y();
+      out[2] = f.angular.z();
+      break;
+    case JointType::Universe: break;
+  }
+}
+
+/// Row index in a [linear; angular] 6-vector of the single nonzero of S for axis-aligned 1-dof
+/// joints, -1 otherwise.
+inline int subspace_index(JointType t) {
+  switch (t) {
+    case JointType::RevoluteX:
+    case JointType::RevoluteY:
+    case JointType::RevoluteZ: return 3 + static_cast<int>(t);
+    case JointType::PrismaticX:
+    case JointType::PrismaticY:
+    case JointType::PrismaticZ: return static_cast<int>(t) - 4;
+    default: return -1;
+  }
+}
+
 /// S * x as a motion.
 inline Motion subspace_motion(const JointModel& j, const double* x) {
   Motion m;

@@ -147,6 +147,38 @@ Data::Data(const Model& model)
       dJ(Matrix6X::Zero(6, model.nv)),
       mass(model.njoints(), 0.0),
       com(model.njoints(), Vector3::Zero()),
-      Jcom(Matrix3X::Zero(3, model.nv)) {}
+      Jcom(Matrix3X::Zero(3, model.nv)),
+      f(model.njoints()),
+      tau(VectorX::Zero(model.nv)),
+      nle(VectorX::Zero(model.nv)),
+      g(VectorX::Zero(model.nv)),
+      M(MatrixX::Zero(model.nv, model.nv)),
+      Ycrb(model.njoints()),
+      Ltdl(MatrixX::Zero(model.nv, model.nv)),
+      dof_parent(model.nv, -1),
+      Minv(MatrixX::Zero(model.nv, model.nv)),
+      ddq(VectorX::Zero(model.nv)),
+      Yaba(model.njoints(), Matrix6::Zero()),
+      pA(model.njoints()),
+      c(model.njoints()),
+      U(Matrix6X::Zero(6, model.nv)),
+      Dinv(model.njoints(), Matrix6::Zero()),
+      u(VectorX::Zero(model.nv)),
+      Ag(Matrix6X::Zero(6, model.nv)),
+      Ig(Matrix6::Zero()),
+      oYcrb(model.njoints()),
+      C(MatrixX::Zero(model.nv, model.nv)),
+      oB(model.njoints(), Matrix6::Zero()),
+      oYmat(model.njoints(), Matrix6::Zero()),
+      tmp(VectorX::Zero(model.nv)) {
+  Ibody.reserve(model.inertias.size());
+  for (const Inertia& Y : model.inertias) Ibody.emplace_back(Y);
+  for (int i = 1; i < model.njoints(); ++i) {
+    const JointModel& j = model.joints[i];
+    const JointModel& p = model.joints[j.parent];
+    for (int k = 0; k < j.nv; ++k)
+      dof_parent[j.idx_v + k] = k > 0 ? j.idx_v + k - 1 : (j.parent == 0 ? -1 : p.idx_v + p.nv - 1);
+  }
+}
 
 }  // namespace sinew

@@ -39,6 +39,56 @@ struct Inertia {
   bool isApprox(const Inertia& o, double tol = 1e-12) const { return (matrix() - o.matrix()).norm() <= tol * (1.0 + matrix().norm()); }
 };
 
+/// The same spatial inertia in the form the recursive algorithms sum and transform cheaply
+/// (Featherstone 2008, eqs. 2.63 and 2.66): mass m, first moment h = m c and rotational inertia
+/// I about the frame origin, I = Ic + m [c]^T [c]. Sums are element-wise; a change of frame is
+///   h_a = R h + m p,   I_a = R I R^T - m [p][p] - [p][R h] - [R h][p]          (aMb = (R, p))
+///   I [v; w] = [m v - h x w;  I w + h x v]
+struct OriginInertia {
+  double mass = 0.0;
+  Vector3 h = Vector3::Zero();
+  Matrix3 I = Matrix3::Zero();
+
+  OriginInertia() = default;
+  explicit OriginInertia(const Inertia& Y)
+      : mass(Y.mass), h(Y.mass * Y.lever), I(Y.inertia + Y.mass * (Y.lever.squaredNorm() * Matrix3::Identity() - Y.lever * Y.lever.transpose())) {}
+  Force operator*(const Motion& m) const { return {mass * m.linear - h.cross(m.angular), I * m.angular + h.cross(m.linear)}; }
+  OriginInertia& operator+=(const OriginInertia& o) {
+    mass += o.mass;
+    h += o.h;
+    I += o.I;
+    return *this;
+  }
+  /// This inertia (given in frame b) expressed in frame a.
+  OriginInertia transformed(const SE3& aMb) const {
+    OriginInertia out;
+    const Vector3& p = aMb.translation;
+    const Vector3 Rh = aMb.rotation * h;
+    out.mass = mass;
+    out.h = Rh + mass * p;
+    out.I.noalias() = aMb.rotation * I * aMb.rotation.transpose();
+    const Matrix3 pRh = p * Rh.transpose();
+    out.I -= mass * (p * p.transpose()) + pRh + pRh.transpose();
+    out.I.diagonal().array() += mass * p.squaredNorm() + 2.0 * p.dot(Rh);
+    return out;
+  }
+  /// 6x6 matrix [[m 1, -[h]], [[h], I]] acting on [v; w].
+  Matrix6 matrix() const {
+    Matrix6 M;
+    const Matrix3 H = (Matrix3() << 0, -h.z(), h.y(), h.z(), 0, -h.x(), -h.y(), h.x(), 0).finished();
+    M.topLeftCorner<3, 3>() = mass * Matrix3::Identity();
+    M.topRightCorner<3, 3>() = -H;
+    M.bottomLeftCorner<3, 3>() = H;
+    M.bottomRightCorner<3, 3>() = I;
+    return M;
+  }
+  Inertia inertia() const {
+    if (mass <= 0.0) return {0.0, Vector3::Zero(), I};
+    const Vector3 c = h / mass;
+    return {mass, c, I - mass * (c.squaredNorm() * Matrix3::Identity() - c * c.transpose())};
+  }
+};
+
 template <class Rng>
 Inertia Inertia::Random(Rng& rng) {
   std::uniform_real_distribution<double> u(0.1, 1.0);

@@ -1,0 +1,53 @@
+// No allocation on a control path (house rule 3): every dynamics algorithm, after Data exists,
+// under the counting operator new of tests/common.
+#include <gtest/gtest.h>
+
+#include "alloc_counter.hpp"
+#include "dyn_cases.hpp"
+#include "sinew/dynamics/aba.hpp"
+#include "sinew/dynamics/actuators.hpp"
+#include "sinew/dynamics/centroidal.hpp"
+#include "sinew/dynamics/cholesky.hpp"
+#include "sinew/dynamics/coriolis.hpp"
+#include "sinew/dynamics/crba.hpp"
+#include "sinew/dynamics/energy.hpp"
+#include "sinew/dynamics/rnea.hpp"
+
+using namespace sinew;
+using sinew::test::Counter;
+
+TEST(AllocationDynamics, EveryAlgorithmIsAllocationFree) {
+  for (const auto& c : test::dyn_cases()) {
+    const Model m = test::load_case(c);
+    Data d(m);
+    std::uint64_t seed = 3;
+    const VectorX q = random_configuration(m, 7);
+    const VectorX v = test::random_vector(m.nv, seed), a = test::random_vector(m.nv, seed);
+    std::vector<Force> fext(m.njoints(), Force(Vector6::Constant(0.5)));
+    VectorX x = a, out(m.nv);
+    MatrixX X = MatrixX::Identity(m.nv, m.nv), dM(m.nv, m.nv);
+    Counter counter;
+    rnea(m, d, q, v, a);
+    rnea(m, d, q, v, a, fext);
+    nonlinear_effects(m, d, q, v);
+    generalized_gravity(m, d, q);
+    static_torque(m, d, q, fext);
+    crba(m, d, q);
+    factorize_mass_matrix(m, d);
+    solve_mass_matrix(d, x);
+    solve_mass_matrix_columns(d, X);
+    minverse_from_factor(d);
+    compute_minverse(m, d, q);
+    aba(m, d, q, v, a);
+    aba(m, d, q, v, a, fext);
+    forward_dynamics_crba(m, d, q, v, a);
+    coriolis_matrix(m, d, q, v);
+    mass_matrix_time_derivative(m, d, q, v, dM);
+    volatile double e = kinetic_energy(m, d, q, v) + potential_energy(m, d, q);
+    (void)e;
+    centroidal_momentum_matrix(m, d, q, v);
+    centroidal_momentum_time_variation(m, d, q, v);
+    joint_friction_torque(m, v, out, 0.01);
+    EXPECT_EQ(counter.count(), 0) << c.name();
+  }
+}
