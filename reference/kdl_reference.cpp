@@ -2,6 +2,9 @@
 #include "kdl_reference.hpp"
 
 #include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainfdsolver_recursive_newton_euler.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/frames.hpp>
@@ -19,6 +22,16 @@ struct KdlChain::Impl {
   KDL::Chain chain;
   std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk;
   std::unique_ptr<KDL::ChainJntToJacSolver> jac;
+  // dynamics solvers, created on first use (set_gravity recreates them)
+  KDL::Vector gravity{0.0, 0.0, -9.81};
+  std::unique_ptr<KDL::ChainIdSolver_RNE> id;
+  std::unique_ptr<KDL::ChainDynParam> dyn;
+  std::unique_ptr<KDL::ChainFdSolver_RNE> fd;
+  void make_dynamics() {
+    id = std::make_unique<KDL::ChainIdSolver_RNE>(chain, gravity);
+    dyn = std::make_unique<KDL::ChainDynParam>(chain, gravity);
+    fd = std::make_unique<KDL::ChainFdSolver_RNE>(chain, gravity);
+  }
 };
 
 KdlChain::KdlChain(const std::string& path, const std::string& base, const std::string& tip)
@@ -88,6 +101,76 @@ std::vector<double> KdlChain::jacobian(const std::vector<double>& q, int segment
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < n; ++c) out[static_cast<size_t>(r * n + c)] = J(r, c);
   return out;
+}
+
+void KdlChain::set_gravity(double gx, double gy, double gz) {
+  impl_->gravity = KDL::Vector(gx, gy, gz);
+  impl_->make_dynamics();
+}
+
+namespace {
+std::vector<double> from_jnt(const KDL::JntArray& a) {
+  std::vector<double> out(a.rows());
+  for (unsigned i = 0; i < a.rows(); ++i) out[i] = a(i);
+  return out;
+}
+void check_rc(int rc, const char* what) {
+  if (rc < 0) throw std::runtime_error(std::string("KDL ") + what + " failed: " + std::to_string(rc));
+}
+}  // namespace
+
+std::vector<double> KdlChain::inverse_dynamics(const std::vector<double>& q, const std::vector<double>& qd,
+                                               const std::vector<double>& qdd, const std::vector<double>& f_ext) const {
+  if (!impl_->id) impl_->make_dynamics();
+  const int n = num_joints(), ns = num_segments();
+  KDL::Wrenches w(static_cast<size_t>(ns), KDL::Wrench::Zero());
+  if (!f_ext.empty()) {
+    if (static_cast<int>(f_ext.size()) != 6 * ns)
+      throw std::runtime_error("KdlChain::inverse_dynamics: f_ext needs 6 doubles per segment");
+    for (int s = 0; s < ns; ++s)
+      w[s] = KDL::Wrench(KDL::Vector(f_ext[6 * s], f_ext[6 * s + 1], f_ext[6 * s + 2]),
+                         KDL::Vector(f_ext[6 * s + 3], f_ext[6 * s + 4], f_ext[6 * s + 5]));
+  }
+  KDL::JntArray tau(static_cast<unsigned>(n));
+  check_rc(impl_->id->CartToJnt(to_jnt(q, n), to_jnt(qd, n), to_jnt(qdd, n), w, tau), "ChainIdSolver_RNE");
+  return from_jnt(tau);
+}
+
+std::vector<double> KdlChain::mass_matrix(const std::vector<double>& q) const {
+  if (!impl_->dyn) impl_->make_dynamics();
+  const int n = num_joints();
+  KDL::JntSpaceInertiaMatrix H(static_cast<unsigned>(n));
+  check_rc(impl_->dyn->JntToMass(to_jnt(q, n), H), "ChainDynParam::JntToMass");
+  std::vector<double> out(static_cast<size_t>(n) * n);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) out[static_cast<size_t>(r * n + c)] = H(r, c);
+  return out;
+}
+
+std::vector<double> KdlChain::gravity_torque(const std::vector<double>& q) const {
+  if (!impl_->dyn) impl_->make_dynamics();
+  const int n = num_joints();
+  KDL::JntArray g(static_cast<unsigned>(n));
+  check_rc(impl_->dyn->JntToGravity(to_jnt(q, n), g), "ChainDynParam::JntToGravity");
+  return from_jnt(g);
+}
+
+std::vector<double> KdlChain::coriolis_torque(const std::vector<double>& q, const std::vector<double>& qd) const {
+  if (!impl_->dyn) impl_->make_dynamics();
+  const int n = num_joints();
+  KDL::JntArray c(static_cast<unsigned>(n));
+  check_rc(impl_->dyn->JntToCoriolis(to_jnt(q, n), to_jnt(qd, n), c), "ChainDynParam::JntToCoriolis");
+  return from_jnt(c);
+}
+
+std::vector<double> KdlChain::forward_dynamics(const std::vector<double>& q, const std::vector<double>& qd,
+                                               const std::vector<double>& tau) const {
+  if (!impl_->fd) impl_->make_dynamics();
+  const int n = num_joints();
+  KDL::Wrenches w(static_cast<size_t>(num_segments()), KDL::Wrench::Zero());
+  KDL::JntArray qdd(static_cast<unsigned>(n));
+  check_rc(impl_->fd->CartToJnt(to_jnt(q, n), to_jnt(qd, n), to_jnt(tau, n), w, qdd), "ChainFdSolver_RNE");
+  return from_jnt(qdd);
 }
 
 }  // namespace sinew::reference

@@ -38,6 +38,24 @@ class KdlChain {
   /// [linear; angular], reference point at that frame's origin, axes of the base frame.
   std::vector<double> jacobian(const std::vector<double>& q, int segments = -1) const;
 
+  // ---- dynamics (ChainIdSolver_RNE, ChainDynParam, ChainFdSolver_RNE) ----------------------
+  /// Gravity (base frame) of the dynamics solvers below; default (0, 0, -9.81). Recreates them.
+  void set_gravity(double gx, double gy, double gz);
+  /// ChainIdSolver_RNE::CartToJnt: torques for q, qd, qdd (num_joints() each). f_ext: empty (no
+  /// external wrenches) or 6 doubles per segment [force; torque], KDL's convention (the wrench
+  /// acting on the segment, expressed in the segment's tip frame, reference point at its origin).
+  std::vector<double> inverse_dynamics(const std::vector<double>& q, const std::vector<double>& qd,
+                                       const std::vector<double>& qdd, const std::vector<double>& f_ext = {}) const;
+  /// ChainDynParam::JntToMass: num_joints() x num_joints(), row-major.
+  std::vector<double> mass_matrix(const std::vector<double>& q) const;
+  /// ChainDynParam::JntToGravity.
+  std::vector<double> gravity_torque(const std::vector<double>& q) const;
+  /// ChainDynParam::JntToCoriolis: C(q, qd) qd.
+  std::vector<double> coriolis_torque(const std::vector<double>& q, const std::vector<double>& qd) const;
+  /// ChainFdSolver_RNE::CartToJnt (no external wrenches): qdd for q, qd, tau.
+  std::vector<double> forward_dynamics(const std::vector<double>& q, const std::vector<double>& qd,
+                                       const std::vector<double>& tau) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -17,3 +17,15 @@ if(TARGET sinew_mujoco)
 else()
   message(STATUS "sinew: MuJoCo not found, oracle_mujoco is not built")
 endif()
+
+# Dynamics oracles (rnea, crba, gravity, C v, aba). The KDL one uses bench/urdf_edit.cpp (the
+# benchmarks' panda-without-fingers preparation) and, like oracle_kdl, sees KDL only through
+# sinew_kdl_reference (built without -march=native).
+if(TARGET sinew_kdl_reference)
+  sinew_add_test(oracle_kdl_dynamics test_kdl_dynamics.cpp ${PROJECT_SOURCE_DIR}/bench/urdf_edit.cpp
+                 LIBS sinew_kdl_reference tinyxml2)
+  target_include_directories(oracle_kdl_dynamics PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+endif()
+if(TARGET sinew_mujoco)
+  sinew_add_test(oracle_mujoco_dynamics test_mujoco_dynamics.cpp LIBS sinew_reference sinew_mujoco)
+endif()
