@@ -9,10 +9,7 @@
 namespace sinew::python {
 
 namespace {
-void check(const Model& m, const Data& d) {
-  if (static_cast<int>(d.oMi.size()) != m.njoints() || d.J.cols() != m.nv)
-    throw ArgumentError("this Data was not made for model '" + m.name + "'");
-}
+void check(const Model& m, const Data& d) { check_data(m, d); }
 const MatrixX& task_jacobian(const MatrixX& J) {
   if (J.rows() < 1 || J.rows() > 6) throw ArgumentError("a task Jacobian has 1 to 6 rows, this one has " + std::to_string(J.rows()));
   return J;

@@ -64,6 +64,7 @@ void bind_model(py::module_& m) {
       .def_readonly("effort_limit", &Model::effort_limit)
       .def_readonly("damping", &Model::damping)
       .def_readonly("friction", &Model::friction)
+      .def_readonly("armature", &Model::armature)
       .def_property_readonly("gravity", [](const Model& mm) { return mm.gravity.vector(); })
       .def_property_readonly("joint_names", [](const Model& mm) {
         std::vector<std::string> n;
@@ -98,6 +99,14 @@ void bind_model(py::module_& m) {
       .def_readonly("com", &Data::com)
       .def_readonly("mass", &Data::mass)
       .def_readonly("vcom", &Data::vcom)
+      .def_readonly("tau", &Data::tau)
+      .def_readonly("nle", &Data::nle)
+      .def_readonly("g", &Data::g)
+      .def_readonly("M", &Data::M)
+      .def_readonly("Minv", &Data::Minv)
+      .def_readonly("ddq", &Data::ddq)
+      .def_readonly("C", &Data::C)
+      .def_readonly("Ag", &Data::Ag)
       .def_readonly("Jcom", &Data::Jcom)
       .def_property_readonly("v", [](const Data& d) {
         std::vector<Vector6> out;

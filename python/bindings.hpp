@@ -8,7 +8,7 @@
 
 #include <variant>
 
-#include "sinew/model/model.hpp"
+#include "sinew/model/data.hpp"
 
 namespace sinew::python {
 namespace py = pybind11;
@@ -17,9 +17,12 @@ namespace py = pybind11;
 using FrameArg = std::variant<int, std::string>;
 int frame_index(const Model& m, const FrameArg& f);
 int joint_index(const Model& m, const FrameArg& j);
+/// Throws ArgumentError unless d was made for m.
+void check_data(const Model& m, const Data& d);
 
 void bind_spatial(py::module_& m);
 void bind_model(py::module_& m);
 void bind_kinematics(py::module_& m);
+void bind_dynamics(py::module_& m);
 
 }  // namespace sinew::python

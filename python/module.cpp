@@ -18,6 +18,11 @@ int joint_index(const Model& m, const FrameArg& j) {
   return i;
 }
 
+void check_data(const Model& m, const Data& d) {
+  if (static_cast<int>(d.oMi.size()) != m.njoints() || d.J.cols() != m.nv)
+    throw ArgumentError("this Data was not made for model '" + m.name + "'");
+}
+
 }  // namespace sinew::python
 
 PYBIND11_MODULE(sinew, m) {
@@ -40,4 +45,5 @@ PYBIND11_MODULE(sinew, m) {
   sinew::python::bind_spatial(m);
   sinew::python::bind_model(m);
   sinew::python::bind_kinematics(m);
+  sinew::python::bind_dynamics(m);
 }

@@ -21,12 +21,20 @@ std::string resolve_robot(const std::string& arg);
 /// Loads the robot (its warnings are listed by `sinew info`, and are errors with --strict).
 Model load_robot(const RobotArgs& args, std::string* path_out = nullptr);
 
+/// q from --q values (model q order; neutral when empty): sizes, finite numbers, unit quaternions.
+VectorX configuration_arg(const Model& m, const std::vector<double>& values);
+/// A velocity-sized vector from an option (zero when empty): size nv, finite numbers.
+VectorX tangent_arg(const Model& m, const std::vector<double>& values, const char* option);
+
 nlohmann::json vector_json(const Eigen::Ref<const VectorX>& v);
 std::string fmt(double x, int precision = 6);
 
 void setup_info(CLI::App& app);
 void setup_fk(CLI::App& app);
 void setup_bench(CLI::App& app);
+void setup_qp(CLI::App& app);
+void add_bench_qp(CLI::App& bench);  ///< `sinew bench qp FILE` (apps/sinew/qp.cpp)
+void setup_dyn(CLI::App& app);
 void setup_rt_check(CLI::App& app);
 
 }  // namespace sinew::cli

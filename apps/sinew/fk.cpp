@@ -26,15 +26,7 @@ nlohmann::json frame_json(const std::string& name, const SE3& M) {
 
 void run(const FkArgs& a) {
   const Model m = load_robot(a);
-  VectorX q = neutral(m);
-  if (!a.q.empty()) {
-    m.check_q(static_cast<Eigen::Index>(a.q.size()), "--q");
-    q = Eigen::Map<const VectorX>(a.q.data(), static_cast<Eigen::Index>(a.q.size()));
-    for (Eigen::Index i = 0; i < q.size(); ++i)
-      if (!std::isfinite(q[i])) throw ArgumentError("--q entry " + std::to_string(i) + " is not a finite number");
-    if (!is_normalized(m, q, 1e-6))
-      throw ArgumentError("--q: a quaternion (x y z w) in q does not have unit norm");
-  }
+  const VectorX q = configuration_arg(m, a.q);
   std::vector<int> ids;
   for (const auto& name : a.frames) ids.push_back(m.frame_id(name));
   if (ids.empty())

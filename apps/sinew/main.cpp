@@ -1,6 +1,7 @@
 // The `sinew` command: robot models, kinematics and benchmarks from a shell.
 //   sinew info ROBOT          kinematic tree, sizes, mass, frames
 //   sinew fk ROBOT --q ...    frame placements
+//   sinew dyn ROBOT --q --v --a [--tau]   tau, M, h, G (and qdd)
 //   sinew bench kin ROBOT     sinew vs KDL vs MuJoCo timings
 // Every subcommand takes --json. Errors: one line on stderr, exit code 1 (2 for usage errors).
 #include <iostream>
@@ -13,7 +14,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   sinew::cli::setup_info(app);
   sinew::cli::setup_fk(app);
+  sinew::cli::setup_dyn(app);
   sinew::cli::setup_bench(app);
+  sinew::cli::setup_qp(app);
   sinew::cli::setup_rt_check(app);
   try {
     app.parse(argc, argv);

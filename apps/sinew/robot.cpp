@@ -1,4 +1,5 @@
 // Robot lookup for the command line: a path, or the name of a bundled model.
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -6,6 +7,7 @@
 
 #include "cli.hpp"
 #include "sinew/error.hpp"
+#include "sinew/model/configuration.hpp"
 #include "sinew/model/urdf.hpp"
 
 namespace sinew::cli {
@@ -65,6 +67,29 @@ std::string fmt(double x, int precision) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(precision) << (std::abs(x) < 0.5 * std::pow(10.0, -precision) ? 0.0 : x);
   return os.str();
+}
+
+namespace {
+VectorX finite_values(const std::vector<double>& values, const char* option) {
+  VectorX x = Eigen::Map<const VectorX>(values.data(), static_cast<Eigen::Index>(values.size()));
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i])) throw ArgumentError(std::string(option) + " entry " + std::to_string(i) + " is not a finite number");
+  return x;
+}
+}  // namespace
+
+VectorX configuration_arg(const Model& m, const std::vector<double>& values) {
+  if (values.empty()) return neutral(m);
+  m.check_q(static_cast<Eigen::Index>(values.size()), "--q");
+  const VectorX q = finite_values(values, "--q");
+  if (!is_normalized(m, q, 1e-6)) throw ArgumentError("--q: a quaternion (x y z w) in q does not have unit norm");
+  return q;
+}
+
+VectorX tangent_arg(const Model& m, const std::vector<double>& values, const char* option) {
+  if (values.empty()) return VectorX::Zero(m.nv);
+  m.check_v(static_cast<Eigen::Index>(values.size()), option);
+  return finite_values(values, option);
 }
 
 }  // namespace sinew::cli

@@ -83,6 +83,8 @@ def test_bundled_names_and_human_output():
     (["info", "/nonexistent.urdf"], "neither a file nor a bundled model"),
     (["fk", "ur5", "--q", "0", "0", "0", "0", "0", "nan"], "not a finite number"),
     (["fk", "solo12", "--free-flyer", "--q"] + ["0"] * 19, "quaternion"),
+    (["dyn", "ur5", "--v", "1", "2"], "nv = 6"),
+    (["dyn", "panda", "--tau", "0", "0", "0", "0", "0", "0", "0", "0", "inf"], "not a finite number"),
 ])
 def test_errors_are_one_line_and_nonzero(args, needle):
     p = run(*args, check=False)
@@ -118,3 +120,29 @@ def test_bench_kin_json():
     for r in rows:
         assert set(r) >= {"algorithm", "sinew_ns", "kdl_ns", "mujoco_ns"}
         assert r["sinew_ns"] > 0
+
+
+@pytest.mark.parametrize("name,ff", [("ur5", False), ("solo12", True)])
+def test_dyn_json_matches_python_module(name, ff):
+    import sinew
+    extra = ["--free-flyer"] if ff else []
+    info = json.loads(run("info", name, "--json", *extra).stdout)
+    nq, nv = info["nq"], info["nv"]
+    rng = np.random.default_rng(4)
+    m = sinew.load_urdf(os.path.join(MODELS, {"ur5": "ur5_robot.urdf", "solo12": "solo12.urdf"}[name]), free_flyer=ff)
+    q = sinew.random_configuration(m, 9)
+    v, a, tau = (rng.uniform(-1, 1, nv) for _ in range(3))
+    fmt = lambda x: [repr(float(t)) for t in x]
+    out = json.loads(run("dyn", name, *extra, "--json", "--q", *fmt(q), "--v", *fmt(v), "--a", *fmt(a),
+                         "--tau", *fmt(tau)).stdout)
+    d = sinew.Data(m)
+    np.testing.assert_allclose(out["tau"], sinew.rnea(m, d, q, v, a), atol=1e-12)
+    M = np.array(out["M"])
+    assert M.shape == (nv, nv)
+    np.testing.assert_allclose(M, sinew.crba(m, d, q), atol=1e-12)
+    np.testing.assert_allclose(out["h"], sinew.nonlinear_effects(m, d, q, v), atol=1e-12)
+    np.testing.assert_allclose(out["g"], sinew.generalized_gravity(m, d, q), atol=1e-12)
+    np.testing.assert_allclose(out["qdd"], sinew.aba(m, d, q, v, tau), atol=1e-10)
+    assert "qdd" not in json.loads(run("dyn", name, *extra, "--json").stdout)
+    human = run("dyn", name, *extra).stdout
+    assert "M(q) qdd + h(q, v) = tau" in human and "tau" in human
