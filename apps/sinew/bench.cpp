@@ -57,6 +57,7 @@ void setup_bench(CLI::App& app) {
   kin->add_option("--frame", args->frame, "end-effector frame (default: chosen from the model)");
   kin->add_option("--seconds", args->seconds, "time per measured case")->check(CLI::PositiveNumber);
   kin->callback([args] { run_kin(*args); });
+  add_bench_qp(*bench);
 }
 
 }  // namespace sinew::cli

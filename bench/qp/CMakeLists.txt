@@ -1,8 +1,14 @@
 # WBC QP benchmark: the .wbcqp loader and the timed runs (used by bench_qp, `sinew bench qp`
-# and the tests), and the Google Benchmark binary bench_qp.
+# and the tests), and the Google Benchmark binary bench_qp (built with SINEW_BUILD_BENCH).
 add_library(sinew_qp_bench STATIC wbcqp.cpp run.cpp)
 target_include_directories(sinew_qp_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_qp_bench PUBLIC sinew_qp PRIVATE sinew_flags)
 target_compile_definitions(sinew_qp_bench PUBLIC SINEW_QP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-add_executable(qp_smoke smoke.cpp)
-target_link_libraries(qp_smoke PRIVATE sinew_qp_bench sinew_flags)
+
+find_package(benchmark QUIET)
+if(SINEW_BUILD_BENCH AND benchmark_FOUND)
+  add_executable(bench_qp bench_qp.cpp)
+  target_link_libraries(bench_qp PRIVATE sinew_qp_bench sinew_flags benchmark::benchmark)
+elseif(SINEW_BUILD_BENCH)
+  message(STATUS "sinew: bench_qp not built (Google Benchmark not found)")
+endif()

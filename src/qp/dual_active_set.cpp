@@ -2,13 +2,15 @@
 // the same factorisation as Powell's ZQPCVX and quadprog).
 //
 //   H = L L^T,  J = L^-T Q = [J1 J2],  J^T N_W = [R; 0]       (N_W: normals of the working set W)
+//   (J is stored transposed, so that J^T n for a sparse normal n is a few column operations)
 //   EQP on W:   x = J1 R^-T b_W - J2 J2^T g,    u = R^-1 (R^-T b_W + J1^T g)
 //   step for a violated constraint p (n_p^T x >= b_p), d = J^T n_p:
 //     primal direction z = J2 d2,  dual direction r = R^-1 d1
 //     full step t2 = -(n_p^T x - b_p) / z^T n_p,  partial step t1 = min_{j in W, r_j > 0} u_j / r_j
 //     x += t z,  u -= t r,  u_p += t;  t = t2: add p to W;  t = t1: drop the blocking j
 //   z = 0 and no r_j > 0 (j an inequality): the constraints are infeasible.
-// Every change of W is one column of Givens rotations on J and R (n^2 work, no refactorisation).
+// Adding to W is one Householder reflection of J2, removing a column of Givens rotations on R
+// and J (n^2 work each, no refactorisation).
 //
 // Semidefinite H: proximal point (Rockafellar 1976). Pass k solves the strictly convex QP with
 // H + rho I and g - rho x_k, warm-started from pass k-1's working set with the same factor. The
@@ -28,7 +30,7 @@
 namespace sinew::qp {
 
 Solver::Solver(int n, int m_eq, int m_in)
-    : Lw_(Matrix::Zero(n, n)), J_(Matrix::Zero(n, n)), R_(Matrix::Zero(n, n)), At_(Matrix::Zero(n, m_eq)),
+    : Lw_(Matrix::Zero(n, n)), JT_(Matrix::Zero(n, n)), R_(Matrix::Zero(n, n)), At_(Matrix::Zero(n, m_eq)),
       Ct_(Matrix::Zero(n, m_in)), gk_(Vector::Zero(n)), x_(Vector::Zero(n)), d_(Vector::Zero(n)),
       zdir_(Vector::Zero(n)), r_(Vector::Zero(n)), u_(Vector::Zero(n)), Cx_(Vector::Zero(m_in)),
       xprev_(Vector::Zero(n)), tmp_(Vector::Zero(n)), act_(IndexVector::Zero(n)), side_(IndexVector::Zero(n)),
@@ -38,11 +40,17 @@ Solver::Solver(int n, int m_eq, int m_in)
 // ---- constraint access: code k, side +1 (n^T x >= lo) or -1 (-n^T x >= -up) ----
 
 void Solver::dual_direction(int k, int side) noexcept {
-  const auto J = J_.topLeftCorner(n_, n_);
-  auto d = d_.head(n_);
-  if (k < me_) d.noalias() = J.transpose() * At_.col(k).head(n_);
-  else if (k < me_ + mi_) d.noalias() = side * (J.transpose() * Ct_.col(k - me_).head(n_));
-  else d = side * J.row(k - me_ - mi_).transpose();
+  const int n = n_;
+  auto d = d_.head(n);
+  if (k >= me_ + mi_) {  // a bound: n_k = +-e_i
+    d = side * JT_.col(k - me_ - mi_).head(n);
+    return;
+  }
+  const double* a = k < me_ ? At_.col(k).data() : Ct_.col(k - me_).data();
+  d.setZero();
+  for (int j = 0; j < n; ++j)  // rows of C are sparse (friction pyramid: 2 entries)
+    if (a[j] != 0) d += a[j] * JT_.col(j).head(n);
+  if (side < 0) d = -d;
 }
 
 double Solver::normal_dot(int k, int side, const Vector& v) const noexcept {
@@ -79,9 +87,12 @@ bool Solver::factor(const Problem& p) noexcept {
     Eigen::LLT<Eigen::Ref<Matrix>> llt(Lb);
     if (llt.info() != Eigen::Success) return false;
   }
-  auto J = J_.topLeftCorner(n_, n_);
-  J.setIdentity();
-  Lb.triangularView<Eigen::Lower>().transpose().solveInPlace(J);  // J = L^-T
+  auto JT = JT_.topLeftCorner(n_, n_);  // J^T = L^-1, lower triangular: column i from the trailing block
+  JT.setZero();
+  for (int i = 0; i < n_; ++i) {
+    JT(i, i) = 1;
+    Lb.bottomRightCorner(n_ - i, n_ - i).triangularView<Eigen::Lower>().solveInPlace(JT.col(i).tail(n_ - i));
+  }
   q_ = 0;
   return true;
 }
@@ -89,17 +100,14 @@ bool Solver::factor(const Problem& p) noexcept {
 bool Solver::add_to_factor(int k, int side) noexcept {
   const int n = n_, q = q_;
   if (q >= n) return false;
-  auto J = J_.topLeftCorner(n, n);
-  const double tail = d_.segment(q, n - q).norm();
-  if (!(tail > settings.dependency_tol * d_.head(n).norm())) return false;
-  for (int j = n - 1; j > q; --j) {  // rotate d[q+1..n) into d[q]
-    if (d_[j] == 0) continue;
-    Eigen::JacobiRotation<double> G;
-    G.makeGivens(d_[j - 1], d_[j], &d_[j - 1]);
-    d_[j] = 0;
-    J.applyOnTheRight(j - 1, j, G);
-  }
-  R_.col(q).head(q + 1) = d_.head(q + 1);
+  auto tail = d_.segment(q, n - q);
+  if (!(tail.norm() > settings.dependency_tol * d_.head(n).norm())) return false;
+  // one Householder reflection P of the columns of J2 maps d2 to (beta, 0, ..., 0)
+  double tau = 0, beta = 0;
+  tail.makeHouseholderInPlace(tau, beta);
+  JT_.block(q, 0, n - q, n).applyHouseholderOnTheLeft(tail.tail(n - q - 1), tau, tmp_.data());
+  R_.col(q).head(q) = d_.head(q);
+  R_(q, q) = beta;
   act_[q] = k;
   side_[q] = side;
   in_ws_[k] = 1;
@@ -109,7 +117,7 @@ bool Solver::add_to_factor(int k, int side) noexcept {
 
 void Solver::remove_from_factor(int pos) noexcept {
   const int q = q_;
-  auto J = J_.topLeftCorner(n_, n_);
+  auto JT = JT_.topLeftCorner(n_, n_);
   in_ws_[act_[pos]] = 0;
   for (int j = pos; j < q - 1; ++j) {
     R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
@@ -122,23 +130,23 @@ void Solver::remove_from_factor(int pos) noexcept {
     G.makeGivens(R_(j, j), R_(j + 1, j), &R_(j, j));
     R_(j + 1, j) = 0;
     if (j + 1 < q - 1) R_.middleCols(j + 1, q - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
-    J.applyOnTheRight(j, j + 1, G);
+    JT.applyOnTheLeft(j, j + 1, G.adjoint());
   }
   --q_;
 }
 
 void Solver::primal_dual_from_factor() noexcept {
   const int n = n_, q = q_;
-  const auto J = J_.topLeftCorner(n, n);
+  const auto JT = JT_.topLeftCorner(n, n);
   const auto R = R_.topLeftCorner(q, q).triangularView<Eigen::Upper>();
-  auto v = tmp_.head(q);
-  for (int j = 0; j < q; ++j) v[j] = rhs(act_[j], side_[j]);
-  R.transpose().solveInPlace(v);  // v = R^-T b_W
   auto h = d_.head(n);
-  h.noalias() = J.transpose() * gk_.head(n);
-  x_.head(n).noalias() = J.leftCols(q) * v;
-  x_.head(n).noalias() -= J.rightCols(n - q) * h.tail(n - q);
-  u_.head(q) = v + h.head(q);
+  h.noalias() = JT * gk_.head(n);  // J^T g
+  auto w = zdir_.head(n);          // [R^-T b_W; -J2^T g]
+  for (int j = 0; j < q; ++j) w[j] = rhs(act_[j], side_[j]);
+  R.transpose().solveInPlace(w.head(q));
+  w.tail(n - q) = -h.tail(n - q);
+  x_.head(n).noalias() = JT.transpose() * w;
+  u_.head(q) = w.head(q) + h.head(q);
   R.solveInPlace(u_.head(q));
 }
 
@@ -213,8 +221,7 @@ Status Solver::iterate() noexcept {
     for (;;) {
       const int q = q_;
       dual_direction(k, side);
-      const auto J = J_.topLeftCorner(n, n);
-      zdir_.head(n).noalias() = J.rightCols(n - q) * d_.segment(q, n - q);
+      zdir_.head(n).noalias() = JT_.block(q, 0, n - q, n).transpose() * d_.segment(q, n - q);
       r_.head(q) = d_.head(q);
       R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r_.head(q));
       double t1 = kInf;
@@ -300,7 +307,7 @@ Status Solver::solve(const Problem& p, Result& r) noexcept {
   fill_result(r);
   r.iterations = iterations_;
   r.status = s;
-  kkt_residuals(p, r);
+  kkt_residuals(p, r, tmp_);
   return s;
 }
 

@@ -1,7 +1,7 @@
 // Problem and Result construction, input checks, and the KKT residuals of a solution:
 //   primal: max |A x - b|,  max(l - C x, C x - u, 0),  max(x_min - x, x - x_max, 0)
 //   dual:   max |H x + g + A^T y + C^T z + w|
-// Plain loops over the lower triangle of H, so nothing here allocates.
+// Uses the caller's work vector (n entries), so nothing here allocates.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -57,25 +57,23 @@ const char* to_string(Status s) noexcept {
   return "unknown";
 }
 
-void kkt_residuals(const Problem& p, Result& r) noexcept {
+void kkt_residuals(const Problem& p, Result& r, Vector& work) noexcept {
   const int n = p.n();
-  double primal = 0, dual = 0, f = 0;
+  auto s = work.head(n);  // H x + g + A^T y + C^T z + w
+  s.noalias() = p.H.selfadjointView<Eigen::Lower>() * r.x;
+  const double f = r.x.dot(0.5 * s + p.g);
+  s += p.g + r.w;
+  s.noalias() += p.A.transpose() * r.y;
+  s.noalias() += p.C.transpose() * r.z;
+  double primal = 0;
   for (int i = 0; i < p.m_eq(); ++i) primal = std::max(primal, std::abs(p.A.row(i).dot(r.x) - p.b[i]));
   for (int i = 0; i < p.m_in(); ++i) {
     const double c = p.C.row(i).dot(r.x);
     primal = std::max({primal, p.l[i] - c, c - p.u[i]});
   }
   for (int i = 0; i < (p.has_bounds() ? n : 0); ++i) primal = std::max({primal, p.x_min[i] - r.x[i], r.x[i] - p.x_max[i]});
-  for (int i = 0; i < n; ++i) {
-    double Hx = 0;  // (H x)_i from the lower triangle
-    for (int j = 0; j < i; ++j) Hx += p.H(i, j) * r.x[j];
-    for (int j = i; j < n; ++j) Hx += p.H(j, i) * r.x[j];
-    f += r.x[i] * (0.5 * Hx + p.g[i]);
-    const double s = Hx + p.g[i] + p.A.col(i).dot(r.y) + p.C.col(i).dot(r.z) + r.w[i];
-    dual = std::max(dual, std::abs(s));
-  }
   r.primal_residual = primal;
-  r.dual_residual = dual;
+  r.dual_residual = s.cwiseAbs().maxCoeff();
   r.objective = f;
 }
 

@@ -30,7 +30,7 @@ class Solver {
   /// Forget the previous working set (the next solve is cold).
   void reset() noexcept { warm_q_ = 0; warm_valid_ = false; }
 
-  int max_n() const { return static_cast<int>(J_.rows()); }
+  int max_n() const { return static_cast<int>(JT_.rows()); }
   int max_m_eq() const { return static_cast<int>(At_.cols()); }
   int max_m_in() const { return static_cast<int>(Ct_.cols()); }
 
@@ -55,7 +55,7 @@ class Solver {
   const Problem* p_ = nullptr;
   int n_ = 0, me_ = 0, mi_ = 0;
   Matrix Lw_;        // Cholesky workspace (n x n)
-  Matrix J_, R_;     // n x n
+  Matrix JT_, R_;    // J^T and R, n x n
   Matrix At_, Ct_;   // A^T, C^T (normals as columns)
   Vector gk_;        // gradient of the current (proximal) problem
   Vector x_, d_, zdir_, r_, u_, Cx_, xprev_, tmp_;
@@ -72,7 +72,8 @@ class Solver {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// Residuals and objective of x with multipliers (y, z, w) for p, into r (no allocation).
-void kkt_residuals(const Problem& p, Result& r) noexcept;
+/// Residuals and objective of r.x with multipliers (r.y, r.z, r.w) for p, into r; work needs at
+/// least n entries (no allocation).
+void kkt_residuals(const Problem& p, Result& r, Vector& work) noexcept;
 
 }  // namespace sinew::qp

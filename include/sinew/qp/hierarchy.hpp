@@ -1,0 +1,66 @@
+#pragma once
+// Hierarchical QP with strict priorities (Kanoun, Lamiraux and Wieber 2011, "Kinematic control of
+// redundant robots with guaranteed joint limit compliance"; Escande, Mansard and Wieber 2014,
+// "Hierarchical quadratic programming"), solved as a cascade of QPs.
+//
+// Level k, with slack v for its inequality rows:
+//   minimise    1/2 |A_k x - b_k|^2 + 1/2 |v|^2                       over (x, v)
+//   subject to  the hard constraints,   l_k <= C_k x - v <= u_k,
+//               A_j x = b_j + e_j*,   l_j + v_j* <= C_j x <= u_j + v_j*     for every level j < k
+// where (e_j*, v_j*) are the optimal residual and slack of level j. They are unique (the level
+// objective is strictly convex in (e, v)), so fixing them keeps every higher optimum exactly: a
+// lower level can never change a higher one's. Level QPs have a semidefinite H (A_k^T A_k), solved
+// exactly with the solver's proximal passes; each level keeps its own solver and warm-starts from
+// its working set of the previous tick. Add an identity level last for a unique x.
+#include <vector>
+
+#include "sinew/qp/solver.hpp"
+
+namespace sinew::qp {
+
+struct Level {
+  Matrix A;     ///< equality task rows  A x = b (least squares)
+  Vector b;
+  Matrix C;     ///< inequality task rows  l <= C x <= u (least squares on the violation)
+  Vector l, u;
+};
+
+struct LevelSize {
+  int m_eq = 0;  ///< rows of A
+  int m_in = 0;  ///< rows of C
+};
+
+class Hierarchy {
+ public:
+  /// n variables; hard: A x = b (hard_eq rows), l <= C x <= u (hard_in rows) and bounds.
+  Hierarchy(int n, int hard_eq, int hard_in, const std::vector<LevelSize>& levels);
+
+  Problem hard;               ///< H and g unused; fill A, b, C, l, u, x_min, x_max
+  std::vector<Level> levels;  ///< highest priority first; fill the values
+  Settings settings;          ///< for every level's solve
+
+  /// Solves the levels in order; stops at the first level that does not solve (its status).
+  Status solve() noexcept;
+  void reset() noexcept;  ///< forget every level's working set
+
+  Vector x;                             ///< solution
+  std::vector<Vector> residual;         ///< per level: A_k x - b_k
+  std::vector<Vector> slack;            ///< per level: v_k (violation of l_k <= C_k x <= u_k)
+  std::vector<double> level_objective;  ///< 1/2 |e_k|^2 + 1/2 |v_k|^2
+  std::vector<Result> results;          ///< each level's QP result (x has n + m_in(k) entries)
+  int n() const { return n_; }
+
+ private:
+  int n_;
+  std::vector<Problem> qp_;
+  std::vector<Solver> solvers_;
+};
+
+/// Equality-only hierarchy in null-space form (Siciliano and Slotine 1991):
+///   x_k = x_k-1 + (A_k N_k-1)^+ (b_k - A_k x_k-1),   N_k = N_k-1 - (A_k N_k-1)^+ A_k N_k-1
+/// with x_0 = 0 and N_0 = I; pseudo-inverses with singular values below rank_tol (relative)
+/// cut. It gives the minimum-norm lexicographic solution, which the QP cascade reaches with an
+/// identity level last. Allocates (a reference and an offline tool, not a control-path call).
+Vector nullspace_hierarchy(int n, const std::vector<Level>& levels, double rank_tol = 1e-10);
+
+}  // namespace sinew::qp

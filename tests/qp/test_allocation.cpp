@@ -1,0 +1,88 @@
+// No allocation during a solve: after the Solver (and Result, Problem, Hierarchy) exist, warm and
+// cold solves of a WBC sequence, a semidefinite QP, an infeasible QP and a hierarchy solve run with
+// a global operator new that counts (DESIGN.md "Model and Data").
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "qp_test_util.hpp"
+#include "sinew/qp/hierarchy.hpp"
+#include "wbcqp.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  if (g_counting) ++g_allocations;
+  const std::size_t al = static_cast<std::size_t>(a);
+  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace sinew::qp;
+
+namespace {
+struct Counter {
+  Counter() {
+    g_allocations = 0;
+    g_counting = true;
+  }
+  ~Counter() { g_counting = false; }
+  long count() const { return g_allocations.load(); }
+};
+}  // namespace
+
+TEST(QpAllocation, CounterWorks) {
+  Counter c;
+  std::vector<double> v(16, 1.0);
+  volatile double x = v[3];
+  (void)x;
+  EXPECT_EQ(c.count(), 1);
+}
+
+TEST(QpAllocation, SolvesDoNotAllocate) {
+  const bench::Sequence seq = bench::load_sequence(std::string(SINEW_QP_DATA_DIR) + "/A_double.wbcqp");
+  std::vector<Problem> ticks(40);
+  for (int k = 0; k < 40; ++k) seq.tick(k, ticks[static_cast<std::size_t>(k)]);
+  Solver s(seq.n, seq.m_eq, seq.m_in);
+  Result r(seq.n, seq.m_eq, seq.m_in);
+  const Problem psd = test::random_problem({20, 5, 15, true, 10}, 9);
+  Problem infeasible = test::random_problem({12, 3, 8, true, 12}, 9);
+  infeasible.C.row(1) = infeasible.C.row(0);
+  infeasible.l[0] = -kInf, infeasible.u[0] = 0, infeasible.l[1] = 1, infeasible.u[1] = kInf;
+  Solver s2(20, 5, 15);
+  Result r2(20, 5, 15);
+  Hierarchy h(8, 0, 1, {{3, 2}, {4, 0}, {8, 0}});
+  h.hard.C.row(0).setOnes();
+  h.hard.u[0] = 1;
+  for (Level& L : h.levels) L.A.setRandom(), L.b.setRandom(), L.C.setRandom(), L.u.setZero();
+  Counter c;
+  int solved = 0;
+  for (const Problem& p : ticks) solved += s.solve(p, r) == Status::Solved;  // warm
+  s.settings.warm_start = false;
+  for (const Problem& p : ticks) solved += s.solve(p, r) == Status::Solved;  // cold
+  solved += s2.solve(psd, r2) == Status::Solved;
+  solved += s2.solve(infeasible, r2) == Status::Infeasible;
+  solved += h.solve() == Status::Solved;
+  solved += h.solve() == Status::Solved;
+  const long allocations = c.count();
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(solved, 84);
+}

@@ -1,0 +1,113 @@
+// Hierarchical QP: strict priorities (a lower level never changes a higher optimum), three and
+// more levels with inequalities, agreement with the null-space form when no inequality is active,
+// warm start across ticks.
+#include "qp_test_util.hpp"
+#include "sinew/qp/hierarchy.hpp"
+
+using namespace sinew::qp;
+
+namespace {
+Matrix gauss(std::mt19937& gen, int r, int c) {
+  std::normal_distribution<double> N01;
+  Matrix M(r, c);
+  for (int j = 0; j < c; ++j)
+    for (int i = 0; i < r; ++i) M(i, j) = N01(gen);
+  return M;
+}
+
+// n = 8 variables, joint-limit-like bounds, levels: 3 equalities + 2 inequality rows, 4 equalities
+// (conflicting with level 0 in part), 6 equalities; optionally a fourth level.
+Hierarchy make_stack(unsigned seed, bool extra_level) {
+  std::mt19937 gen(seed);
+  std::vector<LevelSize> sizes = {{3, 2}, {4, 0}, {6, 1}};
+  if (extra_level) sizes.push_back({8, 0});
+  Hierarchy h(8, 0, 1, sizes);
+  h.hard.C.row(0).setOnes();
+  h.hard.l[0] = -2, h.hard.u[0] = 2;
+  h.hard.x_min.setConstant(-1.5), h.hard.x_max.setConstant(1.5);
+  for (Level& L : h.levels) {
+    L.A = gauss(gen, static_cast<int>(L.A.rows()), 8);
+    L.b = 2 * gauss(gen, static_cast<int>(L.b.size()), 1);
+    L.C = gauss(gen, static_cast<int>(L.C.rows()), 8);
+    L.u = 0.2 * gauss(gen, static_cast<int>(L.u.size()), 1);
+  }
+  h.levels[1].A.topRows(2) = h.levels[0].A.topRows(2);  // conflicts with level 0
+  return h;
+}
+}  // namespace
+
+TEST(Hierarchy, LowerLevelsNeverChangeHigherOptima) {
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    Hierarchy a = make_stack(seed, false), b = make_stack(seed, true);
+    ASSERT_EQ(a.solve(), Status::Solved) << seed;
+    ASSERT_EQ(b.solve(), Status::Solved) << seed;
+    for (std::size_t k = 0; k < a.levels.size(); ++k) {
+      EXPECT_NEAR(a.level_objective[k], b.level_objective[k], 1e-8 * (1 + a.level_objective[k])) << seed << " level " << k;
+      EXPECT_LE((a.residual[k] - b.residual[k]).norm(), 1e-6) << seed << " level " << k;
+    }
+    // a prefix of the stack (the levels below removed) reaches the same optimum on its last level
+    for (std::size_t keep = 1; keep < a.levels.size(); ++keep) {
+      Hierarchy c = make_stack(seed, false);
+      c.levels.resize(keep);
+      ASSERT_EQ(c.solve(), Status::Solved);
+      EXPECT_NEAR(c.level_objective[keep - 1], a.level_objective[keep - 1], 1e-8 * (1 + a.level_objective[keep - 1]));
+    }
+    // the hard constraints hold
+    EXPECT_LE((b.x.array() - 1.5).maxCoeff(), 1e-9);
+    EXPECT_LE(std::abs(b.x.sum()) - 2, 1e-9);
+  }
+}
+
+TEST(Hierarchy, HigherLevelIsOptimalOnItsOwn) {
+  // level 0 of the cascade equals the single QP  min |A0 x - b0|^2 + |v|^2  under the hard set
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    Hierarchy h = make_stack(seed, false);
+    ASSERT_EQ(h.solve(), Status::Solved);
+    Hierarchy top = make_stack(seed, false);
+    Hierarchy only(8, 0, 1, {{3, 2}});
+    only.hard = top.hard;
+    only.levels[0] = top.levels[0];
+    ASSERT_EQ(only.solve(), Status::Solved);
+    EXPECT_NEAR(only.level_objective[0], h.level_objective[0], 1e-9 * (1 + h.level_objective[0]));
+  }
+}
+
+TEST(Hierarchy, EqualityOnlyAgreesWithNullSpaceForm) {
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    std::mt19937 gen(seed);
+    const int n = 10;
+    // levels of rank 3, 4 (2 rows conflicting with level 0) and 5, then the identity: unique x
+    Hierarchy h(n, 0, 0, {{3, 0}, {4, 0}, {5, 0}, {n, 0}});
+    h.hard.x_min.resize(0), h.hard.x_max.resize(0);
+    for (Level& L : h.levels) {
+      L.A = gauss(gen, static_cast<int>(L.A.rows()), n);
+      L.b = gauss(gen, static_cast<int>(L.b.size()), 1);
+    }
+    h.levels[1].A.row(0) = h.levels[0].A.row(1);
+    h.levels[3].A.setIdentity();
+    h.levels[3].b.setZero();
+    ASSERT_EQ(h.solve(), Status::Solved) << seed;
+    const Vector xn = nullspace_hierarchy(n, h.levels);
+    EXPECT_LE((h.x - xn).norm(), 1e-6 * (1 + xn.norm())) << seed;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double fn = 0.5 * (h.levels[k].A * xn - h.levels[k].b).squaredNorm();
+      EXPECT_NEAR(h.level_objective[k], fn, 1e-9 * (1 + fn)) << seed << " level " << k;
+    }
+  }
+}
+
+TEST(Hierarchy, WarmStartAcrossTicks) {
+  Hierarchy h = make_stack(3, true);
+  Hierarchy cold = make_stack(3, true);
+  cold.settings.warm_start = false;
+  for (int tick = 0; tick < 30; ++tick) {
+    for (Hierarchy* s : {&h, &cold}) {
+      s->levels[0].b[0] = 1 + 0.3 * std::sin(0.1 * tick);
+      s->levels[2].b[1] = 0.5 * std::cos(0.05 * tick);
+    }
+    ASSERT_EQ(h.solve(), Status::Solved);
+    ASSERT_EQ(cold.solve(), Status::Solved);
+    for (std::size_t k = 0; k < h.levels.size(); ++k)
+      EXPECT_NEAR(h.level_objective[k], cold.level_objective[k], 1e-8 * (1 + cold.level_objective[k]));
+  }
+}
