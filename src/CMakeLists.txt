@@ -18,4 +18,5 @@ install(TARGETS sinew EXPORT sinewTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_subdirectory(rt)
+add_subdirectory(fieldbus)
 add_subdirectory(qp)

@@ -1,0 +1,253 @@
+// The master's cycle: one frame [FRMW DC sync][LRW process image][BRD AL status] (and, while a
+// fault is being handled, per-slave FPRD AL status and FPWR AL control to acknowledge errors
+// and request OP). Working counters expected: FRMW N, LRW sum of 2 (outputs) + 1 (inputs) per
+// slave, BRD N. noexcept and allocation-free.
+#include <algorithm>
+
+#include "sinew/fieldbus/master.hpp"
+
+namespace sinew::fieldbus {
+
+namespace {
+constexpr std::uint8_t kIdxCyclic = 0xF0;  // datagram index of cyclic frames (bring-up uses 1..0xEF)
+constexpr int kFixed = 3;                  // FRMW, LRW, BRD
+}  // namespace
+
+const char* to_string(EventKind k) noexcept {
+  switch (k) {
+    case EventKind::LostFrame: return "lost frame";
+    case EventKind::WkcError: return "working counter error";
+    case EventKind::SlaveState: return "slave left OP";
+    case EventKind::DriveFault: return "drive fault";
+    case EventKind::QuickStop: return "quick stop";
+    case EventKind::Recovered: return "recovered";
+    case EventKind::SendError: return "send error";
+  }
+  return "?";
+}
+
+const char* to_string(CycleStatus s) noexcept {
+  switch (s) {
+    case CycleStatus::Ok: return "ok";
+    case CycleStatus::LostFrame: return "lost frame";
+    case CycleStatus::WkcError: return "working counter error";
+    case CycleStatus::SlaveNotOp: return "slave not in OP";
+    case CycleStatus::DriveFault: return "drive fault";
+    case CycleStatus::Recovering: return "recovering";
+  }
+  return "?";
+}
+
+std::string describe(const BusEvent& e) {
+  std::string s = "cycle " + std::to_string(e.cycle) + ": " + to_string(e.kind);
+  if (e.slave >= 0) s += ", slave " + std::to_string(e.slave);
+  if (e.kind == EventKind::WkcError) s += ", working counter " + std::to_string(e.code) + " expected " + std::to_string(e.detail);
+  if (e.kind == EventKind::SlaveState)
+    s += std::string(", now ") + to_string(static_cast<AlState>(e.detail & 0x0F)) + ((e.detail & kAlError) ? " + error" : "") +
+         ", AL status code " + std::to_string(e.code) + " (" + al_code_text(static_cast<std::uint16_t>(e.code)) + ")";
+  if (e.kind == EventKind::DriveFault) s += ", statusword " + std::to_string(e.code);
+  if (e.kind == EventKind::QuickStop) s += ": every drive to quick stop / torque off";
+  return s;
+}
+
+void Master::build_cyclic_frames() {
+  const auto n = slaves_.size();
+  for (bool diag : {false, true}) {
+    FrameBuilder fb(diag ? diag_ : cyc_);
+    fb.add(cfg_.distributed_clocks ? Command::FRMW : Command::NOP, kIdxCyclic, slaves_[0].station, reg::DcSystemTime, 8);
+    fb.add_logical(Command::LRW, kIdxCyclic, 0, static_cast<std::uint16_t>(image_.size()));
+    fb.add(Command::BRD, kIdxCyclic, 0, reg::AlStatus, 2);
+    if (diag) {
+      for (std::size_t i = 0; i < n; ++i) fb.add(Command::FPRD, kIdxCyclic, slaves_[i].station, reg::AlStatus, 6);
+      for (std::size_t i = 0; i < n; ++i) fb.add(Command::FPWR, kIdxCyclic, 0, reg::AlControl, 2);
+    }
+    if (fb.count() != (diag ? kFixed + 2 * static_cast<int>(n) : kFixed))
+      throw FieldbusError("the cyclic frame does not fit one Ethernet frame (" + std::to_string(n) +
+                          " drives; several frames per cycle are not supported yet)");
+    (diag ? diag_len_ : cyclic_len_) = fb.size();
+  }
+}
+
+void Master::push(EventKind k, int slave, std::uint32_t code, std::uint32_t detail) noexcept {
+  events_.try_push(BusEvent{counters_.cycles, k, slave, code, detail});  // a full log drops the newest
+}
+
+std::int32_t Master::position(int i) const noexcept {
+  const SlaveInfo& s = slaves_[static_cast<std::size_t>(i)];
+  return s.i_pos < 0 ? 0 : static_cast<std::int32_t>(get32(&image_[s.in_offset + std::size_t(s.i_pos)]));
+}
+std::int32_t Master::velocity(int i) const noexcept {
+  const SlaveInfo& s = slaves_[static_cast<std::size_t>(i)];
+  return s.i_vel < 0 ? 0 : static_cast<std::int32_t>(get32(&image_[s.in_offset + std::size_t(s.i_vel)]));
+}
+std::int16_t Master::torque(int i) const noexcept {
+  const SlaveInfo& s = slaves_[static_cast<std::size_t>(i)];
+  return s.i_trq < 0 ? 0 : static_cast<std::int16_t>(get16(&image_[s.in_offset + std::size_t(s.i_trq)]));
+}
+std::uint16_t Master::statusword(int i) const noexcept {
+  const SlaveInfo& s = slaves_[static_cast<std::size_t>(i)];
+  return get16(&image_[s.in_offset + std::size_t(s.i_sw)]);
+}
+bool Master::all_enabled() const noexcept {
+  for (int i = 0; i < slave_count(); ++i)
+    if (drive_state(i) != cia402::State::OperationEnabled) return false;
+  return !slaves_.empty();
+}
+
+void Master::write_outputs(bool diag) noexcept {
+  using cia402::State;
+  std::memcpy(tx_.data(), diag ? diag_.data() : cyc_.data(), diag ? diag_len_ : cyclic_len_);
+  for (std::size_t i = 0; i < slaves_.size(); ++i) {
+    const SlaveInfo& s = slaves_[i];
+    const State st = drive_state(static_cast<int>(i));
+    std::uint16_t c;
+    if (!started_) c = bus_state_ == AlState::Op ? cia402::controlword_toward_enabled(st, cw_[i]) : 0;
+    else if (faulted_ && st == State::Fault) c = cia402::controlword_toward_enabled(st, cw_[i]);  // reset it
+    else if (faulted_) c = (st == State::OperationEnabled || st == State::QuickStopActive) ? cia402::cw::QuickStop : cia402::cw::DisableVoltage;
+    else c = cia402::controlword_toward_enabled(st, cw_[i]);
+    cw_[i] = c;
+    const bool follow = !faulted_ && !recovering_ && started_ && st == State::OperationEnabled;
+    std::uint8_t* o = &image_[s.out_offset];
+    put16(o + s.o_cw, c);
+    if (s.o_mode >= 0) o[s.o_mode] = static_cast<std::uint8_t>(cfg_.mode);
+    if (s.o_tpos >= 0) put32(o + s.o_tpos, static_cast<std::uint32_t>(follow ? target_pos_[i] : position(static_cast<int>(i))));
+    if (s.o_tvel >= 0) put32(o + s.o_tvel, static_cast<std::uint32_t>(follow ? target_vel_[i] : 0));
+    if (s.o_ttrq >= 0) put16(o + s.o_ttrq, static_cast<std::uint16_t>(follow ? target_trq_[i] : 0));
+  }
+  // the LRW data is the 2nd datagram: after Ethernet + EtherCAT headers, the 8-byte FRMW, its header
+  const std::size_t lrw = kEthHeader + kEcatHeader + (kDatagramHeader + 8 + kWkcSize) + kDatagramHeader;
+  std::memcpy(&tx_[lrw], image_.data(), out_total_);
+  if (diag) {
+    std::size_t at = lrw + image_.size() + kWkcSize + kDatagramHeader + 2 + kWkcSize + slaves_.size() * (kDatagramHeader + 6 + kWkcSize);
+    for (std::size_t i = 0; i < slaves_.size(); ++i, at += kDatagramHeader + 2 + kWkcSize) {
+      if (slave_bad_[i]) put16(&tx_[at + 2], slaves_[i].station);  // addressed: acknowledge and request OP
+      tx_[at + kDatagramHeader] = static_cast<std::uint8_t>(AlState::Op) | kAlError;
+    }
+  }
+}
+
+void Master::enter_fault() noexcept {
+  if (!faulted_) {
+    faulted_ = true;
+    ++counters_.faults;
+    push(EventKind::QuickStop, -1, 0, 0);
+  }
+  recovering_ = false;
+}
+
+CycleResult Master::cycle() noexcept {
+  CycleResult r;
+  ++counters_.cycles;
+  const bool diag = faulted_;
+  write_outputs(diag);
+  const std::size_t len = diag ? diag_len_ : cyclic_len_;
+  const rt::Nanos t0 = t_.now();
+  if (!t_.send({tx_.data(), len})) {
+    ++counters_.send_errors;
+    if (!last_lost_) push(EventKind::SendError, -1, 0, 0);
+  }
+  std::array<Datagram, kFixed + 2 * 64> d;
+  int nd = -1;
+  for (;;) {
+    const rt::Nanos left = cfg_.receive_timeout_ns - (t_.now() - t0);
+    const int n = left > 0 ? t_.receive(rx_, left) : 0;
+    if (n <= 0) break;
+    nd = parse_frame({rx_.data(), static_cast<std::size_t>(n)}, d);
+    if (nd >= kFixed && d[0].index == kIdxCyclic && d[1].cmd == Command::LRW) break;
+    nd = -1;  // a stale or foreign frame
+  }
+  r.rtt_ns = t_.now() - t0;
+  if (nd < kFixed) {
+    ++counters_.lost_frames;
+    if (!last_lost_) push(EventKind::LostFrame, -1, 0, 0);
+    last_lost_ = true;
+    if (started_) enter_fault();
+    r.status = CycleStatus::LostFrame;
+    return r;
+  }
+  last_lost_ = false;
+  std::memcpy(&image_[out_total_], d[1].data + out_total_, image_.size() - out_total_);
+  const auto n = static_cast<std::uint16_t>(slaves_.size());
+  const bool wkc_ok = d[1].wkc == expected_lrw_ && d[2].wkc == n && (!cfg_.distributed_clocks || d[0].wkc == n);
+  bus_state_ = static_cast<AlState>(d[2].data[0] & 0x0F);
+  const bool al_ok = bus_state_ == AlState::Op && !(d[2].data[0] & kAlError);
+  if (!wkc_ok) {
+    ++counters_.wkc_errors;
+    if (!last_wkc_bad_) push(EventKind::WkcError, -1, d[1].wkc, expected_lrw_);
+    r.status = CycleStatus::WkcError;
+  }
+  last_wkc_bad_ = !wkc_ok;
+  if (!al_ok && r.status == CycleStatus::Ok) r.status = CycleStatus::SlaveNotOp;
+  bool drive_fault = false;
+  for (int i = 0; i < n; ++i) {
+    const auto st = drive_state(i);
+    const bool f = st == cia402::State::Fault || st == cia402::State::FaultReactionActive;
+    if (f && !drive_faulted_[static_cast<std::size_t>(i)]) push(EventKind::DriveFault, i, statusword(i), 0);
+    drive_faulted_[static_cast<std::size_t>(i)] = f;
+    drive_fault = drive_fault || f;
+  }
+  if (drive_fault && r.status == CycleStatus::Ok) r.status = CycleStatus::DriveFault;
+  if (diag && nd == kFixed + 2 * n) {
+    for (int i = 0; i < n; ++i) {
+      const std::uint8_t* st = d[static_cast<std::size_t>(kFixed + i)].data;
+      const bool bad = (st[0] & 0x0F) != static_cast<std::uint8_t>(AlState::Op) || (st[0] & kAlError);
+      if (bad && !slave_bad_[static_cast<std::size_t>(i)]) push(EventKind::SlaveState, i, get16(st + 4), st[0]);
+      slave_bad_[static_cast<std::size_t>(i)] = bad;
+    }
+  }
+  if (!started_) return r;
+  if (r.status != CycleStatus::Ok) {
+    enter_fault();
+    return r;
+  }
+  if (faulted_) {  // the cause is gone: re-enable the drives
+    faulted_ = false;
+    recovering_ = true;
+  }
+  if (recovering_) {
+    if (all_enabled()) {
+      recovering_ = false;
+      ++counters_.recoveries;
+      push(EventKind::Recovered, -1, 0, 0);
+    } else {
+      r.status = CycleStatus::Recovering;
+    }
+  }
+  return r;
+}
+
+void Master::start(int max_cycles) {
+  if (cyclic_len_ == 0) throw FieldbusError("start before configure");
+  started_ = false;
+  for (int k = 0; k < 10; ++k) {  // valid outputs before OP (ETG.1020: SAFE-OP -> OP needs them)
+    cycle();
+    t_.sleep(cfg_.period_ns);
+  }
+  std::uint8_t c[2] = {static_cast<std::uint8_t>(AlState::Op), 0};
+  exchange(Command::BWR, 0, reg::AlControl, c, 2);
+  for (int k = 0; k < max_cycles; ++k) {
+    cycle();
+    if (bus_state_ == AlState::Op && all_enabled()) {
+      started_ = true;
+      counters_ = MasterCounters{};  // bring-up cycles (SAFE-OP, enabling) are not counted
+      log_.push_back("bus: OP, " + std::to_string(slave_count()) + " drives in operation enabled after " +
+                     std::to_string(k + 1) + " cycles");
+      BusEvent e;
+      while (events_.try_pop(e)) {
+      }
+      return;
+    }
+    t_.sleep(cfg_.period_ns);
+  }
+  std::string why;
+  for (int i = 0; i < slave_count(); ++i) {
+    std::uint16_t code = 0;
+    const AlState s = read_state(i, &code);
+    if (s != AlState::Op || code) why += " slave " + std::to_string(i) + " " + to_string(s) + " code " + std::to_string(code) + ";";
+    if (drive_state(i) != cia402::State::OperationEnabled)
+      why += std::string(" drive ") + std::to_string(i) + " " + cia402::to_string(drive_state(i)) + ";";
+  }
+  throw FieldbusError("bus did not reach OP with every drive enabled:" + why);
+}
+
+}  // namespace sinew::fieldbus

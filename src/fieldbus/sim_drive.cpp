@@ -1,0 +1,111 @@
+// Simulated CiA 402 drive. Loops (per drive period, 4 sub-steps of semi-implicit Euler):
+//   CSP: tau = Kp (q* - q) + Kd (dq*_ff - dq), dq*_ff from the change of the target position
+//   CSV: tau = Kd (dq* - dq)        CST: tau = 0x6071 / 1000 * rated torque
+// with Kp = J w^2, Kd = 2 J w (critically damped at the position bandwidth w), |tau| <= peak.
+// Quick stop (option 2): decelerate at quick_stop_decel, then switch on disabled.
+#include "sinew/fieldbus/sim_drive.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sinew::fieldbus {
+
+using namespace cia402;
+
+SimDrive::SimDrive(const MotorParams& p) : p_(p) {
+  od.add(0x1000, 0, 32, false, false, 0x00020192);  // device type: CiA 402 servo drive
+  od.add(0x1018, 0, 8, false, false, 4);
+  od.add(0x1018, 1, 32, false, false, 0x00000AB5);  // vendor (simulated)
+  od.add(0x1018, 2, 32, false, false, 0x00000402);
+  od.add(0x1018, 3, 32, false, false, 1);
+  od.add(0x1018, 4, 32, false, false, 0);
+  for (std::uint16_t idx : {std::uint16_t(0x1600), std::uint16_t(0x1A00)}) {
+    od.add(idx, 0, 8, true, false, 0);
+    for (std::uint8_t s = 1; s <= 8; ++s) od.add(idx, s, 32, true, false, 0);
+  }
+  for (std::uint16_t idx : {std::uint16_t(0x1C12), std::uint16_t(0x1C13)}) {
+    od.add(idx, 0, 8, true, false, 1);
+    od.add(idx, 1, 16, true, false, idx == 0x1C12 ? 0x1600 : 0x1A00);
+  }
+  od.add(obj::ErrorCode, 0, 16, false, true, 0);
+  od.add(obj::Controlword, 0, 16, true, true, 0);
+  od.add(obj::Statusword, 0, 16, false, true, 0);
+  od.add(obj::ModesOfOperation, 0, 8, true, true, std::uint8_t(Mode::CSP));
+  od.add(obj::ModesDisplay, 0, 8, false, true, std::uint8_t(Mode::CSP));
+  od.add(obj::PositionActual, 0, 32, false, true, 0);
+  od.add(obj::VelocityActual, 0, 32, false, true, 0);
+  od.add(obj::TargetTorque, 0, 16, true, true, 0);
+  od.add(obj::TorqueActual, 0, 16, false, true, 0);
+  od.add(obj::TargetPosition, 0, 32, true, true, 0);
+  od.add(obj::TargetVelocity, 0, 32, true, true, 0);
+  cw_ = od.find(obj::Controlword, 0);
+  sw_ = od.find(obj::Statusword, 0);
+  mode_ = od.find(obj::ModesOfOperation, 0);
+  mode_disp_ = od.find(obj::ModesDisplay, 0);
+  tpos_ = od.find(obj::TargetPosition, 0);
+  tvel_ = od.find(obj::TargetVelocity, 0);
+  ttrq_ = od.find(obj::TargetTorque, 0);
+  apos_ = od.find(obj::PositionActual, 0);
+  avel_ = od.find(obj::VelocityActual, 0);
+  atrq_ = od.find(obj::TorqueActual, 0);
+  err_code_ = od.find(obj::ErrorCode, 0);
+  sw_->value = statusword_for(state_);
+}
+
+void SimDrive::disable() noexcept {
+  if (state_ != State::Fault && state_ != State::FaultReactionActive) state_ = State::SwitchOnDisabled;
+  sw_->value = statusword_for(state_);
+  have_prev_target_ = false;
+}
+
+void SimDrive::step(double dt) noexcept {
+  const auto cw = static_cast<std::uint16_t>(cw_->value);
+  if (fault_pending_) {
+    state_ = State::FaultReactionActive;
+    err_code_->value = fault_pending_;
+    fault_pending_ = 0;
+  } else {
+    const State before = state_;
+    state_ = next_state(state_, cw, prev_cw_);
+    if (before == State::Fault && state_ != State::Fault) err_code_->value = 0;
+  }
+  prev_cw_ = cw;
+  const double w = 2 * M_PI * p_.bandwidth_hz, Kp = p_.inertia * w * w, Kd = 2 * p_.inertia * w;
+  const auto mode = static_cast<Mode>(static_cast<std::int8_t>(mode_->value));
+  const double target = static_cast<std::int32_t>(tpos_->value) / p_.counts_per_rad;
+  const double dq_ff = have_prev_target_ && dt > 0 ? (target - prev_target_) / dt : 0.0;
+  const bool enabled = state_ == State::OperationEnabled;
+  have_prev_target_ = enabled && mode == Mode::CSP;
+  prev_target_ = target;
+  if (enabled && mode == Mode::CSP) {
+    err_ = std::abs(target - q_);
+    max_err_ = std::max(max_err_, err_);
+  }
+  const int sub = 4;
+  const double h = dt / sub;
+  for (int i = 0; i < sub; ++i) {
+    double tau = 0;
+    if (enabled && mode == Mode::CSP) tau = Kp * (target - q_) + Kd * (dq_ff - dq_);
+    else if (enabled && mode == Mode::CSV) tau = Kd * (static_cast<std::int32_t>(tvel_->value) / p_.counts_per_rad - dq_);
+    else if (enabled && mode == Mode::CST) tau = static_cast<std::int16_t>(ttrq_->value) * 1e-3 * p_.rated_torque;
+    else if (state_ == State::QuickStopActive) tau = -std::copysign(std::min(p_.peak_torque, p_.inertia * p_.quick_stop_decel), dq_);
+    tau = std::clamp(tau, -p_.peak_torque, p_.peak_torque);
+    const double ddq = (tau - p_.damping * dq_) / p_.inertia;
+    const double dq_new = dq_ + h * ddq;
+    if (state_ == State::QuickStopActive && dq_new * dq_ <= 0) {
+      dq_ = 0;  // stopped within this sub-step
+    } else {
+      dq_ = dq_new;
+    }
+    q_ += h * dq_;
+    tau_ = tau;
+  }
+  if (state_ == State::QuickStopActive && dq_ == 0) state_ = State::SwitchOnDisabled;
+  sw_->value = statusword_for(state_);
+  mode_disp_->value = mode_->value;
+  apos_->value = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(q_ * p_.counts_per_rad)));
+  avel_->value = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(dq_ * p_.counts_per_rad)));
+  atrq_->value = static_cast<std::uint16_t>(static_cast<std::int16_t>(std::lround(tau_ / p_.rated_torque * 1e3)));
+}
+
+}  // namespace sinew::fieldbus
