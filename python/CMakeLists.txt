@@ -6,6 +6,8 @@ find_package(pybind11 REQUIRED CONFIG)
 pybind11_add_module(sinew_py NO_EXTRAS module.cpp bind_spatial.cpp bind_model.cpp bind_kinematics.cpp bind_dynamics.cpp)
 set_target_properties(sinew_py PROPERTIES OUTPUT_NAME sinew LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(sinew_py PRIVATE sinew sinew_flags)
+target_sources(sinew_py PRIVATE bind_qp.cpp)
+target_link_libraries(sinew_py PRIVATE sinew_qp)
 set(SINEW_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)
 set(SINEW_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "")
 execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"

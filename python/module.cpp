@@ -46,4 +46,5 @@ PYBIND11_MODULE(sinew, m) {
   sinew::python::bind_model(m);
   sinew::python::bind_kinematics(m);
   sinew::python::bind_dynamics(m);
+  sinew::python::bind_qp(m);
 }
