@@ -6,3 +6,5 @@ function(sinew_fieldbus_add_test name)
 endfunction()
 
 sinew_fieldbus_add_test(test_fieldbus test_frame.cpp test_cia402.cpp test_master.cpp)
+sinew_fieldbus_add_test(test_fieldbus_allocation test_fieldbus_allocation.cpp)
+sinew_fieldbus_add_test(test_veth test_veth.cpp)
