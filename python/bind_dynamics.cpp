@@ -3,6 +3,7 @@
 // body i in its joint frame (row 0, the world, is ignored), or None.
 #include "bindings.hpp"
 #include "sinew/dynamics/aba.hpp"
+#include "sinew/dynamics/aba_derivatives.hpp"
 #include "sinew/dynamics/actuators.hpp"
 #include "sinew/dynamics/centroidal.hpp"
 #include "sinew/dynamics/cholesky.hpp"
@@ -10,6 +11,7 @@
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/dynamics/energy.hpp"
 #include "sinew/dynamics/rnea.hpp"
+#include "sinew/dynamics/rnea_derivatives.hpp"
 #include "sinew/error.hpp"
 
 namespace sinew::python {
@@ -128,6 +130,20 @@ void bind_dynamics(py::module_& m) {
     check_qv(mm, d, q, &v);
     return force6(centroidal_momentum_time_variation(mm, d, q, v));
   }, py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), "Adot_G v");
+  m.def("rnea_derivatives", [](const Model& mm, Data& d, const VectorX& q, const VectorX& v, const VectorX& a) {
+    check_qv(mm, d, q, &v);
+    mm.check_v(a.size(), "a");
+    rnea_derivatives(mm, d, q, v, a);
+    return py::make_tuple(MatrixX(d.dtau_dq), MatrixX(d.dtau_dv), MatrixX(crba(mm, d, q)));
+  }, py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), py::arg("a"),
+     "(dtau/dq, dtau/dv, dtau/da = M), analytic; q-derivatives along integrate(q, eps e_k)");
+  m.def("aba_derivatives", [](const Model& mm, Data& d, const VectorX& q, const VectorX& v, const VectorX& tau) {
+    check_qv(mm, d, q, &v);
+    mm.check_v(tau.size(), "tau");
+    if (!aba_derivatives(mm, d, q, v, tau)) throw Error("aba_derivatives: M is not positive definite at this q");
+    return py::make_tuple(MatrixX(d.ddq_dq), MatrixX(d.ddq_dv), MatrixX(d.Minv));
+  }, py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), py::arg("tau"),
+     "(dqdd/dq, dqdd/dv, dqdd/dtau = M^-1), analytic");
   m.def("joint_friction_torque", [](const Model& mm, const VectorX& v, double smooth_velocity) {
     mm.check_v(v.size());
     VectorX out(mm.nv);

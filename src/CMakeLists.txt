@@ -4,7 +4,8 @@ add_library(sinew SHARED
   kinematics/forward.cpp kinematics/jacobian.cpp kinematics/center_of_mass.cpp kinematics/analysis.cpp
   kinematics/screws.cpp
   dynamics/rnea.cpp dynamics/crba.cpp dynamics/cholesky.cpp dynamics/aba.cpp dynamics/coriolis.cpp
-  dynamics/energy.cpp dynamics/centroidal.cpp dynamics/actuators.cpp)
+  dynamics/energy.cpp dynamics/centroidal.cpp dynamics/actuators.cpp
+  dynamics/rnea_derivatives.cpp dynamics/aba_derivatives.cpp)
 add_library(sinew::sinew ALIAS sinew)
 target_include_directories(sinew PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -18,5 +19,5 @@ install(TARGETS sinew EXPORT sinewTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_subdirectory(rt)
-add_subdirectory(fieldbus)
 add_subdirectory(qp)
+add_subdirectory(fieldbus)

@@ -170,7 +170,19 @@ Data::Data(const Model& model)
       C(MatrixX::Zero(model.nv, model.nv)),
       oB(model.njoints(), Matrix6::Zero()),
       oYmat(model.njoints(), Matrix6::Zero()),
-      tmp(VectorX::Zero(model.nv)) {
+      tmp(VectorX::Zero(model.nv)),
+      dVdq(Matrix6X::Zero(6, model.nv)),
+      dAdq(Matrix6X::Zero(6, model.nv)),
+      dAdv(Matrix6X::Zero(6, model.nv)),
+      dFdq(Matrix6X::Zero(6, model.nv)),
+      dFdv(Matrix6X::Zero(6, model.nv)),
+      dFda(Matrix6X::Zero(6, model.nv)),
+      oa_gf(model.njoints(), Vector6::Zero()),
+      of(model.njoints(), Vector6::Zero()),
+      dtau_dq(MatrixX::Zero(model.nv, model.nv)),
+      dtau_dv(MatrixX::Zero(model.nv, model.nv)),
+      ddq_dq(MatrixX::Zero(model.nv, model.nv)),
+      ddq_dv(MatrixX::Zero(model.nv, model.nv)) {
   Ibody.reserve(model.inertias.size());
   for (const Inertia& Y : model.inertias) Ibody.emplace_back(Y);
   for (int i = 1; i < model.njoints(); ++i) {

@@ -5,6 +5,7 @@
 #include "alloc_counter.hpp"
 #include "dyn_cases.hpp"
 #include "sinew/dynamics/aba.hpp"
+#include "sinew/dynamics/aba_derivatives.hpp"
 #include "sinew/dynamics/actuators.hpp"
 #include "sinew/dynamics/centroidal.hpp"
 #include "sinew/dynamics/cholesky.hpp"
@@ -12,6 +13,7 @@
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/dynamics/energy.hpp"
 #include "sinew/dynamics/rnea.hpp"
+#include "sinew/dynamics/rnea_derivatives.hpp"
 
 using namespace sinew;
 using sinew::test::Counter;
@@ -48,6 +50,8 @@ TEST(AllocationDynamics, EveryAlgorithmIsAllocationFree) {
     centroidal_momentum_matrix(m, d, q, v);
     centroidal_momentum_time_variation(m, d, q, v);
     joint_friction_torque(m, v, out, 0.01);
+    rnea_derivatives(m, d, q, v, a);
+    aba_derivatives(m, d, q, v, a);
     EXPECT_EQ(counter.count(), 0) << c.name();
   }
 }

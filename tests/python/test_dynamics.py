@@ -93,3 +93,25 @@ def test_friction_and_armature():
     ff = load("solo12.urdf", free_flyer=True)
     with pytest.raises(ValueError, match="1-dof"):
         sinew.set_armature(ff, 0, 10.0, 1e-4)
+
+
+def test_derivatives_against_finite_differences():
+    m = load("solo12.urdf", free_flyer=True)
+    d = sinew.Data(m)
+    rng = np.random.default_rng(8)
+    q = sinew.random_configuration(m, 3)
+    v, a = rng.uniform(-1, 1, m.nv), rng.uniform(-1, 1, m.nv)
+    dq, dv, da = sinew.rnea_derivatives(m, d, q, v, a)
+    eps = 1e-6
+    fd = np.zeros((m.nv, m.nv))
+    for k in range(m.nv):
+        e = np.zeros(m.nv)
+        e[k] = eps
+        fd[:, k] = (sinew.rnea(m, d, sinew.integrate(m, q, e), v, a) - sinew.rnea(m, d, sinew.integrate(m, q, -e), v, a)) / (2 * eps)
+    np.testing.assert_allclose(dq, fd, atol=1e-5 * (1 + abs(fd).max()))
+    np.testing.assert_allclose(da, sinew.crba(m, d, q), atol=1e-12)
+    tau = sinew.rnea(m, d, q, v, a)
+    fq, fv, ftau = sinew.aba_derivatives(m, d, q, v, tau)
+    np.testing.assert_allclose(fq, -np.linalg.solve(da, dq), atol=1e-7 * (1 + abs(fq).max()))
+    np.testing.assert_allclose(fv, -np.linalg.solve(da, dv), atol=1e-7 * (1 + abs(fv).max()))
+    np.testing.assert_allclose(ftau, np.linalg.inv(da), atol=1e-8)

@@ -59,6 +59,12 @@ struct Data {
   std::vector<Matrix6> oYmat;  ///< per body world inertia as 6x6, then composite
   double kinetic_energy = 0.0, potential_energy = 0.0;
   VectorX tmp;  ///< scratch (nv)
+  // Derivatives (rnea_derivatives.hpp, aba_derivatives.hpp), world frame, 6 x nv each
+  Matrix6X dVdq, dAdq, dAdv, dFdq, dFdv, dFda;
+  std::vector<Vector6> oa_gf;    ///< world spatial acceleration minus gravity, per joint
+  std::vector<Vector6> of;       ///< world body force, then composite over the subtree
+  MatrixX dtau_dq, dtau_dv;      ///< partial derivatives of RNEA (nv x nv; d tau / d a is M), zeros kept as for M
+  MatrixX ddq_dq, ddq_dv;        ///< partial derivatives of forward dynamics; d qdd / d tau is Minv
 };
 
 }  // namespace sinew

@@ -1,0 +1,16 @@
+#pragma once
+// Analytic partial derivatives of forward dynamics qdd = FD(q, v, tau). Differentiating
+// ID(q, v, FD(q, v, tau)) = tau (Carpentier and Mansard, RSS 2018, section IV-C):
+//   d qdd / d q = -M^-1 d ID / d q,   d qdd / d v = -M^-1 d ID / d v,   d qdd / d tau = M^-1,
+// with the RNEA derivatives taken at (q, v, qdd). M^-1 comes from the sparse L^T D L factor and
+// the products are sparse solves (cholesky.hpp), so the cost is ABA + RNEA derivatives + O(nv^2 d).
+#include "sinew/model/configuration.hpp"
+#include "sinew/model/data.hpp"
+
+namespace sinew {
+
+/// data.ddq = FD(q, v, tau), data.ddq_dq, data.ddq_dv (nv x nv) and data.Minv = d qdd / d tau.
+/// Returns false (outputs NaN) if M is not positive definite.
+bool aba_derivatives(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau) noexcept;
+
+}  // namespace sinew
