@@ -29,3 +29,16 @@ if(benchmark_FOUND)
 else()
   message(STATUS "sinew: bench_kinematics not built (Google Benchmark not found)")
 endif()
+
+# Dynamics benchmark (dyn_bench.hpp): the same protocol, samples, model preparation and KDL/MuJoCo
+# plumbing as the kinematics one. dyn_kdl.cpp goes into the baseline-flags KDL library.
+target_sources(sinew_bench_kdl PRIVATE dyn_kdl.cpp)
+add_library(sinew_bench_dyn STATIC dyn_bench.cpp dyn_sinew.cpp dyn_mujoco.cpp)
+target_include_directories(sinew_bench_dyn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sinew_bench_dyn PUBLIC sinew sinew_bench_kin PRIVATE sinew_flags sinew_reference sinew_mujoco
+                                                                         sinew_bench_kdl)
+if(benchmark_FOUND)
+  add_executable(bench_dynamics bench_dynamics.cpp)
+  target_link_libraries(bench_dynamics PRIVATE sinew_bench_dyn sinew_bench_kin sinew_flags benchmark::benchmark)
+  target_compile_definitions(bench_dynamics PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+endif()

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_models.hpp"
 #include "kin_cases.hpp"
 #include "sinew/error.hpp"
 #include "urdf_edit.hpp"
@@ -25,25 +26,6 @@
 namespace {
 
 using namespace sinew::bench;
-
-struct BenchModel {
-  std::string name, file;
-  bool free_flyer;
-  std::vector<std::string> remove;  ///< links and joints removed before loading
-};
-
-const std::vector<BenchModel>& bench_models() {
-  static const std::vector<BenchModel> models = {
-      {"ur5", "ur5_robot.urdf", false, {}},
-      {"panda7",
-       "panda.urdf",
-       false,
-       {"panda_finger_joint1", "panda_finger_joint2", "panda_leftfinger", "panda_rightfinger"}},
-      {"solo12", "solo12.urdf", true, {}},
-      {"talos_reduced", "talos_reduced.urdf", true, {}},
-  };
-  return models;
-}
 
 struct Target {
   const char* model;
@@ -106,18 +88,6 @@ void print_tables(const std::vector<Prepared>& all, const char* how) {
   }
   std::fflush(stdout);
 }
-
-// Collects the median aggregate of every benchmark while printing as usual.
-class MedianCollector : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> median_ns;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs)
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-        median_ns[r.run_name.function_name] = r.GetAdjustedRealTime();  // unit: ns (set below)
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
 
 std::string case_name(const Prepared& p, const TimedCase& c) {
   return "kin/" + p.model.name + "/" + c.algorithm + "/" + library_name(c.library);

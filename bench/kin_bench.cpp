@@ -35,25 +35,6 @@ int choose_ee(const Model& model, const std::string& requested) {
   return frame;
 }
 
-// 1000 samples from one splitmix64 stream (seed 12345): q by random_configuration, then v and a
-// uniform in [-1, 1], sample after sample.
-std::shared_ptr<Samples> draw_samples(const Model& model) {
-  auto s = std::make_shared<Samples>();
-  s->nq = model.nq, s->nv = model.nv, s->count = kSamples;
-  s->q.resize(std::size_t(kSamples) * model.nq);
-  s->v.resize(std::size_t(kSamples) * model.nv);
-  s->a.resize(std::size_t(kSamples) * model.nv);
-  std::uint64_t seed = kSeed;
-  VectorX q(model.nq);
-  for (int k = 0; k < kSamples; ++k) {
-    random_configuration(model, seed, q);
-    std::copy(q.data(), q.data() + model.nq, s->q.begin() + std::ptrdiff_t(k) * model.nq);
-    for (int i = 0; i < model.nv; ++i) s->v[std::size_t(k) * model.nv + i] = 2.0 * uniform01(seed) - 1.0;
-    for (int i = 0; i < model.nv; ++i) s->a[std::size_t(k) * model.nv + i] = 2.0 * uniform01(seed) - 1.0;
-  }
-  return s;
-}
-
 // max |a - b| / max(1, max |b|) over the columns flagged in has_dof (rows per column: `rows`).
 double rel_diff(const std::vector<double>& a, const std::vector<double>& b, const std::vector<bool>& has_dof,
                 int rows) {
@@ -117,6 +98,25 @@ void cross_check(KinCases& out, const LibraryCases& sinew, const LibraryCases& o
 }
 
 }  // namespace
+
+// 1000 samples from one splitmix64 stream (seed 12345): q by random_configuration, then v and a
+// uniform in [-1, 1], sample after sample.
+std::shared_ptr<Samples> draw_samples(const Model& model) {
+  auto s = std::make_shared<Samples>();
+  s->nq = model.nq, s->nv = model.nv, s->count = kSamples;
+  s->q.resize(std::size_t(kSamples) * model.nq);
+  s->v.resize(std::size_t(kSamples) * model.nv);
+  s->a.resize(std::size_t(kSamples) * model.nv);
+  std::uint64_t seed = kSeed;
+  VectorX q(model.nq);
+  for (int k = 0; k < kSamples; ++k) {
+    random_configuration(model, seed, q);
+    std::copy(q.data(), q.data() + model.nq, s->q.begin() + std::ptrdiff_t(k) * model.nq);
+    for (int i = 0; i < model.nv; ++i) s->v[std::size_t(k) * model.nv + i] = 2.0 * uniform01(seed) - 1.0;
+    for (int i = 0; i < model.nv; ++i) s->a[std::size_t(k) * model.nv + i] = 2.0 * uniform01(seed) - 1.0;
+  }
+  return s;
+}
 
 KinCases make_kin_cases(const KinBenchOptions& options) {
   if (!(options.seconds_per_case > 0) || !std::isfinite(options.seconds_per_case))

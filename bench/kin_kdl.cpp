@@ -10,6 +10,7 @@
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
+#include "kdl_bench_chain.hpp"
 #include "kin_cases.hpp"
 
 namespace sinew::bench {
@@ -52,26 +53,9 @@ std::function<void(std::size_t)> batch(std::shared_ptr<State> s, F f) {
 // A fresh state per case, so that no two cases share solver workspaces.
 std::shared_ptr<State> make_state(const KdlSetup& setup, const KDL::Tree& tree, std::string& error) {
   auto s = std::make_shared<State>();
-  const std::string root = setup.root_link.empty() ? tree.getRootSegment()->first : setup.root_link;
-  if (!tree.getChain(root, setup.tip_link, s->chain)) {
-    error = "KDL: no chain " + root + " -> " + setup.tip_link;
-    return nullptr;
-  }
   const Samples& smp = *setup.samples;
   std::vector<int> q_index;
-  for (const KDL::Segment& seg : s->chain.segments) {
-    if (seg.getJoint().getType() == KDL::Joint::None) continue;
-    const std::string& name = seg.getJoint().getName();
-    const JointInfo* info = nullptr;
-    for (const JointInfo& j : setup.joints)
-      if (j.name == name) info = &j;
-    if (!info || info->nq != 1 || info->nv != 1) {
-      error = "KDL: chain joint " + name + " has no matching one-dof sinew joint";
-      return nullptr;
-    }
-    q_index.push_back(info->idx_q);
-    s->dof.push_back(info->idx_v);
-  }
+  if (!make_kdl_chain(setup, tree, s->chain, q_index, s->dof, error)) return nullptr;
   const unsigned nj = s->chain.getNrOfJoints();
   for (int k = 0; k < smp.count; ++k) {
     KDL::JntArray q(nj);
@@ -87,20 +71,47 @@ std::shared_ptr<State> make_state(const KdlSetup& setup, const KDL::Tree& tree, 
 
 }  // namespace
 
+bool parse_kdl_tree(const std::string& urdf_path, KDL::Tree& tree, std::string& error) {
+  bool parsed = false;
+  try {
+    parsed = kdl_parser::treeFromFile(urdf_path, tree);
+  } catch (const std::exception& e) {
+    error = std::string("KDL: ") + e.what();
+    return false;
+  }
+  if (!parsed) error = "KDL: cannot parse " + urdf_path;
+  return parsed;
+}
+
+bool make_kdl_chain(const KdlSetup& setup, const KDL::Tree& tree, KDL::Chain& chain, std::vector<int>& q_index,
+                    std::vector<int>& dof, std::string& error) {
+  const std::string root = setup.root_link.empty() ? tree.getRootSegment()->first : setup.root_link;
+  if (!tree.getChain(root, setup.tip_link, chain)) {
+    error = "KDL: no chain " + root + " -> " + setup.tip_link;
+    return false;
+  }
+  q_index.clear();
+  dof.clear();
+  for (const KDL::Segment& seg : chain.segments) {
+    if (seg.getJoint().getType() == KDL::Joint::None) continue;
+    const std::string& name = seg.getJoint().getName();
+    const JointInfo* info = nullptr;
+    for (const JointInfo& j : setup.joints)
+      if (j.name == name) info = &j;
+    if (!info || info->nq != 1 || info->nv != 1) {
+      error = "KDL: chain joint " + name + " has no matching one-dof sinew joint";
+      return false;
+    }
+    q_index.push_back(info->idx_q);
+    dof.push_back(info->idx_v);
+  }
+  return true;
+}
+
 LibraryCases make_kdl_cases(const KdlSetup& setup) {
   LibraryCases out;
   KDL::Tree tree;
-  bool parsed = false;
-  try {
-    parsed = kdl_parser::treeFromFile(setup.urdf_path, tree);
-  } catch (const std::exception& e) {
-    out.error = std::string("KDL: ") + e.what();
-    return out;
-  }
-  if (!parsed) {
-    out.error = "KDL: cannot parse " + setup.urdf_path;
-    return out;
-  }
+  if (!parse_kdl_tree(setup.urdf_path, tree, out.error)) return out;
   std::shared_ptr<State> states[4];
   for (auto& s : states)
     if (!(s = make_state(setup, tree, out.error))) return out;

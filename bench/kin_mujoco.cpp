@@ -7,23 +7,15 @@
 #include <cstring>
 
 #include "kin_cases.hpp"
+#include "mujoco_bench_model.hpp"
 #include "mujoco_urdf.hpp"
 
 namespace sinew::bench {
 namespace {
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
+using DataDeleter = MjDataDeleter;
 
-struct Shared {
-  std::unique_ptr<mjModel, ModelDeleter> model;
-  std::vector<std::vector<mjtNum>> qpos;  ///< samples in MuJoCo's qpos layout (w-first quaternions)
-  std::vector<int> dof_of_sinew;          ///< MuJoCo dof of each sinew dof (-1: none)
-  std::vector<bool> comparable;           ///< sinew dof whose column means the same in both
+struct Shared : MujocoBenchModel {
   int ee_body = 0;
   mjtNum ee_offset[3] = {0, 0, 0};
 };
@@ -98,30 +90,31 @@ const JointInfo* find_joint(const MujocoSetup& setup, const char* name) {
 
 }  // namespace
 
-LibraryCases make_mujoco_cases(const MujocoSetup& setup) {
-  LibraryCases out;
+bool load_mujoco_bench_model(const std::string& urdf_path, bool free_flyer, const std::vector<JointInfo>& joints,
+                             const Samples& smp, MujocoBenchModel& out, std::string& error) {
+  MujocoSetup setup;
+  setup.joints = joints;
   reference::MujocoUrdfOptions opt;
-  opt.free_flyer = setup.free_flyer;
+  opt.free_flyer = free_flyer;
   opt.fuse_static = true;
   std::string path;
   try {
-    path = reference::write_mujoco_urdf(setup.urdf_path, opt);
+    path = reference::write_mujoco_urdf(urdf_path, opt);
   } catch (const std::exception& e) {
-    out.error = std::string("MuJoCo: ") + e.what();
-    return out;
+    error = std::string("MuJoCo: ") + e.what();
+    return false;
   }
   char err[1000] = "";
   mjModel* raw = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
   std::remove(path.c_str());
   if (!raw) {
-    out.error = std::string("MuJoCo: ") + err;
-    return out;
+    error = std::string("MuJoCo: ") + err;
+    return false;
   }
-  auto shared = std::make_shared<Shared>();
+  MujocoBenchModel* shared = &out;
   shared->model.reset(raw);
   mjModel* m = raw;
   m->opt.disableflags |= mjDSBL_CONTACT;
-  const Samples& smp = *setup.samples;
 
   // Joint correspondence by name; MuJoCo's joint order may differ from sinew's.
   shared->dof_of_sinew.assign(smp.nv, -1);
@@ -133,10 +126,11 @@ LibraryCases make_mujoco_cases(const MujocoSetup& setup) {
     const int nq = type == mjJNT_FREE ? 7 : type == mjJNT_BALL ? 4 : 1;
     if (!info || info->nq != nq || info->free_flyer != (type == mjJNT_FREE)) {
       const char* n = mj_id2name(m, mjOBJ_JOINT, j);
-      out.error = std::string("MuJoCo: joint ") + (n ? n : "?") + " has no matching sinew joint";
-      return out;
+      error = std::string("MuJoCo: joint ") + (n ? n : "?") + " has no matching sinew joint";
+      return false;
     }
     of_mj[j] = info;
+    shared->joint_of_mj.push_back(*info);
     for (int k = 0; k < info->nv; ++k) {
       shared->dof_of_sinew[info->idx_v + k] = m->jnt_dofadr[j] + k;
       // hinge and slide columns mean the same in both; MuJoCo's free and ball velocities do not
@@ -161,6 +155,16 @@ LibraryCases make_mujoco_cases(const MujocoSetup& setup) {
     }
     shared->qpos.push_back(std::move(q));
   }
+  return true;
+}
+
+LibraryCases make_mujoco_cases(const MujocoSetup& setup) {
+  LibraryCases out;
+  auto shared = std::make_shared<Shared>();
+  if (!load_mujoco_bench_model(setup.urdf_path, setup.free_flyer, setup.joints, *setup.samples, *shared, out.error))
+    return out;
+  mjModel* m = shared->model.get();
+  const Samples& smp = *setup.samples;
   // EE: a point fixed to the body of the joint carrying the EE frame (fused bodies keep that frame).
   if (!setup.ee_joint.empty()) {
     const int j = mj_name2id(m, mjOBJ_JOINT, setup.ee_joint.c_str());

@@ -110,6 +110,43 @@ def test_strict_refuses_talos_inertia():
     assert p.returncode == 1 and "triangle inequality" in p.stderr
 
 
+def test_bench_dyn_json():
+    # tiny run time; only the fields and the rows are checked, never the timings
+    p = run("bench", "dyn", "ur5", "--json", "--seconds", "0.005", check=False)
+    if p.returncode != 0 and "built without the benchmarks" in p.stderr:
+        pytest.skip("built without benchmarks")
+    assert p.returncode == 0, p.stderr
+    out = json.loads(p.stdout)
+    assert out["free_flyer"] is False
+    rows = {r["algorithm"]: r for r in out["rows"]}
+    assert {"rnea", "nle", "gravity", "crba", "cholesky_solve", "minverse", "aba", "centroidal"} <= set(rows)
+    for r in rows.values():
+        assert set(r) >= {"algorithm", "sinew_ns", "kdl_ns", "mujoco_ns"}
+        assert r["sinew_ns"] > 0
+    # KDL and MuJoCo run where they have the call, null elsewhere
+    assert rows["rnea"]["kdl_ns"] > 0 and rows["rnea"]["mujoco_ns"] > 0
+    assert rows["aba"]["kdl_ns"] > 0 and rows["aba"]["mujoco_ns"] > 0
+    assert rows["gravity"]["mujoco_ns"] is None
+    assert rows["minverse"]["kdl_ns"] is None and rows["minverse"]["mujoco_ns"] is None
+
+
+def test_bench_dyn_free_flyer_json_has_no_kdl():
+    p = run("bench", "dyn", "solo12", "--free-flyer", "--json", "--seconds", "0.005", check=False)
+    if p.returncode != 0 and "built without the benchmarks" in p.stderr:
+        pytest.skip("built without benchmarks")
+    assert p.returncode == 0, p.stderr
+    out = json.loads(p.stdout)
+    assert out["free_flyer"] is True
+    for r in out["rows"]:
+        assert r["kdl_ns"] is None and r["sinew_ns"] > 0
+    assert {r["algorithm"] for r in out["rows"] if r["mujoco_ns"] is not None} == {"rnea", "nle", "crba", "cholesky_solve", "aba"}
+
+
+def test_bench_dyn_rejects_bad_seconds():
+    p = run("bench", "dyn", "ur5", "--seconds", "0", check=False)
+    assert p.returncode != 0
+
+
 def test_bench_kin_json():
     p = run("bench", "kin", "ur5", "--json", "--seconds", "0.02", check=False)
     if p.returncode != 0 and "built without the benchmarks" in p.stderr:
