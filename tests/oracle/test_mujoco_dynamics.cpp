@@ -33,11 +33,14 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <cstdint>
 #include <cstdio>
 
 #include "mujoco_urdf.hpp"
 #include "oracle_common.hpp"
+#include "sinew/dynamics/aba.hpp"
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/dynamics/rnea.hpp"
 
@@ -258,6 +261,45 @@ TEST_P(MujocoDynamicsOracle, MatchesMujocoWithUrdfInertias) {
                 "%.2f nle %.2f gravity %.2f\n",
                 GetParam().label().c_str(), inertia_change_, tol, e.tau / inertia_change_, e.M / inertia_change_,
                 e.h / inertia_change_, e.g / inertia_change_);
+}
+
+// Forward dynamics (beyond the brief's list, same alignment): aba(q, v, tau) against mj_forward with
+// qfrc_applied = T^-T tau and constraints and passive forces disabled, qdd = T^-1 (qacc - Tdot v).
+// MuJoCo's inertias, 1e-9 relative to |qdd|. qdd = M^-1 (tau - h) amplifies rounding by the
+// conditioning of M, which is printed (measured: at most 6e3, talos_reduced_ff; error 4e-14).
+TEST_P(MujocoDynamicsOracle, ForwardDynamicsMatchesMjForward) {
+  m_->opt.disableflags |= mjDSBL_CONSTRAINT | mjDSBL_PASSIVE | mjDSBL_CONTACT | mjDSBL_EQUALITY | mjDSBL_LIMIT;
+  const Model& model = model_mj_;
+  Data data(model);
+  const int nv = model.nv;
+  VectorX q(model.nq), v(nv), tau(nv), Tdv(nv);
+  MatrixX T(nv, nv);
+  double worst = 0, worst_cond = 0;
+  std::uint64_t seed = 9001 + static_cast<std::uint64_t>(GetParam().free_flyer);
+  for (int s = 0; s < kSamples; ++s) {
+    sample_configuration(model, seed, q);
+    for (int k = 0; k < nv; ++k) v[k] = 2 * uniform01(seed) - 1;
+    for (int k = 0; k < nv; ++k) tau[k] = 20 * uniform01(seed) - 10;
+    set_qpos(q);
+    mj_kinematics(m_, d_);
+    velocity_map(v, T, Tdv);
+    Eigen::Map<VectorX>(d_->qvel, nv) = T * v;
+    Eigen::Map<VectorX>(d_->qfrc_applied, nv) = T * tau;  // T^-T = T: orthogonal blocks
+    mj_forward(m_, d_);
+    ASSERT_EQ(d_->nefc, 0);
+    const VectorX qdd_ref = T.transpose() * (Eigen::Map<const VectorX>(d_->qacc, nv) - Tdv);
+    const VectorX& qdd = aba(model, data, q, v, tau);
+    const Eigen::SelfAdjointEigenSolver<MatrixX> eig(crba(model, data, q));
+    const double cond = eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff();
+    worst_cond = std::max(worst_cond, cond);
+    const double tol = kTol;
+    const double e = rel_err(qdd, qdd_ref);
+    worst = std::max(worst, e);
+    ASSERT_LE(e, tol) << "aba, sample " << s << ", cond(M) " << cond << "\nsinew  " << qdd.transpose() << "\nMuJoCo "
+                      << qdd_ref.transpose();
+  }
+  std::printf("[ max error ] %-28s %-18s aba %.3e (max cond(M) %.2e)\n", GetParam().label().c_str(), "MuJoCo inertias",
+              worst, worst_cond);
 }
 
 INSTANTIATE_TEST_SUITE_P(oracle_mujoco_dynamics, MujocoDynamicsOracle, testing::ValuesIn(all_model_cases()),
