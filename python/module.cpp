@@ -4,6 +4,8 @@
 
 namespace sinew::python {
 
+void bind_rt(pybind11::module_& m);  // python/bind_rt.cpp: sinew.rt and sinew.fieldbus
+
 int frame_index(const Model& m, const FrameArg& f) {
   if (const auto* s = std::get_if<std::string>(&f)) return m.frame_id(*s);
   const int i = std::get<int>(f);
@@ -47,4 +49,5 @@ PYBIND11_MODULE(sinew, m) {
   sinew::python::bind_kinematics(m);
   sinew::python::bind_dynamics(m);
   sinew::python::bind_qp(m);
+  sinew::python::bind_rt(m);
 }

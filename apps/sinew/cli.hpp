@@ -36,5 +36,6 @@ void setup_qp(CLI::App& app);
 void add_bench_qp(CLI::App& bench);  ///< `sinew bench qp FILE` (apps/sinew/qp.cpp)
 void setup_dyn(CLI::App& app);
 void setup_rt_check(CLI::App& app);
+void setup_bus(CLI::App& app);
 
 }  // namespace sinew::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   sinew::cli::setup_bench(app);
   sinew::cli::setup_qp(app);
   sinew::cli::setup_rt_check(app);
+  sinew::cli::setup_bus(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

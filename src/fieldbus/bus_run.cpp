@@ -31,13 +31,18 @@ BusRunResult run_bus(const BusRunOptions& o) {
   if (o.transport != "veth" && o.transport != "sim" && o.transport != "auto")
     throw ArgumentError("transport must be veth, sim or auto, not '" + o.transport + "'");
   if (o.transport == "veth" && !veth_available(why)) throw FieldbusError("veth bus: " + why);
+  int master_cpu = o.master_cpu, slave_cpu = o.slave_cpu;
+  if (master_cpu < 0 && slave_cpu < 0 && std::thread::hardware_concurrency() >= 2) {
+    master_cpu = static_cast<int>(std::thread::hardware_concurrency()) - 1;  // master and slaves on their own CPUs
+    slave_cpu = 0;
+  }
   SimBus bus(o.drives);
   std::unique_ptr<VethPair> pair;
   std::unique_ptr<SlaveServer> server;
   std::unique_ptr<Transport> tr;
   if (veth) {
     pair = std::make_unique<VethPair>();
-    server = std::make_unique<SlaveServer>(bus, pair->slave_if(), pair->netns(), std::max(0, o.priority - 1), o.slave_cpu,
+    server = std::make_unique<SlaveServer>(bus, pair->slave_if(), pair->netns(), std::max(0, o.priority - 1), slave_cpu,
                                            o.busy_poll);
     auto sock = std::make_unique<RawSocketTransport>(pair->master_if());
     sock->set_busy_poll(o.busy_poll);
@@ -65,7 +70,7 @@ BusRunResult run_bus(const BusRunOptions& o) {
   rt::Loop loop({.period_ns = o.period_ns, .cycles = o.duration_ns / o.period_ns, .watchdog_misses = 0});
   std::atomic<bool> done{false};
   std::thread rt_thread([&] {
-    rt::RtSetup setup({.priority = o.priority, .cpu = o.master_cpu, .lock_memory = true, .dma_latency = true});
+    rt::RtSetup setup({.priority = o.priority, .cpu = master_cpu, .lock_memory = true, .dma_latency = true});
     res.warnings = setup.warnings();
     loop.run([&](rt::Cycle& c) noexcept {
       const double t = static_cast<double>(c.index) * static_cast<double>(o.period_ns) * 1e-9;

@@ -25,7 +25,8 @@ Master::Master(Transport& t, MasterConfig cfg) : t_(t), cfg_(std::move(cfg)) {
 int Master::exchange(Command cmd, std::uint16_t adp, std::uint16_t ado, void* data, std::uint16_t len) {
   for (int attempt = 0; attempt < 3; ++attempt) {
     FrameBuilder fb(tx_);
-    const std::uint8_t idx = ++seq_;
+    seq_ = static_cast<std::uint8_t>(seq_ % 0x7F + 1);  // 1..0x7F; cyclic frames use 0x80..0xFF
+    const std::uint8_t idx = seq_;
     fb.add(cmd, idx, adp, ado, len, data);
     if (!t_.send({tx_.data(), fb.size()})) continue;
     const rt::Nanos deadline = t_.now() + 20 * rt::kMilli;
@@ -69,7 +70,8 @@ int Master::scan() {
                  static_cast<std::uint16_t>(tx >> 16)};
     if (!(sii_read32(i, sii::MailboxProtocol) & sii::ProtocolCoE))
       throw FieldbusError("slave " + std::to_string(i) + ": no CoE mailbox in its SII");
-    log_.push_back("slave " + std::to_string(i) + ": station " + hex(s.station) + ", vendor " + hex(s.identity.vendor, 8) +
+    if (i < 2 || i == n - 1)
+      log_.push_back("slave " + std::to_string(i) + ": station " + hex(s.station) + ", vendor " + hex(s.identity.vendor, 8) +
                    ", product " + hex(s.identity.product, 8) + ", serial " + std::to_string(s.identity.serial));
   }
   return n;
@@ -107,10 +109,7 @@ void Master::request_state(int i, AlState want) {
   for (int poll = 0; poll < 50; ++poll) {
     std::uint8_t st[6] = {};
     if (exchange(Command::FPRD, station, reg::AlStatus, st, 6) != 1) continue;
-    if ((st[0] & 0x0F) == static_cast<std::uint8_t>(want) && !(st[0] & kAlError)) {
-      log_.push_back("slave " + std::to_string(i) + ": " + to_string(want));
-      return;
-    }
+    if ((st[0] & 0x0F) == static_cast<std::uint8_t>(want) && !(st[0] & kAlError)) return;
     if (st[0] & kAlError)
       throw FieldbusError("slave " + std::to_string(i) + ": refused " + to_string(want) + ", AL status code " +
                           hex(get16(st + 4)) + " (" + al_code_text(get16(st + 4)) + ")");
@@ -164,10 +163,12 @@ void Master::configure() {
     exchange(Command::FPWR, s.station, reg::Sm0, sm, 16);
     request_state(i, AlState::PreOp);
   }
+  log_.push_back(std::to_string(slave_count()) + " slaves: INIT -> PRE-OP (mailbox on SM0 / SM1)");
   configure_process_data();
   if (cfg_.distributed_clocks) configure_dc();
   build_cyclic_frames();
   for (int i = 0; i < slave_count(); ++i) request_state(i, AlState::SafeOp);
+  log_.push_back(std::to_string(slave_count()) + " slaves: PRE-OP -> SAFE-OP (PDO mapping 0x1600 / 0x1A00 by SDO, SM2 / SM3, FMMU)");
 }
 
 void Master::configure_process_data() {

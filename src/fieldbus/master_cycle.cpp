@@ -9,7 +9,8 @@
 namespace sinew::fieldbus {
 
 namespace {
-constexpr std::uint8_t kIdxCyclic = 0xF0;  // datagram index of cyclic frames (bring-up uses 1..0xEF)
+constexpr std::uint8_t kIdxCyclic = 0x80;  // cyclic frames: 0x80 | cycle mod 128 (bring-up: 1..0x7F)
+constexpr std::size_t kFirstIndex = kEthHeader + kEcatHeader + 1;  // index byte of the first datagram
 constexpr int kFixed = 3;                  // FRMW, LRW, BRD
 }  // namespace
 
@@ -141,6 +142,8 @@ CycleResult Master::cycle() noexcept {
   const bool diag = faulted_;
   write_outputs(diag);
   const std::size_t len = diag ? diag_len_ : cyclic_len_;
+  const auto idx = static_cast<std::uint8_t>(kIdxCyclic | (counters_.cycles & 0x7F));
+  tx_[kFirstIndex] = idx;  // a late answer to an earlier cycle is not taken for this one
   const rt::Nanos t0 = t_.now();
   if (!t_.send({tx_.data(), len})) {
     ++counters_.send_errors;
@@ -153,7 +156,7 @@ CycleResult Master::cycle() noexcept {
     const int n = left > 0 ? t_.receive(rx_, left) : 0;
     if (n <= 0) break;
     nd = parse_frame({rx_.data(), static_cast<std::size_t>(n)}, d);
-    if (nd >= kFixed && d[0].index == kIdxCyclic && d[1].cmd == Command::LRW) break;
+    if (nd >= kFixed && d[0].index == idx && d[1].cmd == Command::LRW) break;
     nd = -1;  // a stale or foreign frame
   }
   r.rtt_ns = t_.now() - t0;
