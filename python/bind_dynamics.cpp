@@ -7,6 +7,7 @@
 #include "sinew/dynamics/actuators.hpp"
 #include "sinew/dynamics/centroidal.hpp"
 #include "sinew/dynamics/cholesky.hpp"
+#include "sinew/dynamics/contact_dynamics.hpp"
 #include "sinew/dynamics/coriolis.hpp"
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/dynamics/energy.hpp"
@@ -35,6 +36,18 @@ std::vector<Force> wrenches(const Model& m, const RowMatrixX6& F) {
 }
 
 Vector6 force6(const Force& f) { return f.vector(); }
+
+std::vector<RigidContact> contacts_arg(const Model& m, const std::vector<FrameArg>& frames, const std::string& type) {
+  if (type != "point" && type != "frame") throw ArgumentError("contact type must be 'point' or 'frame', got '" + type + "'");
+  std::vector<RigidContact> out;
+  for (const FrameArg& f : frames)
+    out.push_back({frame_index(m, f), type == "point" ? RigidContact::Type::Point : RigidContact::Type::Frame});
+  return out;
+}
+
+void check_status(ContactStatus st) {
+  if (st != ContactStatus::Ok) throw Error(std::string("contact dynamics: ") + contact_status_name(st));
+}
 }  // namespace
 
 void bind_dynamics(py::module_& m) {
@@ -144,6 +157,33 @@ void bind_dynamics(py::module_& m) {
     return py::make_tuple(MatrixX(d.ddq_dq), MatrixX(d.ddq_dv), MatrixX(d.Minv));
   }, py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), py::arg("tau"),
      "(dqdd/dq, dqdd/dv, dqdd/dtau = M^-1), analytic");
+  m.def("contact_forward_dynamics",
+        [](const Model& mm, Data& d, const VectorX& q, const VectorX& v, const VectorX& tau,
+           const std::vector<FrameArg>& frames, const std::string& type, double damping) {
+          check_qv(mm, d, q, &v);
+          mm.check_v(tau.size(), "tau");
+          const auto contacts = contacts_arg(mm, frames, type);
+          ContactWorkspace ws(mm, 6 * static_cast<int>(contacts.size()));
+          contact_jacobian(mm, d, q, v, contacts, ws);
+          check_status(contact_forward_dynamics(mm, d, q, v, tau, ws, damping));
+          return py::make_tuple(VectorX(d.ddq), VectorX(ws.f.head(ws.rows)), MatrixX(ws.Jc.topRows(ws.rows)));
+        },
+        py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), py::arg("tau"), py::arg("frames"),
+        py::arg("type") = "point", py::arg("damping") = 0.0,
+        "(qdd, contact forces, Jc) with the frames held rigidly ('point': 3 rows, 'frame': 6 rows, world axes)");
+  m.def("impulse_dynamics",
+        [](const Model& mm, Data& d, const VectorX& q, const VectorX& v_minus, const std::vector<FrameArg>& frames,
+           double restitution, const std::string& type, double damping) {
+          check_qv(mm, d, q, &v_minus);
+          const auto contacts = contacts_arg(mm, frames, type);
+          ContactWorkspace ws(mm, 6 * static_cast<int>(contacts.size()));
+          contact_jacobian(mm, d, q, v_minus, contacts, ws);
+          VectorX vp(mm.nv);
+          check_status(impulse_dynamics(mm, d, q, v_minus, restitution, ws, vp, damping));
+          return py::make_tuple(vp, VectorX(ws.f.head(ws.rows)));
+        },
+        py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v_minus"), py::arg("frames"), py::arg("restitution") = 0.0,
+        py::arg("type") = "point", py::arg("damping") = 0.0, "(v_plus, impulses): Jc v_plus = -e Jc v_minus");
   m.def("joint_friction_torque", [](const Model& mm, const VectorX& v, double smooth_velocity) {
     mm.check_v(v.size());
     VectorX out(mm.nv);

@@ -115,3 +115,20 @@ def test_derivatives_against_finite_differences():
     np.testing.assert_allclose(fq, -np.linalg.solve(da, dq), atol=1e-7 * (1 + abs(fq).max()))
     np.testing.assert_allclose(fv, -np.linalg.solve(da, dv), atol=1e-7 * (1 + abs(fv).max()))
     np.testing.assert_allclose(ftau, np.linalg.inv(da), atol=1e-8)
+
+
+def test_contact_and_impulse_dynamics():
+    m = load("solo12.urdf", free_flyer=True)
+    d = sinew.Data(m)
+    q = sinew.random_configuration(m, 4)
+    rng = np.random.default_rng(1)
+    v, tau = rng.uniform(-1, 1, m.nv), rng.uniform(-2, 2, m.nv)
+    feet = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
+    qdd, f, J = sinew.contact_forward_dynamics(m, d, q, v, tau, feet)
+    assert f.shape == (12,) and J.shape == (12, m.nv)
+    M = sinew.crba(m, d, q)
+    np.testing.assert_allclose(M @ qdd + sinew.nonlinear_effects(m, d, q, v), tau + J.T @ f, atol=1e-8)
+    vp, imp = sinew.impulse_dynamics(m, d, q, v, feet, restitution=0.0)
+    np.testing.assert_allclose(J @ vp, 0, atol=1e-10)
+    with pytest.raises(ValueError, match="contact type"):
+        sinew.contact_forward_dynamics(m, d, q, v, tau, feet, type="plane")
