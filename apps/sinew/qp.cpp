@@ -52,7 +52,7 @@ void run_qp(const QpArgs& a) {
 nlohmann::json stats_json(const qp::bench::RunStats& s) {
   return {{"median_us", s.median_us},         {"p99_us", s.p99_us},
           {"max_us", s.max_us},               {"mean_iterations", s.mean_iterations},
-          {"max_iterations", s.max_iterations}, {"failures", s.failures},
+          {"max_iterations", s.max_iterations}, {"failures", s.failures}, {"refactored_ticks", s.refactored},
           {"max_primal_residual", s.max_primal_residual}, {"max_dual_residual", s.max_dual_residual}};
 }
 

@@ -42,15 +42,15 @@ void BM_Sequence(benchmark::State& state, const char* name, bool warm) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::printf("%-12s %-5s %9s %9s %9s %8s %6s %9s %9s | %9s %-20s %7s\n", "sequence", "start", "median_us", "p99_us",
-              "max_us", "mean_it", "fails", "max_prim", "max_dual", "anchor_us", "fastest anchor", "ratio");
+  std::printf("%-12s %-5s %9s %9s %9s %8s %6s %6s %9s %9s | %9s %-20s %7s\n", "sequence", "start", "median_us", "p99_us",
+              "max_us", "mean_it", "refact", "fails", "max_prim", "max_dual", "anchor_us", "fastest anchor", "ratio");
   for (const Anchor& a : kAnchors) {
     const bench::Sequence seq = bench::load_sequence(data_file(a.name));
     const bench::Reference ref = bench::load_reference(std::string(SINEW_QP_DATA_DIR) + "/ref/" + a.name + ".ref", seq.n);
     for (bool warm : {true, false}) {
       const bench::RunStats st = bench::run_sequence(seq, warm, 5, &ref);
-      std::printf("%-12s %-5s %9.1f %9.1f %9.1f %8.2f %6d %9.1e %9.1e | %9.1f %-20s %7.2f\n", a.name, warm ? "warm" : "cold",
-                  st.median_us, st.p99_us, st.max_us, st.mean_iterations, st.failures, st.max_primal_residual,
+      std::printf("%-12s %-5s %9.1f %9.1f %9.1f %8.2f %6d %6d %9.1e %9.1e | %9.1f %-20s %7.2f\n", a.name, warm ? "warm" : "cold",
+                  st.median_us, st.p99_us, st.max_us, st.mean_iterations, st.refactored, st.failures, st.max_primal_residual,
                   st.max_dual_residual, a.fastest_us, a.fastest, st.median_us / a.fastest_us);
     }
   }

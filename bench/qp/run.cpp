@@ -36,6 +36,7 @@ RunStats run_sequence(const Sequence& s, bool warm, int passes, const Reference*
       best = std::min(best, std::chrono::duration<double, std::micro>(t1 - t0).count());
       if (pass > 0) continue;
       total_iterations += r.iterations;
+      st.refactored += r.refinements < 0;
       st.max_iterations = std::max(st.max_iterations, r.iterations);
       if (r.status != Status::Solved || !(r.primal_residual <= 1e-9) || !(r.dual_residual <= 1e-9)) {
         ++st.failures;

@@ -15,6 +15,7 @@ struct RunStats {
   double mean_iterations = 0;
   int max_iterations = 0;
   int failures = 0;                 // status other than Solved, or residuals above 1e-9
+  int refactored = 0;               // ticks that factored H (not hot-started)
   double max_primal_residual = 0;   // over the ticks that did not fail
   double max_dual_residual = 0;
   double max_rel_gap = 0;           // |f - f_best| / max(1, f_best) against the reference, if given

@@ -35,7 +35,9 @@ Solver::Solver(int n, int m_eq, int m_in)
       zdir_(Vector::Zero(n)), r_(Vector::Zero(n)), u_(Vector::Zero(n)), Cx_(Vector::Zero(m_in)),
       xprev_(Vector::Zero(n)), tmp_(Vector::Zero(n)), act_(IndexVector::Zero(n)), side_(IndexVector::Zero(n)),
       in_ws_(IndexVector::Zero(m_eq + m_in + n)), redundant_(IndexVector::Zero(m_eq)),
-      warm_act_(IndexVector::Zero(n)), warm_side_(IndexVector::Zero(n)) {}
+      warm_act_(IndexVector::Zero(n)), warm_side_(IndexVector::Zero(n)), ue_(Vector::Zero(m_eq)),
+      ui_(Vector::Zero(m_in)), ub_(Vector::Zero(n)), f_(Vector::Zero(n)), e_(Vector::Zero(n)),
+      xold_(Vector::Zero(n)), uold_(Vector::Zero(n)) {}
 
 // ---- constraint access: code k, side +1 (n^T x >= lo) or -1 (-n^T x >= -up) ----
 
@@ -247,6 +249,81 @@ Status Solver::iterate() noexcept {
   }
 }
 
+// Hot start: the working set of the previous solve, refined on the new data with the old factor
+//   f = N_W u - H x - g,  e = b_W - N_W^T x,   K_old [dx; du] = [f; e]:
+//   dx = J1 R^-T e + J2 J2^T f,   du = R^-1 (R^-T e - J1^T f)
+bool Solver::hot_start(Result& r) noexcept {
+  const Problem& p = *p_;
+  const int n = n_, q = q_;
+  const auto JT = JT_.topLeftCorner(n, n);
+  const auto R = R_.topLeftCorner(q, q).triangularView<Eigen::Upper>();
+  auto x = x_.head(n);
+  auto f = f_.head(n);
+  auto e = e_.head(q);
+  auto ue = ue_.head(me_), ui = ui_.head(mi_), ub = ub_.head(n);
+  // start from the linear extrapolation of the last two solutions when both had this working set
+  for (int i = 0; i < n; ++i) std::swap(x[i], xold_[i]);
+  for (int j = 0; j < q; ++j) std::swap(u_[j], uold_[j]);
+  if (extrapolate_) {
+    x = 2 * xold_.head(n) - x;
+    u_.head(q) = 2 * uold_.head(q) - u_.head(q);
+  } else {
+    x = xold_.head(n);
+    u_.head(q) = uold_.head(q);
+  }
+  extrapolate_ = false;
+  double prev_res = kInf;
+  for (int step = 0;; ++step) {
+    ue.setZero(), ui.setZero(), ub.setZero();
+    for (int j = 0; j < q; ++j) {
+      const int k = act_[j];
+      if (k < me_) ue[k] = u_[j];
+      else if (k < me_ + mi_) ui[k - me_] = side_[j] * u_[j];
+      else ub[k - me_ - mi_] = side_[j] * u_[j];
+    }
+    f.noalias() = -(p.H.selfadjointView<Eigen::Lower>() * x);
+    f -= p.g;
+    f += ub;
+    f.noalias() += p.A.transpose() * ue;
+    f.noalias() += p.C.transpose() * ui;
+    Cx_.head(mi_).noalias() = p.C * x;
+    for (int j = 0; j < q; ++j) {
+      const int k = act_[j], s = side_[j];
+      const double nx = k < me_ ? p.A.row(k).dot(x) : k < me_ + mi_ ? s * Cx_[k - me_] : s * x[k - me_ - mi_];
+      e[j] = rhs(k, s) - nx;
+    }
+    const double res = std::max(f.lpNorm<Eigen::Infinity>(), q ? e.lpNorm<Eigen::Infinity>() : 0.0);
+    if (res <= settings.refine_tol) {
+      r.refinements = step;
+      break;
+    }
+    // give up early when the contraction seen so far cannot reach refine_tol in the steps left
+    const int left = settings.max_refinements - step;
+    if (left <= 0 || !std::isfinite(res)) return false;
+    if (step >= 2 && res > settings.refine_tol * std::pow(prev_res / res, left)) return false;
+    prev_res = res;
+    auto h = d_.head(n);
+    h.noalias() = JT * f;
+    auto w = zdir_.head(n);
+    w.head(q) = e;
+    R.transpose().solveInPlace(w.head(q));
+    w.tail(n - q) = h.tail(n - q);
+    x.noalias() += JT.transpose() * w;
+    r_.head(q) = w.head(q) - h.head(q);
+    R.solveInPlace(r_.head(q));
+    u_.head(q) += r_.head(q);
+  }
+  // optimal for the new problem: multipliers of the inequalities >= 0, nothing else violated
+  for (int j = n_eq_active_; j < q; ++j)
+    if (u_[j] < 0) return false;
+  for (int j = 0; j < n_redundant_; ++j)
+    if (std::abs(p.A.row(redundant_[j]).dot(x) - p.b[redundant_[j]]) > 100 * settings.feasibility_tol * (1 + std::abs(p.b[redundant_[j]])))
+      return false;
+  int k = -1, side = 1;
+  extrapolate_ = !most_violated(k, side);
+  return extrapolate_;
+}
+
 void Solver::fill_result(Result& r) const noexcept {
   r.x = x_.head(n_);
   r.y.setZero();
@@ -271,14 +348,22 @@ Status Solver::solve(const Problem& p, Result& r) noexcept {
   p_ = &p;
   n_ = p.n(), me_ = p.m_eq(), mi_ = p.m_in();
   if (r.x.size() != n_ || r.y.size() != me_ || r.z.size() != mi_) r = Result(n_, me_, mi_);
+  r.refinements = -1;
   if (!fits || p.H.rows() != n_ || p.A.cols() != n_ || p.C.cols() != n_ || (p.has_bounds() && p.x_min.size() != n_)) {
-    warm_valid_ = false;
+    warm_valid_ = factor_valid_ = false;
     return r.status = Status::InvalidInput;
   }
+  if (warm && factor_valid_ && settings.max_refinements > 0 && hot_start(r)) {
+    fill_result(r);
+    r.status = Status::Solved;
+    kkt_residuals(p, r, tmp_);
+    return r.status;
+  }
+  r.refinements = -1;  // refactored
   At_.topLeftCorner(n_, me_) = p.A.transpose();
   Ct_.topLeftCorner(n_, mi_) = p.C.transpose();
   if (!factor(p)) {
-    warm_valid_ = false;
+    warm_valid_ = factor_valid_ = false;
     return r.status = Status::NotConvex;
   }
   if (!warm) xprev_.head(n_).setZero();
@@ -304,6 +389,8 @@ Status Solver::solve(const Problem& p, Result& r) noexcept {
   warm_q_ = 0;
   for (int j = n_eq_active_; j < q_; ++j) warm_act_[warm_q_] = act_[j], warm_side_[warm_q_++] = side_[j];
   warm_valid_ = s != Status::InvalidInput && s != Status::NotConvex;
+  factor_valid_ = s == Status::Solved && rho_ == 0;
+  extrapolate_ = false;
   fill_result(r);
   r.iterations = iterations_;
   r.status = s;

@@ -17,7 +17,7 @@ TEST_P(Sequences, EveryTickSolvedWarmAndCold) {
   cold.settings.warm_start = false;
   Result rw(seq.n, seq.m_eq, seq.m_in), rc(seq.n, seq.m_eq, seq.m_in);
   Problem p;
-  int warm_changes = 0, over3 = 0, exact_ticks = 0;
+  int warm_changes = 0, over3 = 0, exact_ticks = 0, hot = 0;
   for (int k = 0; k < seq.n_ticks; ++k) {
     const double c0 = seq.tick(k, p);
     warm.solve(p, rw);
@@ -43,10 +43,12 @@ TEST_P(Sequences, EveryTickSolvedWarmAndCold) {
       }
     }
     EXPECT_NEAR(rw.objective, rc.objective, 1e-9 * std::max(1.0, std::abs(rc.objective)));
-    if (k > 0) warm_changes += rw.iterations, over3 += rw.iterations > 3;
+    if (k > 0) warm_changes += rw.iterations, over3 += rw.iterations > 3, hot += rw.refinements >= 0;
+    EXPECT_EQ(rc.refinements, -1);  // a cold solve always factors
   }
   EXPECT_LE(over3, seq.n_ticks / 20);
-  EXPECT_GE(exact_ticks, 200);  // most warm ticks need 0 to 3 active-set changes
+  EXPECT_GE(exact_ticks, 200);
+  EXPECT_GE(hot, seq.n_ticks / 2);  // most warm ticks reuse the previous factor (hot start)  // most warm ticks need 0 to 3 active-set changes
   RecordProperty("warm_active_set_changes", warm_changes);
 }
 

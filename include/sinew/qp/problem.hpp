@@ -59,6 +59,8 @@ struct Settings {
   int max_prox_iterations = 200;
   bool force_prox = false;
   bool warm_start = true;           ///< start from the active set of the previous solve
+  int max_refinements = 6;          ///< hot start: refinement steps with the previous factor (0: off)
+  double refine_tol = 1e-10;        ///< hot start: KKT residual at which refinement has converged
 };
 
 struct Result {
@@ -70,6 +72,7 @@ struct Result {
   IndexVector active_bound;  ///< n: the same for the bounds
   int iterations = 0;        ///< active-set changes (additions and removals)
   int prox_iterations = 0;   ///< proximal passes (0 when H was strictly convex)
+  int refinements = 0;       ///< hot start: refinement steps with the previous factor; -1 if refactored
   Status status = Status::InvalidInput;
   double objective = 0;          ///< 1/2 x^T H x + g^T x
   double primal_residual = 0;    ///< max |A x - b|, violation of l <= C x <= u and of the bounds

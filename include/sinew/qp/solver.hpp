@@ -10,6 +10,15 @@
 // working set is factored at once and multipliers of the wrong sign are removed, which leaves a
 // dual-feasible point; a 1 kHz WBC tick then needs 0 to 3 changes.
 //
+// Hot start (warm_start, strictly convex H): consecutive WBC problems differ little, so the
+// factor of the previous tick's working set is first used as the preconditioner of iterative
+// refinement on the new problem's KKT system for that working set,
+//   K_new [x; u] = [-g; b_W],   [x; u] += K_old^-1 (residual),
+// up to Settings::max_refinements steps. When the KKT residual reaches Settings::refine_tol, the
+// multipliers have the right signs and no other constraint is violated, that point is the exact
+// optimum of the new QP (its KKT conditions hold); otherwise H is refactored and the dual
+// active-set method runs from the previous working set. Result::refinements tells which.
+//
 // The factorisation is J = L^-T Q, R with  H = L L^T  and  J^T N_W = [R; 0]  (N_W: normals of
 // the working set). The workspace is sized once by the constructor; solve() does not allocate.
 #include <chrono>
@@ -28,7 +37,7 @@ class Solver {
   /// With settings.warm_start, starts from the previous solve's working set when sizes match.
   Status solve(const Problem& p, Result& r) noexcept;
   /// Forget the previous working set (the next solve is cold).
-  void reset() noexcept { warm_q_ = 0; warm_valid_ = false; }
+  void reset() noexcept { warm_q_ = 0; warm_valid_ = factor_valid_ = false; }
 
   int max_n() const { return static_cast<int>(JT_.rows()); }
   int max_m_eq() const { return static_cast<int>(At_.cols()); }
@@ -48,6 +57,7 @@ class Solver {
   bool build_working_set(bool warm) noexcept;           // equalities, then the warm set
   bool drop_negative_multipliers() noexcept;
   Status iterate() noexcept;                            // the Goldfarb-Idnani loop
+  bool hot_start(Result& r) noexcept;                   // refinement with the previous factor
   bool most_violated(int& k, int& side) const noexcept;
   bool out_of_time() const noexcept;
   void fill_result(Result& r) const noexcept;
@@ -68,6 +78,10 @@ class Solver {
   IndexVector warm_act_, warm_side_;
   int warm_q_ = 0;
   bool warm_valid_ = false;
+  bool factor_valid_ = false;  // JT_, R_, act_ hold a factor of a previous problem's working set
+  Vector ue_, ui_, ub_, f_, e_;  // hot start: multipliers by constraint, KKT residuals
+  Vector xold_, uold_;           // hot start: the solution before the last one (extrapolation)
+  bool extrapolate_ = false;
   int iterations_ = 0;
   std::chrono::steady_clock::time_point start_;
 };
