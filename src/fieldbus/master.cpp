@@ -11,6 +11,16 @@
 namespace sinew::fieldbus {
 
 namespace {
+// Byte offset of each wanted object inside a PDO of `entries` (left at -1 when not mapped).
+void find_offsets(const std::vector<std::uint32_t>& entries, std::initializer_list<std::pair<std::uint16_t, int*>> want) {
+  int off = 0;
+  for (auto e : entries) {
+    for (auto [index, out] : want)
+      if (static_cast<std::uint16_t>(e >> 16) == index) *out = off;
+    off += static_cast<int>((e & 0xff) / 8);
+  }
+}
+
 std::string hex(std::uint32_t v, int w = 4) {
   char b[16];
   std::snprintf(b, sizeof b, "0x%0*X", w, v);
@@ -201,26 +211,11 @@ void Master::configure_process_data() {
     s.out_bytes = ob;
     s.in_offset = static_cast<std::uint16_t>(out_total_ + std::size_t(i) * ib);
     s.in_bytes = ib;
-    int off = 0;
-    for (auto e : m.rx) {
-      const auto idx = static_cast<std::uint16_t>(e >> 16);
-      if (idx == cia402::obj::Controlword) s.o_cw = off;
-      if (idx == cia402::obj::ModesOfOperation) s.o_mode = off;
-      if (idx == cia402::obj::TargetPosition) s.o_tpos = off;
-      if (idx == cia402::obj::TargetVelocity) s.o_tvel = off;
-      if (idx == cia402::obj::TargetTorque) s.o_ttrq = off;
-      off += static_cast<int>((e & 0xff) / 8);
-    }
-    off = 0;
-    for (auto e : m.tx) {
-      const auto idx = static_cast<std::uint16_t>(e >> 16);
-      if (idx == cia402::obj::Statusword) s.i_sw = off;
-      if (idx == cia402::obj::ModesDisplay) s.i_mode = off;
-      if (idx == cia402::obj::PositionActual) s.i_pos = off;
-      if (idx == cia402::obj::VelocityActual) s.i_vel = off;
-      if (idx == cia402::obj::TorqueActual) s.i_trq = off;
-      off += static_cast<int>((e & 0xff) / 8);
-    }
+    using namespace cia402::obj;
+    find_offsets(m.rx, {{Controlword, &s.o_cw}, {ModesOfOperation, &s.o_mode}, {TargetPosition, &s.o_tpos},
+                        {TargetVelocity, &s.o_tvel}, {TargetTorque, &s.o_ttrq}});
+    find_offsets(m.tx, {{Statusword, &s.i_sw}, {ModesDisplay, &s.i_mode}, {PositionActual, &s.i_pos},
+                        {VelocityActual, &s.i_vel}, {TorqueActual, &s.i_trq}});
     if (s.o_cw < 0 || s.i_sw < 0) throw ArgumentError("the PDO mapping must hold the controlword and the statusword");
     // SM2 outputs at 0x1100 and SM3 inputs at 0x1180 (buffered mode), FMMU0 write, FMMU1 read
     std::uint8_t sm[16] = {};
@@ -239,6 +234,7 @@ void Master::configure_process_data() {
   cw_.assign(slaves_.size(), 0);
   drive_faulted_.assign(slaves_.size(), 0);
   slave_bad_.assign(slaves_.size(), 0);
+  stopped_.assign(slaves_.size(), 1);
   log_.push_back("process image: " + std::to_string(out_total_) + " output + " + std::to_string(image_.size() - out_total_) +
                  " input bytes, expected LRW working counter " + std::to_string(expected_lrw_));
 }

@@ -128,6 +128,7 @@ void Master::write_outputs(bool diag) noexcept {
 }
 
 void Master::enter_fault() noexcept {
+  std::fill(stopped_.begin(), stopped_.end(), 0);  // recovery waits until each drive has left operation enabled
   if (!faulted_) {
     faulted_ = true;
     ++counters_.faults;
@@ -184,6 +185,7 @@ CycleResult Master::cycle() noexcept {
   bool drive_fault = false;
   for (int i = 0; i < n; ++i) {
     const auto st = drive_state(i);
+    if (st != cia402::State::OperationEnabled) stopped_[static_cast<std::size_t>(i)] = 1;
     const bool f = st == cia402::State::Fault || st == cia402::State::FaultReactionActive;
     if (f && !drive_faulted_[static_cast<std::size_t>(i)]) push(EventKind::DriveFault, i, statusword(i), 0);
     drive_faulted_[static_cast<std::size_t>(i)] = f;
@@ -208,7 +210,7 @@ CycleResult Master::cycle() noexcept {
     recovering_ = true;
   }
   if (recovering_) {
-    if (all_enabled()) {
+    if (all_enabled() && std::all_of(stopped_.begin(), stopped_.end(), [](std::uint8_t x) { return x != 0; })) {
       recovering_ = false;
       ++counters_.recoveries;
       push(EventKind::Recovered, -1, 0, 0);

@@ -6,7 +6,8 @@ function(sinew_fieldbus_add_test name)
 endfunction()
 
 sinew_fieldbus_add_test(test_fieldbus test_frame.cpp test_cia402.cpp test_master.cpp)
-sinew_fieldbus_add_test(test_fieldbus_allocation test_fieldbus_allocation.cpp)
+sinew_fieldbus_add_test(test_fieldbus_allocation test_fieldbus_allocation.cpp ../common/alloc_counter.cpp)
+target_include_directories(test_fieldbus_allocation PRIVATE ../common)
 sinew_fieldbus_add_test(test_veth test_veth.cpp)
 
 # the `sinew rt-check` / `sinew bus` commands and the Python bindings of both layers

@@ -2,7 +2,7 @@
 // from faults) and the simulated slaves run under a counting global operator new.
 #include <gtest/gtest.h>
 
-#include "../rt/alloc_counter.hpp"
+#include "alloc_counter.hpp"
 #include "sinew/fieldbus/master.hpp"
 #include "sinew/fieldbus/sim_bus.hpp"
 
@@ -16,7 +16,7 @@ TEST(FieldbusAllocation, CycleDoesNotAllocate) {
   m.bring_up();
   BusEvent e;
   int events = 0;
-  sinew::test::AllocCounter c;
+  sinew::test::Counter c;
   for (int k = 0; k < 1500; ++k) {
     if (k == 100) bus.faults.drop_frames = 1;
     if (k == 400) bus.faults.corrupt_wkc = 1;

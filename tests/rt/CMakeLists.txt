@@ -7,5 +7,6 @@ function(sinew_rt_add_test name)
 endfunction()
 
 sinew_rt_add_test(test_rt test_rt.cpp LIBS sinew_rt)
-sinew_rt_add_test(test_rt_allocation test_rt_allocation.cpp LIBS sinew_rt)
+sinew_rt_add_test(test_rt_allocation test_rt_allocation.cpp ../common/alloc_counter.cpp LIBS sinew_rt)
+target_include_directories(test_rt_allocation PRIVATE ../common)
 sinew_rt_add_test(test_rt_stress test_rt_stress.cpp LIBS sinew_rt)

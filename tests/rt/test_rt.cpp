@@ -5,6 +5,7 @@
 #include "sinew/error.hpp"
 #include "sinew/rt/cyclictest.hpp"
 #include "sinew/rt/loop.hpp"
+#include "sinew/rt/setup.hpp"
 #include "sinew/rt/spsc_ring.hpp"
 #include "sinew/rt/triple_buffer.hpp"
 
@@ -175,4 +176,22 @@ TEST(Cyclictest, ParsesHistfile) {
   EXPECT_EQ(h.quantile(0.5), 3 * kMicro);
   EXPECT_EQ(h.max(), 7 * kMicro);
   EXPECT_FALSE(parse_cyclictest_histogram("# nothing\n", h));
+}
+
+TEST(RtSetup, RefusalsAreSentencesNotErrors) {
+  RtSetup s({.cpu = 4095});  // no such CPU: refused, reported, and the program goes on
+  ASSERT_EQ(s.warnings().size(), 1u);
+  EXPECT_NE(s.warnings()[0].find("CPU 4095"), std::string::npos) << s.warnings()[0];
+  EXPECT_TRUE(s.applied().empty());
+}
+
+TEST(Duration, ParsesUnits) {
+  EXPECT_EQ(parse_duration("1ms"), kMilli);
+  EXPECT_EQ(parse_duration("250us"), 250 * kMicro);
+  EXPECT_EQ(parse_duration("30s"), 30 * kSecond);
+  EXPECT_EQ(parse_duration("1.5"), 1500 * kMilli);
+  EXPECT_EQ(parse_duration("2min"), 120 * kSecond);
+  EXPECT_THROW(parse_duration("fast"), sinew::ArgumentError);
+  EXPECT_THROW(parse_duration("3 parsecs"), sinew::ArgumentError);
+  EXPECT_EQ(format_duration(250 * kMicro), "250 us");
 }

@@ -12,7 +12,7 @@
 using namespace sinew::rt;
 
 TEST(RtAllocation, CounterWorks) {
-  sinew::test::AllocCounter c;
+  sinew::test::Counter c;
   std::vector<double> v(16, 1.0);
   volatile double x = v[3];
   (void)x;
@@ -23,7 +23,7 @@ TEST(RtAllocation, LoopCycleDoesNotAllocate) {
   Loop loop({.period_ns = 250 * kMicro, .cycles = 20}, humanoid_budget_1khz());
   SpscRing<double, 64> ring;
   TripleBuffer<std::array<double, 8>> latest;
-  sinew::test::AllocCounter c;
+  sinew::test::Counter c;
   loop.run([&](Cycle& cy) noexcept {
     for (int i = 0; i < 6; ++i) cy.mark(i);
     ring.try_push(double(cy.index));

@@ -149,7 +149,7 @@ class Master {
   std::vector<std::int32_t> target_pos_, target_vel_;
   std::vector<std::int16_t> target_trq_;
   std::vector<std::uint16_t> cw_;
-  std::vector<std::uint8_t> drive_faulted_, slave_bad_;
+  std::vector<std::uint8_t> drive_faulted_, slave_bad_, stopped_;
   bool faulted_ = false, recovering_ = false, started_ = false, last_lost_ = false, last_wkc_bad_ = false;
   AlState bus_state_ = AlState::None;
   MasterCounters counters_;
