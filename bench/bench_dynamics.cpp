@@ -26,7 +26,7 @@ namespace {
 
 using namespace sinew::bench;
 
-enum class Versus { Kdl, Mujoco, OwnRnea };
+enum class Versus { Kdl, Mujoco, OwnRnea, OwnAba };
 struct Target {
   const char* model;
   const char* algorithm;
@@ -35,7 +35,8 @@ struct Target {
 };
 // Issue 3, "Performance": 1.25x faster than Pinocchio 3.7, translated through dynamics-anchors.md
 // into ratios against KDL (panda7) and MuJoCo (talos_reduced) timed in the same run; for M^-1 and
-// the centroidal matrix, Pinocchio's ratio to its own RNEA (sinew's to its RNEA must not be larger).
+// the centroidal matrix and the derivatives, Pinocchio's ratio to its own RNEA (ABA derivatives: to
+// its own ABA); sinew's ratio to its own RNEA (ABA) must not be larger.
 const Target kTargets[] = {
     {"panda7", "rnea", Versus::Kdl, 0.50},
     {"panda7", "nle", Versus::Kdl, 0.26},
@@ -50,6 +51,10 @@ const Target kTargets[] = {
     {"talos_reduced", "minverse", Versus::OwnRnea, 2.0},
     {"panda7", "centroidal", Versus::OwnRnea, 0.69},
     {"talos_reduced", "centroidal", Versus::OwnRnea, 0.66},
+    {"panda7", "rnea_derivatives", Versus::OwnRnea, 3.5},
+    {"talos_reduced", "rnea_derivatives", Versus::OwnRnea, 3.8},
+    {"panda7", "aba_derivatives", Versus::OwnAba, 2.3},
+    {"talos_reduced", "aba_derivatives", Versus::OwnAba, 2.9},
 };
 
 struct Prepared {
@@ -72,7 +77,9 @@ std::optional<double> ratio(double a, const std::optional<double>& b) {
   return a / *b;
 }
 
-const char* versus_name(Versus v) { return v == Versus::Kdl ? "KDL" : v == Versus::Mujoco ? "MuJoCo" : "own RNEA"; }
+const char* versus_name(Versus v) {
+  return v == Versus::Kdl ? "KDL" : v == Versus::Mujoco ? "MuJoCo" : v == Versus::OwnRnea ? "own RNEA" : "own ABA";
+}
 
 void print_tables(const std::vector<Prepared>& all, const char* how) {
   std::printf("\n# Dynamics: ns per call (median; %s)\n", how);
@@ -97,14 +104,17 @@ void print_tables(const std::vector<Prepared>& all, const char* how) {
     std::optional<double> value;
     for (const Prepared& p : all) {
       if (p.model.name != t.model) continue;
-      std::optional<double> own_rnea;
-      for (const DynBenchRow& r : p.rows)
+      std::optional<double> own_rnea, own_aba;
+      for (const DynBenchRow& r : p.rows) {
         if (r.algorithm == "rnea") own_rnea = r.sinew_ns;
+        if (r.algorithm == "aba") own_aba = r.sinew_ns;
+      }
       for (const DynBenchRow& r : p.rows)
         if (r.algorithm == t.algorithm)
-          value = ratio(r.sinew_ns, t.versus == Versus::Kdl      ? r.kdl_ns
-                                    : t.versus == Versus::Mujoco ? r.mujoco_ns
-                                                                 : own_rnea);
+          value = ratio(r.sinew_ns, t.versus == Versus::Kdl       ? r.kdl_ns
+                                    : t.versus == Versus::Mujoco  ? r.mujoco_ns
+                                    : t.versus == Versus::OwnRnea ? own_rnea
+                                                                  : own_aba);
     }
     std::printf("| %s | %s | sinew/%s | %s | <= %.2f | %s |\n", t.model, t.algorithm, versus_name(t.versus),
                 fmt(value, "%.3f").c_str(), t.limit, !value ? "not measured" : *value <= t.limit ? "met" : "NOT met");

@@ -74,8 +74,9 @@ void cross_check(DynCases& out, const DynLibraryCases& sinew, const DynLibraryCa
 }  // namespace
 
 const std::vector<std::string>& dyn_algorithms() {
-  static const std::vector<std::string> names = {"rnea",     "nle", "gravity",   "crba", "cholesky_solve",
-                                                 "minverse", "aba", "centroidal"};
+  static const std::vector<std::string> names = {"rnea",       "nle",           "gravity",        "crba",
+                                                 "cholesky_solve", "minverse", "aba",     "centroidal",
+                                                 "rnea_derivatives", "aba_derivatives"};
   return names;
 }
 

@@ -12,6 +12,8 @@
 //   minverse        compute_minverse(q)         | -                            | -
 //   aba             aba(q, v, tau)              | ChainFdSolver_RNE::CartToJnt | mj_forward (qfrc_applied = tau)
 //   centroidal      centroidal_momentum_matrix(q, v) | -                       | -
+//   rnea_derivatives rnea_derivatives(q, v, a)  | -                            | -
+//   aba_derivatives  aba_derivatives(q, v, tau) | -                            | -
 // MuJoCo rows copy qpos, qvel (and qacc or qfrc_applied) into mjData on every call; its damping,
 // friction loss and armature are zeroed (as in the anchors). KDL is timed for fixed-base models.
 // tau (aba) is the sample's `a` vector (uniform in [-1, 1], as the anchors draw tau).

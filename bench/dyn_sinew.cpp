@@ -2,10 +2,12 @@
 #include "dyn_sinew.hpp"
 
 #include "sinew/dynamics/aba.hpp"
+#include "sinew/dynamics/aba_derivatives.hpp"
 #include "sinew/dynamics/centroidal.hpp"
 #include "sinew/dynamics/cholesky.hpp"
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/dynamics/rnea.hpp"
+#include "sinew/dynamics/rnea_derivatives.hpp"
 #include "sinew/model/data.hpp"
 
 namespace sinew::bench {
@@ -51,6 +53,14 @@ SINEW_BENCH_NOINLINE void call_aba(const Model& m, Data& d, const VectorX& q, co
 SINEW_BENCH_NOINLINE void call_centroidal(const Model& m, Data& d, const VectorX& q, const VectorX& v) {
   centroidal_momentum_matrix(m, d, q, v);
 }
+SINEW_BENCH_NOINLINE void call_rnea_derivatives(const Model& m, Data& d, const VectorX& q, const VectorX& v,
+                                                const VectorX& a) {
+  rnea_derivatives(m, d, q, v, a);
+}
+SINEW_BENCH_NOINLINE void call_aba_derivatives(const Model& m, Data& d, const VectorX& q, const VectorX& v,
+                                               const VectorX& tau) {
+  aba_derivatives(m, d, q, v, tau);
+}
 
 template <class F>
 std::function<void(std::size_t)> batch(std::shared_ptr<State> s, F f) {
@@ -83,6 +93,10 @@ DynLibraryCases make_sinew_dyn_cases(std::shared_ptr<const Model> model, std::sh
   add("minverse", [](State& s, std::size_t i) { call_minverse(*s.model, s.data, s.q[i]); });
   add("aba", [](State& s, std::size_t i) { call_aba(*s.model, s.data, s.q[i], s.v[i], s.a[i]); });
   add("centroidal", [](State& s, std::size_t i) { call_centroidal(*s.model, s.data, s.q[i], s.v[i]); });
+  add("rnea_derivatives",
+      [](State& s, std::size_t i) { call_rnea_derivatives(*s.model, s.data, s.q[i], s.v[i], s.a[i]); });
+  add("aba_derivatives",
+      [](State& s, std::size_t i) { call_aba_derivatives(*s.model, s.data, s.q[i], s.v[i], s.a[i]); });
 
   auto st = make_state();
   out.check = [st](int k) {

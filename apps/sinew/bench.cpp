@@ -101,7 +101,7 @@ void setup_bench(CLI::App& app) {
   kin->add_option("--seconds", args->seconds, "time per measured case")->check(CLI::PositiveNumber);
   kin->callback([args] { run_kin(*args); });
   auto dargs = std::make_shared<DynArgs>();
-  CLI::App* dyn = bench->add_subcommand("dyn", "dynamics: RNEA, NLE, gravity, CRBA, Cholesky + solve, M^-1, ABA, centroidal");
+  CLI::App* dyn = bench->add_subcommand("dyn", "dynamics: RNEA, NLE, gravity, CRBA, Cholesky + solve, M^-1, ABA, centroidal, RNEA/ABA derivatives");
   add_robot_args(*dyn, *dargs);
   dyn->add_option("--tip", dargs->tip, "last link of the KDL chain (default: chosen from the model)");
   dyn->add_option("--seconds", dargs->seconds, "time per measured case (a small value for a quick run)")

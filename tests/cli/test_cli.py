@@ -119,7 +119,8 @@ def test_bench_dyn_json():
     out = json.loads(p.stdout)
     assert out["free_flyer"] is False
     rows = {r["algorithm"]: r for r in out["rows"]}
-    assert {"rnea", "nle", "gravity", "crba", "cholesky_solve", "minverse", "aba", "centroidal"} <= set(rows)
+    assert {"rnea", "nle", "gravity", "crba", "cholesky_solve", "minverse", "aba", "centroidal",
+            "rnea_derivatives", "aba_derivatives"} <= set(rows)
     for r in rows.values():
         assert set(r) >= {"algorithm", "sinew_ns", "kdl_ns", "mujoco_ns"}
         assert r["sinew_ns"] > 0
