@@ -12,8 +12,7 @@ namespace sinew {
 
 bool aba_derivatives(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau) noexcept {
   aba(model, data, q, v, tau);
-  data.tmp = data.ddq;
-  rnea_derivatives(model, data, q, v, data.tmp);
+  rnea_derivatives(model, data, q, v, data.ddq);  // reads data.ddq, writes neither it nor data.tmp
   crba(model, data, q);
   if (!factorize_mass_matrix(model, data)) {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -23,11 +22,9 @@ bool aba_derivatives(const Model& model, Data& data, ConstVectorRef q, ConstVect
     return false;
   }
   minverse_from_factor(data);
-  data.ddq_dq = -data.dtau_dq;
-  data.ddq_dv = -data.dtau_dv;
-  solve_mass_matrix_columns(data, data.ddq_dq);
-  solve_mass_matrix_columns(data, data.ddq_dv);
-  data.ddq = data.tmp;
+  // dense products with the full M^-1 beat nv sparse solves here (contiguous, vectorised)
+  data.ddq_dq.noalias() = -data.Minv * data.dtau_dq;
+  data.ddq_dv.noalias() = -data.Minv * data.dtau_dv;
   return true;
 }
 

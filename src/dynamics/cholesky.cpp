@@ -55,21 +55,37 @@ void solve_mass_matrix_columns(const Data& data, Eigen::Ref<MatrixX> X) noexcept
 }
 
 const MatrixX& minverse_from_factor(Data& data) noexcept {
-  // Minv = L^-1 D^-1 L^-T. Column c of L^-T: solve L^T y = e_c, nonzero only on c and its
-  // ancestors (walked in decreasing index order); then Minv(:, c) = L^-1 (D^-1 y).
-  const MatrixX& U = data.Ltdl;
+  // Minv = L^-1 D^-1 L^-T = W^T D^-1 W with W = L^-T, upper triangular and as sparse as L^T:
+  // W(i, k) != 0 only for i = k or i an ancestor of k. So column b of Minv is
+  //   Minv(:, b) = sum over i in {b} and the ancestors of b of (W(i, b) / D_i) W(i, :)^T,
+  // and row i of W is nonzero only on the subtree of i, a contiguous range of dofs (depth-first
+  // order). Row i of W is kept as column i of the strictly lower part of Ltdl (Ltdl(a, i) = W(i, a)).
+  MatrixX& U = data.Ltdl;
   const std::vector<int>& lambda = data.dof_parent;
   const int n = static_cast<int>(U.rows());
+  VectorX& x = data.tmp;
+  x.setZero();
+  for (int k = 0; k < n; ++k) {
+    // column k of W: solve L^T w = e_k by back substitution along k's ancestors (decreasing index)
+    x[k] = 1.0;
+    for (int c = k; c >= 0; c = lambda[c])
+      for (int i = lambda[c]; i >= 0; i = lambda[i]) x[i] -= U(i, c) * x[c];
+    for (int i = lambda[k]; i >= 0; i = lambda[i]) {
+      U(k, i) = x[i];
+      x[i] = 0.0;
+    }
+    x[k] = 0.0;
+  }
   MatrixX& Mi = data.Minv;
-  for (int c = 0; c < n; ++c) {
-    auto x = Mi.col(c);
-    x.setZero();
-    x[c] = 1.0;
-    for (int k = c; k >= 0; k = lambda[k])
-      for (int i = lambda[k]; i >= 0; i = lambda[i]) x[i] -= U(i, k) * x[k];
-    for (int k = c; k >= 0; k = lambda[k]) x[k] /= U(k, k);
-    for (int k = 0; k < n; ++k)
-      for (int i = lambda[k]; i >= 0; i = lambda[i]) x[k] -= U(i, k) * x[i];
+  for (int b = 0; b < n; ++b) {
+    auto col = Mi.col(b);
+    col.setZero();
+    for (int i = b; i >= 0; i = lambda[i]) {
+      const double w = (i == b ? 1.0 : U(b, i)) / U(i, i);
+      const int end = data.dof_subtree_end[i];
+      col[i] += w;
+      col.segment(i + 1, end - i - 1) += w * U.col(i).segment(i + 1, end - i - 1);
+    }
   }
   return Mi;
 }

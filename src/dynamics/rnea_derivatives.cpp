@@ -23,74 +23,89 @@ int subtree_dof_end(const Model& model, int i) {
   return e < model.njoints() ? model.joints[e].idx_v : model.nv;
 }
 
+// One joint of the forward pass; NV is 1 (most joints: fixed-size, unrolled) or Dynamic.
+template <int NV>
+void forward_step(const Model& model, Data& data, int i, const double* q, ConstVectorRef v, ConstVectorRef a,
+                  const Vector6& minus_g) {
+  const JointModel& j = model.joints[i];
+  const int iv = j.idx_v, nvi = j.nv;
+  detail::joint_transform(j, q + j.idx_q, data.liMi[i]);
+  data.oMi[i] = j.parent == 0 ? data.liMi[i] : data.oMi[j.parent] * data.liMi[i];
+  detail::world_columns(j, data.oMi[i], data.J);
+  const auto Ji = data.J.template middleCols<NV>(iv, nvi);
+  auto dJ = data.dJ.template middleCols<NV>(iv, nvi);
+  auto dVdq = data.dVdq.template middleCols<NV>(iv, nvi);
+  auto dAdq = data.dAdq.template middleCols<NV>(iv, nvi);
+  const Vector6 V_par = j.parent == 0 ? Vector6::Zero() : data.ov[j.parent].vector();
+  const Vector6& A_par = j.parent == 0 ? minus_g : data.oa_gf[j.parent];
+  const Vector6 V = V_par + Ji * v.template segment<NV>(iv, nvi);
+  const Motion mV(V), mV_par(V_par), mA_par(A_par);
+  data.ov[i] = mV;
+  for (int k = 0; k < nvi; ++k) {
+    const Motion s(Vector6(Ji.col(k)));
+    dJ.col(k) = mV.cross(s).vector();
+    const Motion dv = mV_par.cross(s);
+    dVdq.col(k) = dv.vector();
+    dAdq.col(k) = (mA_par.cross(s) + mV_par.cross(dv)).vector();
+  }
+  data.dAdv.template middleCols<NV>(iv, nvi) = dJ + dVdq;
+  data.oa_gf[i] = A_par + Ji * a.template segment<NV>(iv, nvi) + dJ * v.template segment<NV>(iv, nvi);
+  const Matrix6 Y = data.Ibody[i].transformed(data.oMi[i]).matrix();
+  const Matrix6 adV = mV.cross_matrix();
+  const Vector6 h = Y * V;
+  data.oYmat[i] = Y;
+  // V x* = -(V x)^T
+  data.of[i].noalias() = Y * data.oa_gf[i] - adV.transpose() * h;
+  data.oB[i].noalias() = -adV.transpose() * Y - Y * adV;
+  data.oB[i] += force_bar(h);
+}
+
+// One joint of the backward pass: its rows of dtau/dq and dtau/dv, then the composite sums.
+template <int NV>
+void backward_step(const Model& model, Data& data, int i) {
+  const JointModel& j = model.joints[i];
+  const int iv = j.idx_v, nvi = j.nv, end = subtree_dof_end(model, i);
+  const auto Ji = data.J.template middleCols<NV>(iv, nvi);
+  const Matrix6& Yc = data.oYmat[i];
+  const Matrix6& Dc = data.oB[i];
+  const Vector6& fc = data.of[i];
+  data.tau.template segment<NV>(iv, nvi).noalias() = Ji.transpose() * fc;
+  auto dFdq = data.dFdq.template middleCols<NV>(iv, nvi);
+  for (int k = 0; k < nvi; ++k) dFdq.col(k) = Motion(Vector6(Ji.col(k))).cross(Force(fc)).vector();
+  dFdq.noalias() += Yc * data.dAdq.template middleCols<NV>(iv, nvi) + Dc * data.dVdq.template middleCols<NV>(iv, nvi);
+  data.dFdv.template middleCols<NV>(iv, nvi).noalias() = Yc * data.dAdv.template middleCols<NV>(iv, nvi) + Dc * Ji;
+  // rows of joint i: the joint itself and the joints below it
+  using Rows = Eigen::Matrix<double, NV, 6, (NV == 1 ? Eigen::RowMajor : Eigen::ColMajor), (NV == 1 ? 1 : 6), 6>;
+  const Rows R1 = Ji.transpose() * Yc, R2 = Ji.transpose() * Dc;
+  data.dtau_dq.template block<NV, NV>(iv, iv, nvi, nvi).noalias() =
+      R1 * data.dAdq.template middleCols<NV>(iv, nvi) + R2 * data.dVdq.template middleCols<NV>(iv, nvi);
+  if (end > iv + nvi)
+    data.dtau_dq.block(iv, iv + nvi, nvi, end - iv - nvi).noalias() = Ji.transpose() * data.dFdq.middleCols(iv + nvi, end - iv - nvi);
+  data.dtau_dv.block(iv, iv, nvi, end - iv).noalias() = Ji.transpose() * data.dFdv.middleCols(iv, end - iv);
+  // rows of joint i against the joints above it
+  for (int c = data.dof_parent[iv]; c >= 0; c = data.dof_parent[c]) {
+    data.dtau_dq.template block<NV, 1>(iv, c, nvi, 1).noalias() = R1 * data.dAdq.col(c) + R2 * data.dVdq.col(c);
+    data.dtau_dv.template block<NV, 1>(iv, c, nvi, 1).noalias() = R1 * data.dAdv.col(c) + R2 * data.J.col(c);
+  }
+  if (j.parent != 0) {
+    data.oYmat[j.parent] += Yc;
+    data.oB[j.parent] += Dc;
+    data.of[j.parent] += fc;
+  }
+}
+
 }  // namespace
 
 void rnea_derivatives(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a) noexcept {
   const int n = model.njoints();
   const Vector6 minus_g = -model.gravity.vector();
   for (int i = 1; i < n; ++i) {
-    const JointModel& j = model.joints[i];
-    const int iv = j.idx_v, nvi = j.nv;
-    detail::joint_transform(j, q.data() + j.idx_q, data.liMi[i]);
-    data.oMi[i] = j.parent == 0 ? data.liMi[i] : data.oMi[j.parent] * data.liMi[i];
-    detail::world_columns(j, data.oMi[i], data.J);
-    const auto Ji = data.J.middleCols(iv, nvi);
-    const Vector6 V_par = j.parent == 0 ? Vector6::Zero() : data.ov[j.parent].vector();
-    const Vector6& A_par = j.parent == 0 ? minus_g : data.oa_gf[j.parent];
-    const Vector6 V = V_par + Ji * v.segment(iv, nvi);
-    const Matrix6 adV = Motion(V).cross_matrix();
-    data.ov[i] = Motion(V);
-    data.dJ.middleCols(iv, nvi).noalias() = adV * Ji;
-    data.oa_gf[i] = A_par + Ji * a.segment(iv, nvi) + data.dJ.middleCols(iv, nvi) * v.segment(iv, nvi);
-    const Matrix6 adA_par = Motion(A_par).cross_matrix();
-    if (j.parent == 0) {
-      data.dVdq.middleCols(iv, nvi).setZero();
-      data.dAdq.middleCols(iv, nvi).noalias() = adA_par * Ji;
-    } else {
-      const Matrix6 adV_par = Motion(V_par).cross_matrix();
-      data.dVdq.middleCols(iv, nvi).noalias() = adV_par * Ji;
-      data.dAdq.middleCols(iv, nvi).noalias() = adA_par * Ji + adV_par * data.dVdq.middleCols(iv, nvi);
-    }
-    data.dAdv.middleCols(iv, nvi) = data.dJ.middleCols(iv, nvi) + data.dVdq.middleCols(iv, nvi);
-    const Matrix6 Y = data.Ibody[i].transformed(data.oMi[i]).matrix();
-    const Vector6 h = Y * V;
-    data.oYmat[i] = Y;
-    // V x* = -(V x)^T
-    data.of[i].noalias() = Y * data.oa_gf[i] - adV.transpose() * h;
-    data.oB[i].noalias() = -adV.transpose() * Y - Y * adV;
-    data.oB[i] += force_bar(h);
+    if (model.joints[i].nv == 1) forward_step<1>(model, data, i, q.data(), v, a, minus_g);
+    else forward_step<Eigen::Dynamic>(model, data, i, q.data(), v, a, minus_g);
   }
   for (int i = n - 1; i >= 1; --i) {
-    const JointModel& j = model.joints[i];
-    const int iv = j.idx_v, nvi = j.nv, end = subtree_dof_end(model, i);
-    const auto Ji = data.J.middleCols(iv, nvi);
-    const Matrix6& Yc = data.oYmat[i];
-    const Matrix6& Dc = data.oB[i];
-    const Vector6& fc = data.of[i];
-    data.tau.segment(iv, nvi).noalias() = Ji.transpose() * fc;
-    // column quantities of joint i (its subtree is complete now)
-    for (int k = 0; k < nvi; ++k) {
-      const Force Jxf = Motion(Vector6(Ji.col(k))).cross(Force(fc));
-      data.dFdq.col(iv + k) = Jxf.vector();
-    }
-    data.dFdq.middleCols(iv, nvi).noalias() += Yc * data.dAdq.middleCols(iv, nvi) + Dc * data.dVdq.middleCols(iv, nvi);
-    data.dFdv.middleCols(iv, nvi).noalias() = Yc * data.dAdv.middleCols(iv, nvi) + Dc * Ji;
-    // rows of joint i: the joint itself and the joints below it
-    const Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6> R1 = Ji.transpose() * Yc, R2 = Ji.transpose() * Dc;
-    data.dtau_dq.block(iv, iv, nvi, nvi).noalias() = R1 * data.dAdq.middleCols(iv, nvi) + R2 * data.dVdq.middleCols(iv, nvi);
-    if (end > iv + nvi)
-      data.dtau_dq.block(iv, iv + nvi, nvi, end - iv - nvi).noalias() = Ji.transpose() * data.dFdq.middleCols(iv + nvi, end - iv - nvi);
-    data.dtau_dv.block(iv, iv, nvi, end - iv).noalias() = Ji.transpose() * data.dFdv.middleCols(iv, end - iv);
-    // rows of joint i against the joints above it
-    for (int c = data.dof_parent[iv]; c >= 0; c = data.dof_parent[c]) {
-      data.dtau_dq.block(iv, c, nvi, 1).noalias() = R1 * data.dAdq.col(c) + R2 * data.dVdq.col(c);
-      data.dtau_dv.block(iv, c, nvi, 1).noalias() = R1 * data.dAdv.col(c) + R2 * data.J.col(c);
-    }
-    if (j.parent != 0) {
-      data.oYmat[j.parent] += Yc;
-      data.oB[j.parent] += Dc;
-      data.of[j.parent] += fc;
-    }
+    if (model.joints[i].nv == 1) backward_step<1>(model, data, i);
+    else backward_step<Eigen::Dynamic>(model, data, i);
   }
   // Entries coupling dofs on different branches are structurally zero: zeroed by Data, never written.
   for (int k = 0; k < model.nv; ++k) data.tau[k] += model.armature[k] * a[k];

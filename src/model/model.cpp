@@ -156,6 +156,7 @@ Data::Data(const Model& model)
       Ycrb(model.njoints()),
       Ltdl(MatrixX::Zero(model.nv, model.nv)),
       dof_parent(model.nv, -1),
+      dof_subtree_end(model.nv, model.nv),
       Minv(MatrixX::Zero(model.nv, model.nv)),
       ddq(VectorX::Zero(model.nv)),
       Yaba(model.njoints(), Matrix6::Zero()),
@@ -188,8 +189,12 @@ Data::Data(const Model& model)
   for (int i = 1; i < model.njoints(); ++i) {
     const JointModel& j = model.joints[i];
     const JointModel& p = model.joints[j.parent];
-    for (int k = 0; k < j.nv; ++k)
+    const int end_joint = model.subtree_end[i];
+    const int end_dof = end_joint < model.njoints() ? model.joints[end_joint].idx_v : model.nv;
+    for (int k = 0; k < j.nv; ++k) {
       dof_parent[j.idx_v + k] = k > 0 ? j.idx_v + k - 1 : (j.parent == 0 ? -1 : p.idx_v + p.nv - 1);
+      dof_subtree_end[j.idx_v + k] = end_dof;
+    }
   }
 }
 

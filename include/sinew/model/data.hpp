@@ -35,9 +35,11 @@ struct Data {
   MatrixX M;
   std::vector<OriginInertia> Ycrb;  ///< composite inertia of the subtree of joint i, its frame
   /// Sparse L^T D L factor of M (Featherstone 2008, section 6.5): upper triangle holds L^T
-  /// (Ltdl(i, k) = L(k, i) for dof i an ancestor of dof k), the diagonal holds D.
+  /// (Ltdl(i, k) = L(k, i) for dof i an ancestor of dof k), the diagonal holds D; after
+  /// minverse_from_factor the strictly lower part holds W = L^-T transposed (Ltdl(k, i) = W(i, k)).
   MatrixX Ltdl;
   std::vector<int> dof_parent;  ///< parent dof of each dof (-1 at a root), lambda(i) < i
+  std::vector<int> dof_subtree_end;  ///< dofs supported by dof i are [i, dof_subtree_end[i])
   MatrixX Minv;                 ///< M^-1 (nv x nv), full symmetric
   VectorX ddq;                  ///< forward dynamics result (nv)
   // ABA workspace (Featherstone 2008, table 7.1)
