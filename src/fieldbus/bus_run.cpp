@@ -33,8 +33,9 @@ BusRunResult run_bus(const BusRunOptions& o) {
   if (o.transport == "veth" && !veth_available(why)) throw FieldbusError("veth bus: " + why);
   int master_cpu = o.master_cpu, slave_cpu = o.slave_cpu;
   if (master_cpu < 0 && slave_cpu < 0 && std::thread::hardware_concurrency() >= 2) {
-    master_cpu = static_cast<int>(std::thread::hardware_concurrency()) - 1;  // master and slaves on their own CPUs
-    slave_cpu = 0;
+    // master and simulated slaves share the last CPU: each hands the frame to the other by a
+    // local wake-up, no inter-processor interrupt (on a VM those cost tens of us each way)
+    master_cpu = slave_cpu = static_cast<int>(std::thread::hardware_concurrency()) - 1;
   }
   SimBus bus(o.drives);
   std::unique_ptr<VethPair> pair;

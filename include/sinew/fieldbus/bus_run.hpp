@@ -15,7 +15,7 @@ struct BusRunOptions {
   rt::Nanos period_ns = rt::kMilli;
   rt::Nanos duration_ns = 10 * rt::kSecond;
   int priority = 90;          ///< master loop; the slave side runs at priority - 1
-  int master_cpu = -1, slave_cpu = -1;  ///< both -1 on a machine with 2+ CPUs: master on the last, slaves on CPU 0
+  int master_cpu = -1, slave_cpu = -1;  ///< both -1 on a machine with 2+ CPUs: both on the last CPU
   std::string transport = "auto";  ///< "veth", "sim" (in process) or "auto" (veth when root)
   bool busy_poll = false;     ///< the slave side spins on its socket instead of sleeping in ppoll
   double amplitude_rad = 0.5, frequency_hz = 0.5;
