@@ -30,8 +30,7 @@
 namespace sinew::qp {
 
 Solver::Solver(int n, int m_eq, int m_in)
-    : Lw_(Matrix::Zero(n, n)), JT_(Matrix::Zero(n, n)), R_(Matrix::Zero(n, n)), At_(Matrix::Zero(n, m_eq)),
-      Ct_(Matrix::Zero(n, m_in)), gk_(Vector::Zero(n)), x_(Vector::Zero(n)), d_(Vector::Zero(n)),
+    : Lw_(Matrix::Zero(n, n)), JT_(Matrix::Zero(n, n)), R_(Matrix::Zero(n, n)), max_me_(m_eq), max_mi_(m_in), gk_(Vector::Zero(n)), x_(Vector::Zero(n)), d_(Vector::Zero(n)),
       zdir_(Vector::Zero(n)), r_(Vector::Zero(n)), u_(Vector::Zero(n)), Cx_(Vector::Zero(m_in)),
       xprev_(Vector::Zero(n)), tmp_(Vector::Zero(n)), act_(IndexVector::Zero(n)), side_(IndexVector::Zero(n)),
       in_ws_(IndexVector::Zero(m_eq + m_in + n)), redundant_(IndexVector::Zero(m_eq)),
@@ -48,16 +47,17 @@ void Solver::dual_direction(int k, int side) noexcept {
     d = side * JT_.col(k - me_ - mi_).head(n);
     return;
   }
-  const double* a = k < me_ ? At_.col(k).data() : Ct_.col(k - me_).data();
+  const Matrix& M = k < me_ ? p_->A : p_->C;
+  const int row = k < me_ ? k : k - me_;
   d.setZero();
   for (int j = 0; j < n; ++j)  // rows of C are sparse (friction pyramid: 2 entries)
-    if (a[j] != 0) d += a[j] * JT_.col(j).head(n);
+    if (const double a = M(row, j); a != 0) d += a * JT_.col(j).head(n);
   if (side < 0) d = -d;
 }
 
 double Solver::normal_dot(int k, int side, const Vector& v) const noexcept {
-  if (k < me_) return At_.col(k).head(n_).dot(v.head(n_));
-  if (k < me_ + mi_) return side * Ct_.col(k - me_).head(n_).dot(v.head(n_));
+  if (k < me_) return p_->A.row(k).dot(v.head(n_));
+  if (k < me_ + mi_) return side * p_->C.row(k - me_).dot(v.head(n_));
   return side * v[k - me_ - mi_];
 }
 
@@ -216,7 +216,7 @@ Status Solver::iterate() noexcept {
   for (;;) {
     if (iterations_ >= settings.max_iterations) return Status::MaxIterations;
     if (out_of_time()) return Status::TimeLimit;
-    Cx_.head(mi_).noalias() = Ct_.topLeftCorner(n, mi_).transpose() * x_.head(n);
+    Cx_.head(mi_).noalias() = p_->C * x_.head(n);
     int k = -1, side = 1;
     if (!most_violated(k, side)) return Status::Solved;
     double up = 0;  // multiplier of the candidate
@@ -302,6 +302,7 @@ bool Solver::hot_start(Result& r) noexcept {
     if (left <= 0 || !std::isfinite(res)) return false;
     if (step >= 2 && res > settings.refine_tol * std::pow(prev_res / res, left)) return false;
     prev_res = res;
+    if (res < 1e-6 && working_set_changes(1e3 * res)) return false;  // the working set must change anyway
     auto h = d_.head(n);
     h.noalias() = JT * f;
     auto w = zdir_.head(n);
@@ -314,14 +315,24 @@ bool Solver::hot_start(Result& r) noexcept {
     u_.head(q) += r_.head(q);
   }
   // optimal for the new problem: multipliers of the inequalities >= 0, nothing else violated
-  for (int j = n_eq_active_; j < q; ++j)
-    if (u_[j] < 0) return false;
   for (int j = 0; j < n_redundant_; ++j)
     if (std::abs(p.A.row(redundant_[j]).dot(x) - p.b[redundant_[j]]) > 100 * settings.feasibility_tol * (1 + std::abs(p.b[redundant_[j]])))
       return false;
-  int k = -1, side = 1;
-  extrapolate_ = !most_violated(k, side);
+  extrapolate_ = !working_set_changes(0);
   return extrapolate_;
+}
+
+// A multiplier of an active inequality below -margin, or an inactive constraint violated by more
+// than max(margin, feasibility_tol) at x_ (Cx_ must hold C x_).
+bool Solver::working_set_changes(double margin) noexcept {
+  for (int j = n_eq_active_; j < q_; ++j)
+    if (u_[j] < -margin) return true;
+  const double tol = settings.feasibility_tol;
+  settings.feasibility_tol = std::max(tol, margin);
+  int k = -1, side = 1;
+  const bool violated = most_violated(k, side);
+  settings.feasibility_tol = tol;
+  return violated;
 }
 
 void Solver::fill_result(Result& r) const noexcept {
@@ -360,8 +371,6 @@ Status Solver::solve(const Problem& p, Result& r) noexcept {
     return r.status;
   }
   r.refinements = -1;  // refactored
-  At_.topLeftCorner(n_, me_) = p.A.transpose();
-  Ct_.topLeftCorner(n_, mi_) = p.C.transpose();
   if (!factor(p)) {
     warm_valid_ = factor_valid_ = false;
     return r.status = Status::NotConvex;

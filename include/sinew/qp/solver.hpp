@@ -40,8 +40,8 @@ class Solver {
   void reset() noexcept { warm_q_ = 0; warm_valid_ = factor_valid_ = false; }
 
   int max_n() const { return static_cast<int>(JT_.rows()); }
-  int max_m_eq() const { return static_cast<int>(At_.cols()); }
-  int max_m_in() const { return static_cast<int>(Ct_.cols()); }
+  int max_m_eq() const { return max_me_; }
+  int max_m_in() const { return max_mi_; }
 
  private:
   // Constraint code k: [0, me) equality rows, [me, me+mi) rows of C, [me+mi, me+mi+n) bounds.
@@ -58,6 +58,7 @@ class Solver {
   bool drop_negative_multipliers() noexcept;
   Status iterate() noexcept;                            // the Goldfarb-Idnani loop
   bool hot_start(Result& r) noexcept;                   // refinement with the previous factor
+  bool working_set_changes(double margin) noexcept;
   bool most_violated(int& k, int& side) const noexcept;
   bool out_of_time() const noexcept;
   void fill_result(Result& r) const noexcept;
@@ -66,7 +67,7 @@ class Solver {
   int n_ = 0, me_ = 0, mi_ = 0;
   Matrix Lw_;        // Cholesky workspace (n x n)
   Matrix JT_, R_;    // J^T and R, n x n
-  Matrix At_, Ct_;   // A^T, C^T (normals as columns)
+  int max_me_, max_mi_;
   Vector gk_;        // gradient of the current (proximal) problem
   Vector x_, d_, zdir_, r_, u_, Cx_, xprev_, tmp_;
   double rho_ = 0;
