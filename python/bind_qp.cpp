@@ -60,7 +60,9 @@ void bind_qp(py::module_& m) {
       .def_readwrite("prox_rho", &qp::Settings::prox_rho)
       .def_readwrite("max_prox_iterations", &qp::Settings::max_prox_iterations)
       .def_readwrite("force_prox", &qp::Settings::force_prox)
-      .def_readwrite("warm_start", &qp::Settings::warm_start);
+      .def_readwrite("warm_start", &qp::Settings::warm_start)
+      .def_readwrite("max_refinements", &qp::Settings::max_refinements)
+      .def_readwrite("refine_tol", &qp::Settings::refine_tol);
 
   py::class_<qp::Problem>(q, "Problem", "minimise 1/2 x'Hx + g'x  s.t.  A x = b,  l <= C x <= u,  x_min <= x <= x_max")
       .def(py::init(&make_problem), py::arg("H"), py::arg("g"), py::arg("A") = py::none(), py::arg("b") = py::none(),
@@ -88,6 +90,7 @@ void bind_qp(py::module_& m) {
       .def_readonly("active_bound", &qp::Result::active_bound)
       .def_readonly("iterations", &qp::Result::iterations)
       .def_readonly("prox_iterations", &qp::Result::prox_iterations)
+      .def_readonly("refinements", &qp::Result::refinements, "hot start: steps with the previous factor; -1 if H was factored")
       .def_readonly("status", &qp::Result::status)
       .def_readonly("objective", &qp::Result::objective)
       .def_readonly("primal_residual", &qp::Result::primal_residual)

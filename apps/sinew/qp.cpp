@@ -77,21 +77,27 @@ void run_bench_qp(const QpArgs& a) {
 }
 }  // namespace
 
+namespace {
+// A subcommand taking a sequence file and --json.
+CLI::App* file_command(CLI::App& parent, const char* name, const char* help, QpArgs& args) {
+  CLI::App* cmd = parent.add_subcommand(name, help);
+  cmd->add_option("file", args.file, "sequence file (WBCQP001)")->required()->check(CLI::ExistingFile);
+  cmd->add_flag("--json", args.json, "print JSON");
+  return cmd;
+}
+}  // namespace
+
 void setup_qp(CLI::App& app) {
   auto args = std::make_shared<QpArgs>();
-  CLI::App* cmd = app.add_subcommand("qp", "solve one tick of a WBC QP sequence file (.wbcqp)");
-  cmd->add_option("file", args->file, "sequence file (WBCQP001)")->required()->check(CLI::ExistingFile);
+  CLI::App* cmd = file_command(app, "qp", "solve one tick of a WBC QP sequence file (.wbcqp)", *args);
   cmd->add_option("--tick", args->tick, "tick to solve (from 0)")->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--json", args->json, "print JSON");
   cmd->callback([args] { run_qp(*args); });
 }
 
 void add_bench_qp(CLI::App& bench) {
   auto args = std::make_shared<QpArgs>();
-  CLI::App* cmd = bench.add_subcommand("qp", "QP solver on a WBC sequence file: warm and cold, median and p99");
-  cmd->add_option("file", args->file, "sequence file (WBCQP001)")->required()->check(CLI::ExistingFile);
+  CLI::App* cmd = file_command(bench, "qp", "QP solver on a WBC sequence file: warm and cold, median and p99", *args);
   cmd->add_option("--passes", args->passes, "passes over the sequence (per tick: the fastest)")->check(CLI::PositiveNumber);
-  cmd->add_flag("--json", args->json, "print JSON");
   cmd->callback([args] { run_bench_qp(*args); });
 }
 

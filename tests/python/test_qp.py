@@ -47,7 +47,8 @@ def test_solver_warm_start_and_sizes():
     s = qp.Solver(30, 8, 30)
     first = s.solve(qp.Problem(**d))
     again = s.solve(qp.Problem(**d))
-    assert again.iterations == 0 and np.allclose(first.x, again.x, atol=1e-10)
+    assert again.iterations == 0 and again.refinements == 0 and np.allclose(first.x, again.x, atol=1e-10)
+    assert first.refinements == -1
     s.settings.warm_start = False
     assert s.solve(qp.Problem(**d)).iterations > 0
     with pytest.raises(ValueError, match="does not fit"):

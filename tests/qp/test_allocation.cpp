@@ -3,51 +3,15 @@
 // a global operator new that counts (DESIGN.md "Model and Data").
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "alloc_counter.hpp"
 #include "qp_test_util.hpp"
 #include "sinew/qp/hierarchy.hpp"
 #include "wbcqp.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  if (g_counting) ++g_allocations;
-  const std::size_t al = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-
 using namespace sinew::qp;
-
-namespace {
-struct Counter {
-  Counter() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~Counter() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
-}  // namespace
+using sinew::test::Counter;
 
 TEST(QpAllocation, CounterWorks) {
   Counter c;
@@ -63,8 +27,8 @@ TEST(QpAllocation, SolvesDoNotAllocate) {
   for (int k = 0; k < 40; ++k) seq.tick(k, ticks[static_cast<std::size_t>(k)]);
   Solver s(seq.n, seq.m_eq, seq.m_in);
   Result r(seq.n, seq.m_eq, seq.m_in);
-  const Problem psd = test::random_problem({20, 5, 15, true, 10}, 9);
-  Problem infeasible = test::random_problem({12, 3, 8, true, 12}, 9);
+  const Problem psd = sinew::qp::test::random_problem({20, 5, 15, true, 10}, 9);
+  Problem infeasible = sinew::qp::test::random_problem({12, 3, 8, true, 12}, 9);
   infeasible.C.row(1) = infeasible.C.row(0);
   infeasible.l[0] = -kInf, infeasible.u[0] = 0, infeasible.l[1] = 1, infeasible.u[1] = kInf;
   Solver s2(20, 5, 15);
