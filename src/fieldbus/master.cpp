@@ -80,9 +80,18 @@ int Master::scan() {
                  static_cast<std::uint16_t>(tx >> 16)};
     if (!(sii_read32(i, sii::MailboxProtocol) & sii::ProtocolCoE))
       throw FieldbusError("slave " + std::to_string(i) + ": no CoE mailbox in its SII");
+    std::vector<std::uint16_t> cat;  // the categories, two words per read, up to the end marker
+    for (std::uint16_t w = sii::CategoriesStart; w < sii::CategoriesStart + 512; w = static_cast<std::uint16_t>(w + 2)) {
+      const std::uint32_t v = sii_read32(i, w);
+      cat.push_back(static_cast<std::uint16_t>(v));
+      cat.push_back(static_cast<std::uint16_t>(v >> 16));
+      if (v == 0xFFFFFFFF || !sii_device_name(cat).empty()) break;  // erased EEPROM, or found
+    }
+    s.name = sii_device_name(cat);
     if (i < 2 || i == n - 1)
-      log_.push_back("slave " + std::to_string(i) + ": station " + hex(s.station) + ", vendor " + hex(s.identity.vendor, 8) +
-                   ", product " + hex(s.identity.product, 8) + ", serial " + std::to_string(s.identity.serial));
+      log_.push_back("slave " + std::to_string(i) + ": station " + hex(s.station) + ", '" + s.name + "', vendor " +
+                     hex(s.identity.vendor, 8) + ", product " + hex(s.identity.product, 8) + ", serial " +
+                     std::to_string(s.identity.serial));
   }
   return n;
 }

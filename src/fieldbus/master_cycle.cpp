@@ -104,7 +104,8 @@ void Master::write_outputs(bool diag) noexcept {
     std::uint16_t c;
     if (!started_) c = bus_state_ == AlState::Op ? cia402::controlword_toward_enabled(st, cw_[i]) : 0;
     else if (faulted_ && st == State::Fault) c = cia402::controlword_toward_enabled(st, cw_[i]);  // reset it
-    else if (faulted_) c = (st == State::OperationEnabled || st == State::QuickStopActive) ? cia402::cw::QuickStop : cia402::cw::DisableVoltage;
+    else if (faulted_ || (recovering_ && !stopped_[i]))  // hold quick stop until the drive has taken it
+      c = (st == State::OperationEnabled || st == State::QuickStopActive) ? cia402::cw::QuickStop : cia402::cw::DisableVoltage;
     else c = cia402::controlword_toward_enabled(st, cw_[i]);
     cw_[i] = c;
     const bool follow = !faulted_ && !recovering_ && started_ && st == State::OperationEnabled;

@@ -19,7 +19,7 @@ bool covers(std::uint16_t ado, std::uint16_t n, std::uint16_t addr) { return add
 }  // namespace
 
 SoftSlave::SoftSlave(const SoftSlaveConfig& cfg)
-    : cfg_(cfg), mem_(reg::EscMemory, 0), sii_(make_sii(cfg.identity, cfg.mailbox)), drive_(cfg.motor) {
+    : cfg_(cfg), mem_(reg::EscMemory, 0), sii_(make_sii(cfg.identity, cfg.mailbox, cfg.name)), drive_(cfg.motor) {
   mem_[reg::Type] = 0x11;  // "ET1100-like"
   mem_[reg::FmmuCount] = 4;
   mem_[reg::SmCount] = 4;

@@ -51,8 +51,25 @@ TEST(Master, ScansAndReadsIdentity) {
     EXPECT_EQ(r.m.slaves()[static_cast<std::size_t>(i)].identity.serial, 1000u + static_cast<unsigned>(i));
     EXPECT_EQ(r.m.slaves()[static_cast<std::size_t>(i)].identity.vendor, 0xAB5u);
     EXPECT_EQ(r.m.slaves()[static_cast<std::size_t>(i)].mailbox.rx_offset, 0x1000);
+    EXPECT_EQ(r.m.slaves()[static_cast<std::size_t>(i)].name, "sinew simulated CiA 402 drive");
   }
   EXPECT_EQ(r.m.read_state(1), AlState::Init);
+}
+
+TEST(Sii, CategoriesNameTheDevice) {
+  const auto w = make_sii({1, 2, 3, 4}, {}, "axis");
+  EXPECT_EQ(w[sii::VendorId], 1);
+  EXPECT_EQ(w[sii::Serial], 4);
+  EXPECT_EQ(w[sii::MailboxProtocol], sii::ProtocolCoE);
+  const std::span<const std::uint16_t> cat(w.data() + sii::CategoriesStart, w.size() - sii::CategoriesStart);
+  EXPECT_EQ(cat[0], sii::CategoryStrings);
+  // Strings: count 2, "sinew" (5), "axis" (4): 1 + 6 + 5 = 12 bytes, 6 words
+  EXPECT_EQ(cat[1], 6);
+  EXPECT_EQ(cat[2], 0x0502);  // count 2, then the first length 5
+  EXPECT_EQ(sii_device_name(cat), "axis");
+  EXPECT_EQ(w.back(), sii::CategoryEnd);
+  const std::uint16_t none[] = {sii::CategoryEnd};
+  EXPECT_EQ(sii_device_name(none), "");
 }
 
 TEST(Master, AlStateMachineRejectsSkippedStatesWithACode) {

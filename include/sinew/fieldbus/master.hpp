@@ -48,6 +48,7 @@ struct MasterConfig {
 struct SlaveInfo {
   std::uint16_t station = 0;
   Identity identity;
+  std::string name;  ///< from the SII General / Strings categories
   MailboxConfig mailbox;
   std::uint16_t out_offset = 0, out_bytes = 0, in_offset = 0, in_bytes = 0;  ///< in the process image
   rt::Nanos dc_delay_ns = 0;

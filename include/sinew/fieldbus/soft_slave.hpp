@@ -7,6 +7,7 @@
 // application is a SimDrive.
 #include <array>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "sinew/fieldbus/frame.hpp"
@@ -19,6 +20,7 @@ namespace sinew::fieldbus {
 
 struct SoftSlaveConfig {
   Identity identity{0x00000AB5, 0x00000402, 1, 0};
+  std::string name = "sinew simulated CiA 402 drive";  ///< in the SII Strings category
   MailboxConfig mailbox;
   double clock_drift_ppm = 0;  ///< the local clock runs this much fast
   rt::Nanos clock_start = 0;   ///< local time at host time 0
