@@ -25,7 +25,9 @@ std::string CycleStats::budget_table(Nanos period_ns) const {
   char line[160];
   auto row = [&](const char* name, double budget, const Histogram& h) {
     const Percentiles p = h.percentiles();
-    std::snprintf(line, sizeof line, "  %-14s %9.1f %9.1f %9.1f %9.1f %8.1f%%\n", name, budget, p.p50, p.p99, p.max,
+    char b[16] = "-";
+    if (budget > 0) std::snprintf(b, sizeof b, "%.1f", budget);
+    std::snprintf(line, sizeof line, "  %-14s %9s %9.1f %9.1f %9.1f %8.1f%%\n", name, b, p.p50, p.p99, p.max,
                   100.0 * p.p99 * kMicro / static_cast<double>(period_ns));
     out += line;
   };

@@ -1,6 +1,9 @@
 // rt layer: histogram percentiles by hand, loop schedule, overrun policies, watchdog, buffers,
 // cyclictest histogram parsing. No test asserts a latency.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "sinew/error.hpp"
 #include "sinew/rt/cyclictest.hpp"
@@ -194,4 +197,37 @@ TEST(Duration, ParsesUnits) {
   EXPECT_THROW(parse_duration("fast"), sinew::ArgumentError);
   EXPECT_THROW(parse_duration("3 parsecs"), sinew::ArgumentError);
   EXPECT_EQ(format_duration(250 * kMicro), "250 us");
+}
+
+TEST(RtSetup, WithoutPrivilegesEachRefusalIsReportedAndTheLoopStillRuns) {
+  if (geteuid() != 0) GTEST_SKIP() << "already unprivileged: covered by the run itself";
+  int fd[2];
+  ASSERT_EQ(pipe(fd), 0);
+  const pid_t pid = fork();
+  if (pid == 0) {  // child: drop to 'nobody' with no RT allowance, then ask for everything
+    close(fd[0]);
+    const rlimit none{0, 0};
+    setrlimit(RLIMIT_RTPRIO, &none);
+    setrlimit(RLIMIT_MEMLOCK, &none);
+    if (setgid(65534) != 0 || setuid(65534) != 0) _exit(2);
+    RtSetup s({.priority = 90, .lock_memory = true, .dma_latency = true});
+    Loop loop({.period_ns = 250 * kMicro, .cycles = 5});
+    const bool ran = loop.run([](Cycle&) noexcept { return true; }) == LoopStatus::Finished;
+    std::string msg = std::to_string(s.warnings().size()) + (ran ? " ran\n" : " failed\n");
+    for (const auto& w : s.warnings()) msg += w + "\n";
+    if (write(fd[1], msg.data(), msg.size()) < 0) _exit(3);
+    _exit(0);
+  }
+  close(fd[1]);
+  std::string out;
+  char buf[512];
+  for (ssize_t n; (n = read(fd[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+  EXPECT_EQ(out.rfind("3 ran\n", 0), 0u) << out;  // SCHED_FIFO, mlockall, cpu_dma_latency: one sentence each
+  EXPECT_NE(out.find("SCHED_FIFO priority 90 refused"), std::string::npos) << out;
+  EXPECT_NE(out.find("mlockall refused"), std::string::npos) << out;
+  EXPECT_NE(out.find("cpu_dma_latency"), std::string::npos) << out;
 }
