@@ -31,13 +31,8 @@ void aba_impl(const Model& model, Data& data, const double* q, const double* v, 
     SE3& liMi = data.liMi[i];
     detail::joint_transform(j, q + j.idx_q, liMi);
     data.oMi[i] = j.parent == 0 ? liMi : data.oMi[j.parent] * liMi;
-    const Motion vJ = detail::subspace_motion(j, v + j.idx_v);
     Motion& vi = data.v[i];
-    if (j.parent == 0) vi = vJ;
-    else {
-      vi = liMi.actInv(data.v[j.parent]);
-      vi += vJ;
-    }
+    const Motion vJ = detail::velocity_step(j, liMi, j.parent == 0 ? nullptr : &data.v[j.parent], v, vi);
     data.c[i] = vi.cross(vJ);
     const OriginInertia& I = data.Ibody[i];
     data.Yaba[i] = I.matrix();

@@ -46,14 +46,8 @@ const Force& centroidal_momentum_time_variation(const Model& model, Data& data, 
   Force sum;
   for (int i = 1; i < model.njoints(); ++i) {
     const JointModel& j = model.joints[i];
-    const Motion vJ = detail::subspace_motion(j, v.data() + j.idx_v);
-    if (j.parent == 0) {
-      data.v[i] = vJ;
-      data.a[i] = Motion();
-    } else {
-      data.v[i] = data.liMi[i].actInv(data.v[j.parent]) + vJ;
-      data.a[i] = data.liMi[i].actInv(data.a[j.parent]);
-    }
+    const Motion vJ = detail::velocity_step(j, data.liMi[i], j.parent == 0 ? nullptr : &data.v[j.parent], v.data(), data.v[i]);
+    data.a[i] = j.parent == 0 ? Motion() : data.liMi[i].actInv(data.a[j.parent]);
     data.a[i] += data.v[i].cross(vJ);
     const OriginInertia& I = data.Ibody[i];
     sum += data.oMi[i].act(I * data.a[i] + data.v[i].cross(I * data.v[i]));

@@ -25,13 +25,8 @@ void rnea_impl(const Model& model, Data& data, const double* q, const double* v,
     if constexpr ((T & kAcc) != 0) detail::add_subspace_motion(j, a + j.idx_v, ai);
     const OriginInertia& I = data.Ibody[i];
     if constexpr ((T & kVel) != 0) {
-      const Motion vJ = detail::subspace_motion(j, v + j.idx_v);
       Motion& vi = data.v[i];
-      if (j.parent == 0) vi = vJ;
-      else {
-        vi = liMi.actInv(data.v[j.parent]);
-        vi += vJ;
-      }
+      const Motion vJ = detail::velocity_step(j, liMi, j.parent == 0 ? nullptr : &data.v[j.parent], v, vi);
       ai += vi.cross(vJ);
       data.f[i] = I * ai;
       data.f[i] += vi.cross(I * vi);

@@ -22,9 +22,7 @@ void forward_kinematics(const Model& model, Data& data, ConstVectorRef q, ConstV
     const JointModel& j = model.joints[i];
     detail::joint_transform(j, qd + j.idx_q, data.liMi[i]);
     data.oMi[i] = j.parent == 0 ? data.liMi[i] : data.oMi[j.parent] * data.liMi[i];
-    // forward pass: v_i = liMi^-1 v_parent + S qd_i
-    data.v[i] = j.parent == 0 ? Motion() : data.liMi[i].actInv(data.v[j.parent]);
-    detail::add_subspace_motion(j, v.data() + j.idx_v, data.v[i]);
+    detail::velocity_step(j, data.liMi[i], j.parent == 0 ? nullptr : &data.v[j.parent], v.data(), data.v[i]);
   }
 }
 

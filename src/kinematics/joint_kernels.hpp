@@ -157,6 +157,19 @@ inline Motion subspace_motion(const JointModel& j, const double* x) {
   return m;
 }
 
+/// Velocity recursion of one joint: v_i = liMi^-1 v_parent + S qd_i (v_parent null at a root).
+/// Returns the joint velocity S qd_i, which the acceleration terms need.
+SINEW_ALWAYS_INLINE Motion velocity_step(const JointModel& j, const SE3& liMi, const Motion* v_parent, const double* v,
+                                         Motion& vi) {
+  const Motion vJ = subspace_motion(j, v + j.idx_v);
+  if (v_parent == nullptr) vi = vJ;
+  else {
+    vi = liMi.actInv(*v_parent);
+    vi += vJ;
+  }
+  return vJ;
+}
+
 /// Column k of S in the joint frame.
 inline Motion subspace_column(const JointModel& j, int k) {
   double e[6] = {0, 0, 0, 0, 0, 0};
