@@ -3,6 +3,8 @@
 // download response 3, abort 4), n = 4 - size in bits 2..3, expedited bit 1, size-indicated bit 0.
 #include "sinew/fieldbus/coe.hpp"
 
+#include <algorithm>
+
 #include "sinew/fieldbus/frame.hpp"
 
 namespace sinew::fieldbus {
@@ -26,9 +28,10 @@ const char* sdo_abort_text(std::uint32_t code) noexcept {
 }
 
 std::size_t encode_sdo(const SdoMessage& m, std::span<std::uint8_t> out) noexcept {
-  if (out.size() < kSdoFrame) return 0;
+  const bool normal = m.bytes && (m.kind == SdoMessage::DownloadRequest || m.kind == SdoMessage::UploadResponse);
+  if (out.size() < kSdoFrame + (normal ? m.nbytes : 0)) return 0;
   std::uint8_t* p = out.data();
-  put16(p, 10);  // CoE header + SDO
+  put16(p, static_cast<std::uint16_t>(10 + (normal ? m.nbytes : 0)));  // CoE header + SDO (+ data)
   put16(p + 2, 0);
   p[4] = 0;
   p[5] = static_cast<std::uint8_t>(kMailboxCoE | ((m.counter & 7) << 4));
@@ -43,11 +46,14 @@ std::size_t encode_sdo(const SdoMessage& m, std::span<std::uint8_t> out) noexcep
     case SdoMessage::DownloadResponse: cmd = 0x60; break;
     case SdoMessage::Abort: cmd = 0x80; break;
   }
+  if (normal) cmd = static_cast<std::uint8_t>((cmd & 0xE0) | 0x01);  // size indicated, not expedited
   p[8] = cmd;
   put16(p + 9, m.index);
   p[11] = m.subindex;
-  put32(p + 12, (m.kind == SdoMessage::UploadRequest || m.kind == SdoMessage::DownloadResponse) ? 0 : m.data);
-  return kSdoFrame;
+  put32(p + 12, normal ? m.nbytes : (m.kind == SdoMessage::UploadRequest || m.kind == SdoMessage::DownloadResponse) ? 0 : m.data);
+  if (!normal) return kSdoFrame;
+  std::memcpy(p + kSdoFrame, m.bytes, m.nbytes);
+  return kSdoFrame + m.nbytes;
 }
 
 bool decode_sdo(std::span<const std::uint8_t> in, SdoMessage& m) noexcept {
@@ -70,6 +76,15 @@ bool decode_sdo(std::span<const std::uint8_t> in, SdoMessage& m) noexcept {
   else if (!request && cs == 2) m.kind = SdoMessage::UploadResponse;
   else if (!request && cs == 3) m.kind = SdoMessage::DownloadResponse;
   else return false;
+  m.bytes = nullptr;
+  m.nbytes = 0;
+  if ((cmd & 0x03) == 0x01 && (m.kind == SdoMessage::DownloadRequest || m.kind == SdoMessage::UploadResponse)) {
+    const std::size_t have = std::min<std::size_t>(get16(p) - 10u, in.size() - kSdoFrame);
+    if (m.data > have) return false;  // more than one mailbox: would need segments
+    m.bytes = p + kSdoFrame;
+    m.nbytes = static_cast<std::uint16_t>(m.data);
+    m.size = 0;
+  }
   if (m.kind == SdoMessage::UploadRequest || m.kind == SdoMessage::DownloadResponse) m.size = 0;
   if (m.kind == SdoMessage::Abort) m.size = 4;
   if (m.size < 4 && m.size > 0) m.data &= (1u << (8 * m.size)) - 1;

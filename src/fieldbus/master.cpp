@@ -137,11 +137,13 @@ void Master::request_state(int i, AlState want) {
   throw FieldbusError("slave " + std::to_string(i) + ": did not reach " + to_string(want));
 }
 
-void Master::mailbox_exchange(int i, const SdoMessage& req, SdoMessage& rsp) {
+void Master::mailbox_exchange(int i, const SdoMessage& req, SdoMessage& rsp, std::array<std::uint8_t, 1024>& buf) {
   const SlaveInfo& s = slaves_[static_cast<std::size_t>(i)];
-  std::array<std::uint8_t, 1024> buf{};
   if (s.mailbox.rx_size > buf.size() || s.mailbox.tx_size > buf.size()) throw FieldbusError("mailbox too large");
-  encode_sdo(req, {buf.data(), s.mailbox.rx_size});
+  std::array<std::uint8_t, 1024> out{};
+  if (encode_sdo(req, {out.data(), s.mailbox.rx_size}) == 0)
+    throw FieldbusError("slave " + std::to_string(i) + ": SDO data larger than the mailbox (segmented transfer not implemented)");
+  std::memcpy(buf.data(), out.data(), s.mailbox.rx_size);
   if (exchange(Command::FPWR, s.station, s.mailbox.rx_offset, buf.data(), s.mailbox.rx_size) != 1)
     throw FieldbusError("slave " + std::to_string(i) + ": mailbox write not accepted");
   for (int poll = 0; poll < 100; ++poll) {
@@ -162,14 +164,33 @@ void Master::mailbox_exchange(int i, const SdoMessage& req, SdoMessage& rsp) {
 }
 
 std::uint32_t Master::sdo_read(int i, std::uint16_t index, std::uint8_t sub) {
-  SdoMessage req{SdoMessage::UploadRequest, index, sub, 0, 0, static_cast<std::uint8_t>(1 + seq_ % 7)}, rsp;
-  mailbox_exchange(i, req, rsp);
-  return rsp.data;
+  const std::string b = sdo_read_bytes(i, index, sub);
+  std::uint32_t v = 0;
+  for (std::size_t k = 0; k < b.size() && k < 4; ++k) v |= std::uint32_t(static_cast<std::uint8_t>(b[k])) << (8 * k);
+  return v;
+}
+
+std::string Master::sdo_read_bytes(int i, std::uint16_t index, std::uint8_t sub) {
+  SdoMessage req{.kind = SdoMessage::UploadRequest, .index = index, .subindex = sub, .counter = static_cast<std::uint8_t>(1 + seq_ % 7)}, rsp;
+  std::array<std::uint8_t, 1024> buf{};
+  mailbox_exchange(i, req, rsp, buf);
+  if (rsp.bytes) return std::string(reinterpret_cast<const char*>(rsp.bytes), rsp.nbytes);
+  std::string b(rsp.size, '\0');
+  for (std::size_t k = 0; k < b.size(); ++k) b[k] = static_cast<char>(rsp.data >> (8 * k));
+  return b;
 }
 
 void Master::sdo_write(int i, std::uint16_t index, std::uint8_t sub, std::uint32_t value, std::uint8_t size) {
   SdoMessage req{SdoMessage::DownloadRequest, index, sub, size, value, static_cast<std::uint8_t>(1 + seq_ % 7)}, rsp;
-  mailbox_exchange(i, req, rsp);
+  std::array<std::uint8_t, 1024> buf{};
+  mailbox_exchange(i, req, rsp, buf);
+}
+
+void Master::sdo_write_bytes(int i, std::uint16_t index, std::uint8_t sub, const std::string& bytes) {
+  SdoMessage req{.kind = SdoMessage::DownloadRequest, .index = index, .subindex = sub, .counter = static_cast<std::uint8_t>(1 + seq_ % 7),
+                 .bytes = reinterpret_cast<const std::uint8_t*>(bytes.data()), .nbytes = static_cast<std::uint16_t>(bytes.size())}, rsp;
+  std::array<std::uint8_t, 1024> buf{};
+  mailbox_exchange(i, req, rsp, buf);
 }
 
 void Master::configure() {

@@ -15,7 +15,12 @@ void ObjectDictionary::add(std::uint16_t index, std::uint8_t sub, std::uint8_t b
                            std::uint32_t value) {
   const std::uint32_t key = (std::uint32_t(index) << 8) | sub;
   auto it = std::lower_bound(entries_.begin(), entries_.end(), key, before);
-  entries_.insert(it, OdEntry{index, sub, bits, writable, mappable, value});
+  entries_.insert(it, OdEntry{index, sub, bits, writable, mappable, value, {}});
+}
+
+void ObjectDictionary::add_string(std::uint16_t index, std::uint8_t sub, const std::string& text, bool writable) {
+  add(index, sub, 0, writable, false);
+  find(index, sub)->text = text;
 }
 
 const OdEntry* ObjectDictionary::find(std::uint16_t index, std::uint8_t sub) const noexcept {
@@ -41,7 +46,7 @@ std::uint32_t ObjectDictionary::write(std::uint16_t index, std::uint8_t sub, std
   OdEntry* e = find(index, sub);
   if (!e) return find(index, 0) ? sdo_abort::NoSubindex : sdo_abort::NoObject;
   if (!e->writable) return sdo_abort::ReadOnly;
-  if (size != e->bits / 8) return sdo_abort::LengthMismatch;
+  if (e->bits == 0 || size != e->bits / 8) return sdo_abort::LengthMismatch;
   e->value = value;
   return 0;
 }

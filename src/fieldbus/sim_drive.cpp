@@ -14,6 +14,9 @@ using namespace cia402;
 
 SimDrive::SimDrive(const MotorParams& p) : p_(p) {
   od.add(0x1000, 0, 32, false, false, 0x00020192);  // device type: CiA 402 servo drive
+  od.add_string(0x1008, 0, "sinew simulated CiA 402 drive");  // manufacturer device name
+  od.add_string(0x1009, 0, "sim-1");                          // hardware version
+  od.add_string(0x100A, 0, "0.1.0");                          // software version
   od.add(0x1018, 0, 8, false, false, 4);
   od.add(0x1018, 1, 32, false, false, 0x00000AB5);  // vendor (simulated)
   od.add(0x1018, 2, 32, false, false, 0x00000402);

@@ -295,7 +295,17 @@ void SoftSlave::mailbox_request(rt::Nanos) noexcept {
   rsp.subindex = req.subindex;
   rsp.counter = req.counter;
   std::uint32_t abort = 0;
-  if (req.kind == SdoMessage::UploadRequest) {
+  const OdEntry* entry = drive_.od.find(req.index, req.subindex);
+  const bool text = entry && entry->bits == 0;
+  if (req.kind == SdoMessage::UploadRequest && text) {
+    rsp.kind = SdoMessage::UploadResponse;
+    rsp.bytes = reinterpret_cast<const std::uint8_t*>(entry->text.data());
+    rsp.nbytes = static_cast<std::uint16_t>(std::min<std::size_t>(entry->text.size(), m.tx_size - kSdoFrame));
+  } else if (req.kind == SdoMessage::DownloadRequest && text && req.bytes) {
+    rsp.kind = SdoMessage::DownloadResponse;
+    if (!entry->writable) abort = sdo_abort::ReadOnly;
+    else drive_.od.find(req.index, req.subindex)->text.assign(reinterpret_cast<const char*>(req.bytes), req.nbytes);
+  } else if (req.kind == SdoMessage::UploadRequest) {
     abort = drive_.od.read(req.index, req.subindex, rsp.data, rsp.size);
     rsp.kind = SdoMessage::UploadResponse;
   } else if (req.kind == SdoMessage::DownloadRequest) {

@@ -2,6 +2,8 @@
 // messages against ETG.1000.6 section 5.6.2 / CiA 301 7.2.4.3.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
 #include <vector>
 
 #include "sinew/fieldbus/coe.hpp"
@@ -120,5 +122,24 @@ TEST(Coe, UploadResponseAndAbortByteExact) {
   EXPECT_EQ(m.kind, SdoMessage::Abort);
   EXPECT_EQ(m.data, sdo_abort::NoObject);
   b[5] = 0x14;  // mailbox type 4 is EoE, not CoE
+  EXPECT_FALSE(decode_sdo(b, m));
+}
+
+TEST(Coe, NormalTransferByteExact) {
+  // Upload response of 0x1008:00 = "abc" as a normal transfer: mailbox length 10 + 3, command 0x41
+  // (scs 2, size indicated, not expedited), the data field holds the complete size 3, data follow.
+  std::array<std::uint8_t, 32> b{};
+  const std::uint8_t abc[] = {'a', 'b', 'c'};
+  SdoMessage up{.kind = SdoMessage::UploadResponse, .index = 0x1008, .subindex = 0, .counter = 1, .bytes = abc, .nbytes = 3};
+  ASSERT_EQ(encode_sdo(up, b), kSdoFrame + 3);
+  const std::array<std::uint8_t, 19> want = {0x0d, 0x00, 0x00, 0x00, 0x00, 0x13, 0x00, 0x30, 0x41, 0x08,
+                                              0x10, 0x00, 0x03, 0x00, 0x00, 0x00, 'a',  'b',  'c'};
+  EXPECT_TRUE(std::equal(want.begin(), want.end(), b.begin()));
+  SdoMessage m;
+  ASSERT_TRUE(decode_sdo(b, m));
+  EXPECT_EQ(m.kind, SdoMessage::UploadResponse);
+  ASSERT_EQ(m.nbytes, 3);
+  EXPECT_EQ(std::string(reinterpret_cast<const char*>(m.bytes), 3), "abc");
+  b[12] = 100;  // a complete size beyond this mailbox would need segments
   EXPECT_FALSE(decode_sdo(b, m));
 }

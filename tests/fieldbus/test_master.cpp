@@ -104,6 +104,10 @@ TEST(Master, SdoUploadDownloadAndAbort) {
     EXPECT_NE(std::string(e.what()).find("0x06020000"), std::string::npos) << e.what();
   }
   EXPECT_THROW(r.m.sdo_write(0, 0x6041, 0, 1, 2), FieldbusError);  // read-only
+  EXPECT_EQ(r.m.sdo_read_bytes(1, 0x1008, 0), "sinew simulated CiA 402 drive");  // normal (not expedited) upload
+  EXPECT_EQ(r.m.sdo_read_bytes(1, 0x6041, 0).size(), 2u);
+  EXPECT_THROW(r.m.sdo_write_bytes(1, 0x1008, 0, "renamed"), FieldbusError);  // read-only string
+  EXPECT_THROW(r.m.sdo_write_bytes(1, 0x1008, 0, std::string(200, 'x')), FieldbusError);  // needs segments
   EXPECT_THROW(r.m.sdo_write(0, 0x1600, 1, pdo_entry(0x6040, 0, 16), 4), FieldbusError);  // mapping only in PRE-OP
 }
 

@@ -2,7 +2,9 @@
 // Mailbox and CoE SDO messages (ETG.1000.6 sections 5.6 and 5.6.2; CiA 301 section 7.2.4.3 for
 // the SDO command specifiers). Mailbox header: length(2) address(2) channel/priority(1)
 // type/counter(1); CoE header: number (9 bits) and service (4 bits, 2 = SDO request, 3 = SDO
-// response); SDO: command(1) index(2) subindex(1) data(4). Expedited transfers (up to 4 bytes) only.
+// response); SDO: command(1) index(2) subindex(1) data(4). Expedited transfers (up to 4 bytes) and
+// normal transfers that fit one mailbox (ETG.1000.6 5.6.2.2 / 5.6.2.4: the 4 data bytes hold the
+// complete size and the data follow); segmented transfers are not implemented.
 #include <cstdint>
 #include <span>
 
@@ -27,6 +29,9 @@ struct SdoMessage {
   std::uint8_t size = 0;    ///< 1..4 data bytes (expedited)
   std::uint32_t data = 0;   ///< value, or the abort code
   std::uint8_t counter = 0; ///< mailbox counter 1..7
+  /// Normal transfer (download request / upload response): the data, in the caller's buffer.
+  const std::uint8_t* bytes = nullptr;
+  std::uint16_t nbytes = 0;
 };
 
 /// Writes a full mailbox message (mailbox header + CoE + SDO) into `out`; returns bytes used.

@@ -93,6 +93,9 @@ class Master {
 
   std::uint32_t sdo_read(int slave, std::uint16_t index, std::uint8_t sub);
   void sdo_write(int slave, std::uint16_t index, std::uint8_t sub, std::uint32_t value, std::uint8_t size);
+  /// Strings and other byte objects up to one mailbox (normal transfer).
+  std::string sdo_read_bytes(int slave, std::uint16_t index, std::uint8_t sub);
+  void sdo_write_bytes(int slave, std::uint16_t index, std::uint8_t sub, const std::string& bytes);
   AlState read_state(int slave, std::uint16_t* code = nullptr);
   void request_state(int slave, AlState s);  ///< and waits for it; throws with the AL status code
   /// Largest |system time difference| (0x092C) over the slaves, ns.
@@ -128,7 +131,8 @@ class Master {
   // one-datagram exchange (bring-up): returns the WKC, -1 when no answer
   int exchange(Command cmd, std::uint16_t adp, std::uint16_t ado, void* data, std::uint16_t len);
   std::uint32_t sii_read32(int slave, std::uint16_t word);
-  void mailbox_exchange(int slave, const struct SdoMessage& req, struct SdoMessage& rsp);
+  // rsp.bytes points into `buf` (the slave's answer)
+  void mailbox_exchange(int slave, const struct SdoMessage& req, struct SdoMessage& rsp, std::array<std::uint8_t, 1024>& buf);
   void configure_process_data();
   void configure_dc();
   void build_cyclic_frames();

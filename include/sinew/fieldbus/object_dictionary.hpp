@@ -3,6 +3,7 @@
 // and subindex, up to 32 bits each, with access rights and PDO mappability. Built once; reads and
 // writes on the cycle path are lookups in a sorted vector (no allocation).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace sinew::fieldbus {
@@ -14,6 +15,7 @@ struct OdEntry {
   bool writable = false;
   bool mappable = false;
   std::uint32_t value = 0;
+  std::string text;  ///< VISIBLE_STRING entries (bits == 0)
 };
 
 /// A mapping entry of 0x1600.. / 0x1A00..: index (16 bits), subindex (8), length in bits (8).
@@ -24,6 +26,7 @@ constexpr std::uint32_t pdo_entry(std::uint16_t index, std::uint8_t sub, std::ui
 class ObjectDictionary {
  public:
   void add(std::uint16_t index, std::uint8_t sub, std::uint8_t bits, bool writable, bool mappable, std::uint32_t value = 0);
+  void add_string(std::uint16_t index, std::uint8_t sub, const std::string& text, bool writable = false);
   OdEntry* find(std::uint16_t index, std::uint8_t sub) noexcept;
   const OdEntry* find(std::uint16_t index, std::uint8_t sub) const noexcept;
   /// SDO access: returns 0 or the SDO abort code.
