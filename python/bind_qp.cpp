@@ -62,7 +62,8 @@ void bind_qp(py::module_& m) {
       .def_readwrite("force_prox", &qp::Settings::force_prox)
       .def_readwrite("warm_start", &qp::Settings::warm_start)
       .def_readwrite("max_refinements", &qp::Settings::max_refinements)
-      .def_readwrite("refine_tol", &qp::Settings::refine_tol);
+      .def_readwrite("refine_tol", &qp::Settings::refine_tol)
+      .def_readwrite("max_hot_changes", &qp::Settings::max_hot_changes);
 
   py::class_<qp::Problem>(q, "Problem", "minimise 1/2 x'Hx + g'x  s.t.  A x = b,  l <= C x <= u,  x_min <= x <= x_max")
       .def(py::init(&make_problem), py::arg("H"), py::arg("g"), py::arg("A") = py::none(), py::arg("b") = py::none(),

@@ -252,7 +252,9 @@ Status Solver::iterate() noexcept {
 // Hot start: the working set of the previous solve, refined on the new data with the old factor
 //   f = N_W u - H x - g,  e = b_W - N_W^T x,   K_old [dx; du] = [f; e]:
 //   dx = J1 R^-T e + J2 J2^T f,   du = R^-1 (R^-T e - J1^T f)
-bool Solver::hot_start(Result& r) noexcept {
+// Returns 0 when the KKT residual of W reaches refine_tol, 1 when it will not within
+// max_refinements steps, 2 when W must change anyway (a multiplier or a violation beyond the error).
+int Solver::refine(int& steps) noexcept {
   const Problem& p = *p_;
   const int n = n_, q = q_;
   const auto JT = JT_.topLeftCorner(n, n);
@@ -261,17 +263,6 @@ bool Solver::hot_start(Result& r) noexcept {
   auto f = f_.head(n);
   auto e = e_.head(q);
   auto ue = ue_.head(me_), ui = ui_.head(mi_), ub = ub_.head(n);
-  // start from the linear extrapolation of the last two solutions when both had this working set
-  for (int i = 0; i < n; ++i) std::swap(x[i], xold_[i]);
-  for (int j = 0; j < q; ++j) std::swap(u_[j], uold_[j]);
-  if (extrapolate_) {
-    x = 2 * xold_.head(n) - x;
-    u_.head(q) = 2 * uold_.head(q) - u_.head(q);
-  } else {
-    x = xold_.head(n);
-    u_.head(q) = uold_.head(q);
-  }
-  extrapolate_ = false;
   double prev_res = kInf;
   for (int step = 0;; ++step) {
     ue.setZero(), ui.setZero(), ub.setZero();
@@ -293,16 +284,13 @@ bool Solver::hot_start(Result& r) noexcept {
       e[j] = rhs(k, s) - nx;
     }
     const double res = std::max(f.lpNorm<Eigen::Infinity>(), q ? e.lpNorm<Eigen::Infinity>() : 0.0);
-    if (res <= settings.refine_tol) {
-      r.refinements = step;
-      break;
-    }
+    if (res <= settings.refine_tol) return 0;
     // give up early when the contraction seen so far cannot reach refine_tol in the steps left
     const int left = settings.max_refinements - step;
-    if (left <= 0 || !std::isfinite(res)) return false;
-    if (step >= 2 && res > settings.refine_tol * std::pow(prev_res / res, left)) return false;
+    if (left <= 0 || !std::isfinite(res)) return 1;
+    if (step >= 2 && res > settings.refine_tol * std::pow(prev_res / res, left)) return 1;
     prev_res = res;
-    if (res < 1e-6 && working_set_changes(1e3 * res)) return false;  // the working set must change anyway
+    if (res < 1e-6 && working_set_changes(1e3 * res)) return 2;
     auto h = d_.head(n);
     h.noalias() = JT * f;
     auto w = zdir_.head(n);
@@ -313,13 +301,61 @@ bool Solver::hot_start(Result& r) noexcept {
     r_.head(q) = w.head(q) - h.head(q);
     R.solveInPlace(r_.head(q));
     u_.head(q) += r_.head(q);
+    ++steps;
   }
-  // optimal for the new problem: multipliers of the inequalities >= 0, nothing else violated
+}
+
+// The previous working set, refined; then up to Settings::max_hot_changes changes of it on the
+// old factor (drop the most negative multiplier, else add the most violated constraint: the
+// primal-dual active-set rule), each refined again. Accepted only when the KKT conditions of the
+// new problem hold; otherwise the caller factors H and runs the dual method.
+bool Solver::hot_start(Result& r) noexcept {
+  const int n = n_;
+  // start from the linear extrapolation of the last two solutions when both had this working set
+  for (int i = 0; i < n; ++i) std::swap(x_[i], xold_[i]);
+  for (int j = 0; j < q_; ++j) std::swap(u_[j], uold_[j]);
+  if (extrapolate_) {
+    x_.head(n) = 2 * xold_.head(n) - x_.head(n);
+    u_.head(q_) = 2 * uold_.head(q_) - u_.head(q_);
+  } else {
+    x_.head(n) = xold_.head(n);
+    u_.head(q_) = uold_.head(q_);
+  }
+  extrapolate_ = false;
+  int steps = 0, changes = 0;
+  for (;;) {
+    const int st = refine(steps);
+    if (st == 1) return false;
+    if (st == 0 && !working_set_changes(0)) break;
+    if (changes == settings.max_hot_changes) return false;
+    int worst = -1;
+    for (int j = n_eq_active_; j < q_; ++j)
+      if (u_[j] < 0 && (worst < 0 || u_[j] < u_[worst])) worst = j;
+    if (worst >= 0) {
+      remove_from_factor(worst);
+    } else {
+      int k = -1, side = 1;
+      if (!most_violated(k, side)) return false;
+      dual_direction(k, side);
+      if (!add_to_factor(k, side)) return false;
+      u_[q_ - 1] = 0;
+    }
+    ++changes;
+  }
+  const Problem& p = *p_;
   for (int j = 0; j < n_redundant_; ++j)
-    if (std::abs(p.A.row(redundant_[j]).dot(x) - p.b[redundant_[j]]) > 100 * settings.feasibility_tol * (1 + std::abs(p.b[redundant_[j]])))
+    if (std::abs(p.A.row(redundant_[j]).dot(x_.head(n)) - p.b[redundant_[j]]) > 100 * settings.feasibility_tol * (1 + std::abs(p.b[redundant_[j]])))
       return false;
-  extrapolate_ = !working_set_changes(0);
-  return extrapolate_;
+  r.refinements = steps;
+  r.iterations = changes;
+  if (changes > 0) save_warm_set();
+  extrapolate_ = changes == 0;
+  return true;
+}
+
+void Solver::save_warm_set() noexcept {
+  warm_q_ = 0;
+  for (int j = n_eq_active_; j < q_; ++j) warm_act_[warm_q_] = act_[j], warm_side_[warm_q_++] = side_[j];
 }
 
 // A multiplier of an active inequality below -margin, or an inactive constraint violated by more
@@ -394,9 +430,7 @@ Status Solver::solve(const Problem& p, Result& r) noexcept {
     primal_dual_from_factor();
     drop_negative_multipliers();
   }
-  // the working set of the next warm start: its inequalities
-  warm_q_ = 0;
-  for (int j = n_eq_active_; j < q_; ++j) warm_act_[warm_q_] = act_[j], warm_side_[warm_q_++] = side_[j];
+  save_warm_set();  // the inequalities of the working set start the next solve
   warm_valid_ = s != Status::InvalidInput && s != Status::NotConvex;
   factor_valid_ = s == Status::Solved && rho_ == 0;
   extrapolate_ = false;

@@ -59,8 +59,9 @@ struct Settings {
   int max_prox_iterations = 200;
   bool force_prox = false;
   bool warm_start = true;           ///< start from the active set of the previous solve
-  int max_refinements = 6;          ///< hot start: refinement steps with the previous factor (0: off)
+  int max_refinements = 12;         ///< hot start: refinement steps with the previous factor (0: off)
   double refine_tol = 1e-10;        ///< hot start: KKT residual at which refinement has converged
+  int max_hot_changes = 6;          ///< hot start: working-set changes tried on the old factor
 };
 
 struct Result {

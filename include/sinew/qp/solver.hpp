@@ -16,8 +16,10 @@
 //   K_new [x; u] = [-g; b_W],   [x; u] += K_old^-1 (residual),
 // up to Settings::max_refinements steps. When the KKT residual reaches Settings::refine_tol, the
 // multipliers have the right signs and no other constraint is violated, that point is the exact
-// optimum of the new QP (its KKT conditions hold); otherwise H is refactored and the dual
-// active-set method runs from the previous working set. Result::refinements tells which.
+// optimum of the new QP (its KKT conditions hold). A few working-set changes are tried on the old
+// factor too (primal-dual active-set rule, each EQP refined again). When that does not end at a
+// point satisfying the KKT conditions, H is factored and the dual active-set method runs from
+// the previous working set. Result::refinements tells which.
 //
 // The factorisation is J = L^-T Q, R with  H = L L^T  and  J^T N_W = [R; 0]  (N_W: normals of
 // the working set). The workspace is sized once by the constructor; solve() does not allocate.
@@ -58,6 +60,8 @@ class Solver {
   bool drop_negative_multipliers() noexcept;
   Status iterate() noexcept;                            // the Goldfarb-Idnani loop
   bool hot_start(Result& r) noexcept;                   // refinement with the previous factor
+  int refine(int& steps) noexcept;
+  void save_warm_set() noexcept;
   bool working_set_changes(double margin) noexcept;
   bool most_violated(int& k, int& side) const noexcept;
   bool out_of_time() const noexcept;
