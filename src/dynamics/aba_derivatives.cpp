@@ -3,7 +3,7 @@
 
 #include <limits>
 
-#include "sinew/dynamics/aba.hpp"
+#include "sinew/dynamics/rnea.hpp"
 #include "sinew/dynamics/cholesky.hpp"
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/dynamics/rnea_derivatives.hpp"
@@ -11,8 +11,8 @@
 namespace sinew {
 
 bool aba_derivatives(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau) noexcept {
-  aba(model, data, q, v, tau);
-  rnea_derivatives(model, data, q, v, data.ddq);  // reads data.ddq, writes neither it nor data.tmp
+  // qdd = M^-1 (tau - h) with the M^-1 needed anyway: cheaper than a separate ABA pass
+  nonlinear_effects(model, data, q, v);
   crba(model, data, q);
   if (!factorize_mass_matrix(model, data)) {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -22,6 +22,9 @@ bool aba_derivatives(const Model& model, Data& data, ConstVectorRef q, ConstVect
     return false;
   }
   minverse_from_factor(data);
+  data.u = tau - data.nle;
+  data.ddq.noalias() = data.Minv * data.u;
+  rnea_derivatives(model, data, q, v, data.ddq);  // reads data.ddq, writes neither it nor data.Minv
   // dense products with the full M^-1 beat nv sparse solves here (contiguous, vectorised)
   data.ddq_dq.noalias() = -data.Minv * data.dtau_dq;
   data.ddq_dv.noalias() = -data.Minv * data.dtau_dv;

@@ -56,8 +56,9 @@ void forward_step(const Model& model, Data& data, int i, const double* q, ConstV
   data.oYmat[i] = Y;
   // V x* = -(V x)^T
   data.of[i].noalias() = Y * data.oa_gf[i] - adV.transpose() * h;
-  data.oB[i].noalias() = -adV.transpose() * Y - Y * adV;
-  data.oB[i] += force_bar(h);
+  // -(V x)^T Y - Y (V x) = -(X + X^T) with X = (V x)^T Y, since Y is symmetric
+  const Matrix6 X = adV.transpose() * Y;
+  data.oB[i] = force_bar(h) - X - X.transpose();
 }
 
 // One joint of the backward pass: its rows of dtau/dq and dtau/dv, then the composite sums.

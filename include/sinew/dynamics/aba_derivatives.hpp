@@ -2,8 +2,8 @@
 // Analytic partial derivatives of forward dynamics qdd = FD(q, v, tau). Differentiating
 // ID(q, v, FD(q, v, tau)) = tau (Carpentier and Mansard, RSS 2018, section IV-C):
 //   d qdd / d q = -M^-1 d ID / d q,   d qdd / d v = -M^-1 d ID / d v,   d qdd / d tau = M^-1,
-// with the RNEA derivatives taken at (q, v, qdd). M^-1 comes from the sparse L^T D L factor and
-// the products are sparse solves (cholesky.hpp), so the cost is ABA + RNEA derivatives + O(nv^2 d).
+// with the RNEA derivatives taken at (q, v, qdd). M^-1 comes from the sparse L^T D L factor
+// (cholesky.hpp), qdd = M^-1 (tau - h) from it, and the products are dense (nv^3, vectorised).
 #include "sinew/model/configuration.hpp"
 #include "sinew/model/data.hpp"
 
