@@ -53,20 +53,25 @@ std::string describe(const BusEvent& e) {
 
 void Master::build_cyclic_frames() {
   const auto n = slaves_.size();
-  for (bool diag : {false, true}) {
-    FrameBuilder fb(diag ? diag_ : cyc_);
-    fb.add(cfg_.distributed_clocks ? Command::FRMW : Command::NOP, kIdxCyclic, slaves_[0].station, reg::DcSystemTime, 8);
-    fb.add_logical(Command::LRW, kIdxCyclic, 0, static_cast<std::uint16_t>(image_.size()));
-    fb.add(Command::BRD, kIdxCyclic, 0, reg::AlStatus, 2);
-    if (diag) {
-      for (std::size_t i = 0; i < n; ++i) fb.add(Command::FPRD, kIdxCyclic, slaves_[i].station, reg::AlStatus, 6);
-      for (std::size_t i = 0; i < n; ++i) fb.add(Command::FPWR, kIdxCyclic, 0, reg::AlControl, 2);
-    }
-    if (fb.count() != (diag ? kFixed + 2 * static_cast<int>(n) : kFixed))
-      throw FieldbusError("the cyclic frame does not fit one Ethernet frame (" + std::to_string(n) +
-                          " drives; several frames per cycle are not supported yet)");
-    (diag ? diag_len_ : cyclic_len_) = fb.size();
-  }
+  FrameBuilder fb(cyc_);
+  fb.add(cfg_.distributed_clocks ? Command::FRMW : Command::NOP, kIdxCyclic, slaves_[0].station, reg::DcSystemTime, 8);
+  if (!fb.add_logical(Command::LRW, kIdxCyclic, 0, static_cast<std::uint16_t>(image_.size())) ||
+      !fb.add(Command::BRD, kIdxCyclic, 0, reg::AlStatus, 2))
+    throw FieldbusError("the process data of " + std::to_string(n) + " drives (" + std::to_string(image_.size()) +
+                        " bytes) does not fit one Ethernet frame; several frames per cycle are not supported yet");
+  cyclic_len_ = fb.size();
+  // diagnosis frame: the same, plus AL status reads and AL control writes for a window of slaves
+  // (all of them when they fit; otherwise the window moves on every cycle)
+  constexpr std::size_t pair = (kDatagramHeader + 6 + kWkcSize) + (kDatagramHeader + 2 + kWkcSize);
+  diag_window_ = std::min(n, (kMaxFrame - fb.payload()) / pair);
+  if (diag_window_ == 0) throw FieldbusError("no room for the diagnosis datagrams in the cyclic frame");
+  FrameBuilder db(diag_);
+  db.add(cfg_.distributed_clocks ? Command::FRMW : Command::NOP, kIdxCyclic, slaves_[0].station, reg::DcSystemTime, 8);
+  db.add_logical(Command::LRW, kIdxCyclic, 0, static_cast<std::uint16_t>(image_.size()));
+  db.add(Command::BRD, kIdxCyclic, 0, reg::AlStatus, 2);
+  for (std::size_t j = 0; j < diag_window_; ++j) db.add(Command::FPRD, kIdxCyclic, 0, reg::AlStatus, 6);
+  for (std::size_t j = 0; j < diag_window_; ++j) db.add(Command::FPWR, kIdxCyclic, 0, reg::AlControl, 2);
+  diag_len_ = db.size();
 }
 
 void Master::push(EventKind k, int slave, std::uint32_t code, std::uint32_t detail) noexcept {
@@ -120,10 +125,13 @@ void Master::write_outputs(bool diag) noexcept {
   const std::size_t lrw = kEthHeader + kEcatHeader + (kDatagramHeader + 8 + kWkcSize) + kDatagramHeader;
   std::memcpy(&tx_[lrw], image_.data(), out_total_);
   if (diag) {
-    std::size_t at = lrw + image_.size() + kWkcSize + kDatagramHeader + 2 + kWkcSize + slaves_.size() * (kDatagramHeader + 6 + kWkcSize);
-    for (std::size_t i = 0; i < slaves_.size(); ++i, at += kDatagramHeader + 2 + kWkcSize) {
-      if (slave_bad_[i]) put16(&tx_[at + 2], slaves_[i].station);  // addressed: acknowledge and request OP
-      tx_[at + kDatagramHeader] = static_cast<std::uint8_t>(AlState::Op) | kAlError;
+    std::size_t rd = lrw + image_.size() + kWkcSize + kDatagramHeader + 2 + kWkcSize;  // first FPRD header
+    std::size_t wr = rd + diag_window_ * (kDatagramHeader + 6 + kWkcSize);              // first FPWR header
+    for (std::size_t j = 0; j < diag_window_; ++j, rd += kDatagramHeader + 6 + kWkcSize, wr += kDatagramHeader + 2 + kWkcSize) {
+      const std::size_t i = (diag_first_ + j) % slaves_.size();
+      put16(&tx_[rd + 2], slaves_[i].station);
+      if (slave_bad_[i]) put16(&tx_[wr + 2], slaves_[i].station);  // addressed: acknowledge and request OP
+      tx_[wr + kDatagramHeader] = static_cast<std::uint8_t>(AlState::Op) | kAlError;
     }
   }
 }
@@ -193,13 +201,15 @@ CycleResult Master::cycle() noexcept {
     drive_fault = drive_fault || f;
   }
   if (drive_fault && r.status == CycleStatus::Ok) r.status = CycleStatus::DriveFault;
-  if (diag && nd == kFixed + 2 * n) {
-    for (int i = 0; i < n; ++i) {
-      const std::uint8_t* st = d[static_cast<std::size_t>(kFixed + i)].data;
+  if (diag && nd == kFixed + 2 * static_cast<int>(diag_window_)) {
+    for (std::size_t j = 0; j < diag_window_; ++j) {
+      const std::size_t i = (diag_first_ + j) % slaves_.size();
+      const std::uint8_t* st = d[kFixed + j].data;
       const bool bad = (st[0] & 0x0F) != static_cast<std::uint8_t>(AlState::Op) || (st[0] & kAlError);
-      if (bad && !slave_bad_[static_cast<std::size_t>(i)]) push(EventKind::SlaveState, i, get16(st + 4), st[0]);
-      slave_bad_[static_cast<std::size_t>(i)] = bad;
+      if (bad && !slave_bad_[i]) push(EventKind::SlaveState, static_cast<int>(i), get16(st + 4), st[0]);
+      slave_bad_[i] = bad;
     }
+    diag_first_ = (diag_first_ + diag_window_) % slaves_.size();
   }
   if (!started_) return r;
   if (r.status != CycleStatus::Ok) {

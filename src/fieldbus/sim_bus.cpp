@@ -27,7 +27,7 @@ bool SimBus::process(std::span<std::uint8_t> frame, rt::Nanos t) noexcept {
     faults.drop_frames.fetch_sub(1);
     return false;
   }
-  std::array<Datagram, 64> dgs;
+  std::array<Datagram, 128> dgs;
   const int n = parse_frame(frame, dgs);
   if (n < 0) return false;
   const auto count = static_cast<rt::Nanos>(slaves.size());

@@ -232,3 +232,18 @@ TEST(MasterFaults, CablePulled) {
   EXPECT_TRUE(r.has(ev, EventKind::Recovered));
   for (const auto& s : r.bus.slaves) EXPECT_EQ(s.state(), AlState::Op);
 }
+
+TEST(MasterFaults, LargeBusDiagnosesInAMovingWindow) {
+  Rig r(50);  // 1300 bytes of process data: the diagnosis datagrams of all 50 do not fit one frame
+  r.m.bring_up();
+  EXPECT_EQ(r.m.expected_wkc(), 150);
+  r.bus.faults.safe_op_slave = 47;
+  for (int k = 0; k < 20; ++k) r.step();  // 4 slaves per diagnosis frame: every slave within 13 cycles
+  auto ev = r.drain();
+  EXPECT_TRUE(r.has(ev, EventKind::SlaveState, 47));
+  EXPECT_GT(r.recover(), 0);
+  EXPECT_EQ(r.bus.slaves[47].state(), AlState::Op);
+  Rig big(60);  // 1560 bytes: more than one Ethernet frame
+  big.m.scan();
+  EXPECT_THROW(big.m.configure(), FieldbusError);
+}

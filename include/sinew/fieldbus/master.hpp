@@ -150,6 +150,7 @@ class Master {
   // cyclic frame templates: normal and with per-slave AL status / control (diagnosis)
   std::array<std::uint8_t, kMaxFrame> cyc_{}, diag_{};
   std::size_t cyclic_len_ = 0, diag_len_ = 0;
+  std::size_t diag_window_ = 0, diag_first_ = 0;  // slaves diagnosed per cycle, and the first of them
   std::uint16_t expected_lrw_ = 0;
   std::vector<std::int32_t> target_pos_, target_vel_;
   std::vector<std::int16_t> target_trq_;
