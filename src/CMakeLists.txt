@@ -21,3 +21,4 @@ install(TARGETS sinew EXPORT sinewTargets
 add_subdirectory(rt)
 add_subdirectory(qp)
 add_subdirectory(fieldbus)
+add_subdirectory(control)

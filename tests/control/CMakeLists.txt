@@ -1,0 +1,1 @@
+sinew_add_test(test_control test_joint_example.cpp LIBS sinew_control)
