@@ -25,4 +25,8 @@ class ArgumentError : public Error {
   using Error::Error;
 };
 
+/// True when this copy of the library was built with its debug size checks (without NDEBUG): then a
+/// control-path function given vectors of the wrong size aborts with a message naming it.
+bool debug_checks_enabled() noexcept;
+
 }  // namespace sinew

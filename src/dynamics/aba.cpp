@@ -9,6 +9,8 @@
 #include "sinew/dynamics/rnea.hpp"
 #include "spatial_matrix.hpp"
 
+#include "checks.hpp"
+
 namespace sinew {
 namespace {
 
@@ -106,6 +108,7 @@ void aba_impl(const Model& model, Data& data, const double* q, const double* v, 
 }  // namespace
 
 const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau) noexcept {
+  SINEW_CHECK_STATE(model, data, q, v, tau);
   aba_impl<false>(model, data, q.data(), v.data(), tau.data(), nullptr);
   return data.ddq;
 }

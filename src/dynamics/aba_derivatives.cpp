@@ -8,9 +8,12 @@
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/dynamics/rnea_derivatives.hpp"
 
+#include "checks.hpp"
+
 namespace sinew {
 
 bool aba_derivatives(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau) noexcept {
+  SINEW_CHECK_STATE(model, data, q, v, tau);
   // qdd = M^-1 (tau - h) with the M^-1 needed anyway: cheaper than a separate ABA pass
   nonlinear_effects(model, data, q, v);
   crba(model, data, q);

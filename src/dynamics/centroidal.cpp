@@ -4,6 +4,8 @@
 #include "../kinematics/joint_kernels.hpp"
 #include "sinew/kinematics/forward.hpp"
 
+#include "checks.hpp"
+
 namespace sinew {
 namespace {
 
@@ -13,6 +15,7 @@ Force about(const Vector3& c, const Force& f) { return {f.linear, f.angular - c.
 }  // namespace
 
 const Matrix6X& centroidal_momentum_matrix(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) noexcept {
+  SINEW_CHECK_STATE(model, data, q, v);
   const int n = model.njoints();
   forward_kinematics(model, data, q);
   for (int i = 1; i < n; ++i) data.oYcrb[i] = data.Ibody[i].transformed(data.oMi[i]);

@@ -4,6 +4,8 @@
 #include "sinew/kinematics/jacobian.hpp"
 #include "spatial_matrix.hpp"
 
+#include "checks.hpp"
+
 namespace sinew {
 namespace {
 
@@ -20,6 +22,7 @@ Matrix6 force_cross_bar(const Force& f) {
 }  // namespace
 
 const MatrixX& coriolis_matrix(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) noexcept {
+  SINEW_CHECK_STATE(model, data, q, v);
   compute_joint_jacobians_time_variation(model, data, q, v);  // data.oMi, data.ov, data.J, data.dJ
   const int n = model.njoints();
   for (int i = 1; i < n; ++i) {

@@ -4,9 +4,12 @@
 
 #include "../kinematics/joint_kernels.hpp"
 
+#include "checks.hpp"
+
 namespace sinew {
 
 const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) noexcept {
+  SINEW_CHECK_STATE(model, data, q);
   const int n = model.njoints();
   for (int i = 1; i < n; ++i) {
     const JointModel& j = model.joints[i];

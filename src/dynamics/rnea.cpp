@@ -4,6 +4,8 @@
 
 #include "../kinematics/joint_kernels.hpp"
 
+#include "checks.hpp"
+
 namespace sinew {
 namespace {
 
@@ -49,22 +51,27 @@ void rnea_impl(const Model& model, Data& data, const double* q, const double* v,
 }  // namespace
 
 const VectorX& rnea(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a) noexcept {
+  SINEW_CHECK_STATE(model, data, q, v, a);
   rnea_impl<kVel | kAcc>(model, data, q.data(), v.data(), a.data(), nullptr, data.tau);
   return data.tau;
 }
 
 const VectorX& rnea(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a,
                     const std::vector<Force>& f_ext) noexcept {
+  SINEW_CHECK_STATE(model, data, q, v, a);
+  SINEW_DEBUG_CHECK(static_cast<int>(f_ext.size()) == model.njoints(), "rnea: f_ext needs njoints entries");
   rnea_impl<kVel | kAcc | kExt>(model, data, q.data(), v.data(), a.data(), &f_ext, data.tau);
   return data.tau;
 }
 
 const VectorX& nonlinear_effects(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) noexcept {
+  SINEW_CHECK_STATE(model, data, q, v);
   rnea_impl<kVel>(model, data, q.data(), v.data(), nullptr, nullptr, data.nle);
   return data.nle;
 }
 
 const VectorX& generalized_gravity(const Model& model, Data& data, ConstVectorRef q) noexcept {
+  SINEW_CHECK_STATE(model, data, q);
   rnea_impl<0>(model, data, q.data(), nullptr, nullptr, nullptr, data.g);
   return data.g;
 }

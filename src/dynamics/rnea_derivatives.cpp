@@ -5,6 +5,8 @@
 #include "../kinematics/joint_kernels.hpp"
 #include "spatial_matrix.hpp"
 
+#include "checks.hpp"
+
 namespace sinew {
 namespace {
 
@@ -98,6 +100,7 @@ void backward_step(const Model& model, Data& data, int i) {
 }  // namespace
 
 void rnea_derivatives(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a) noexcept {
+  SINEW_CHECK_STATE(model, data, q, v, a);
   const int n = model.njoints();
   const Vector6 minus_g = -model.gravity.vector();
   for (int i = 1; i < n; ++i) {

@@ -136,6 +136,14 @@ void Model::check_v(Eigen::Index n, const char* what) const {
                         std::to_string(nv));
 }
 
+bool debug_checks_enabled() noexcept {
+#ifndef NDEBUG
+  return true;
+#else
+  return false;
+#endif
+}
+
 Data::Data(const Model& model)
     : liMi(model.njoints()),
       oMi(model.njoints()),
