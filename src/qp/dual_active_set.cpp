@@ -36,7 +36,7 @@ Solver::Solver(int n, int m_eq, int m_in)
       in_ws_(IndexVector::Zero(m_eq + m_in + n)), redundant_(IndexVector::Zero(m_eq)),
       warm_act_(IndexVector::Zero(n)), warm_side_(IndexVector::Zero(n)), ue_(Vector::Zero(m_eq)),
       ui_(Vector::Zero(m_in)), ub_(Vector::Zero(n)), f_(Vector::Zero(n)), e_(Vector::Zero(n)),
-      xold_(Vector::Zero(n)), uold_(Vector::Zero(n)) {}
+      xold_(Vector::Zero(n)), uold_(Vector::Zero(n)), Ax_(Vector::Zero(m_eq)) {}
 
 // ---- constraint access: code k, side +1 (n^T x >= lo) or -1 (-n^T x >= -up) ----
 
@@ -278,9 +278,10 @@ int Solver::refine(int& steps) noexcept {
     f.noalias() += p.A.transpose() * ue;
     f.noalias() += p.C.transpose() * ui;
     Cx_.head(mi_).noalias() = p.C * x;
+    Ax_.head(me_).noalias() = p.A * x;
     for (int j = 0; j < q; ++j) {
       const int k = act_[j], s = side_[j];
-      const double nx = k < me_ ? p.A.row(k).dot(x) : k < me_ + mi_ ? s * Cx_[k - me_] : s * x[k - me_ - mi_];
+      const double nx = k < me_ ? Ax_[k] : k < me_ + mi_ ? s * Cx_[k - me_] : s * x[k - me_ - mi_];
       e[j] = rhs(k, s) - nx;
     }
     const double res = std::max(f.lpNorm<Eigen::Infinity>(), q ? e.lpNorm<Eigen::Infinity>() : 0.0);

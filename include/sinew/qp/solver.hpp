@@ -87,6 +87,7 @@ class Solver {
   Vector ue_, ui_, ub_, f_, e_;  // hot start: multipliers by constraint, KKT residuals
   Vector xold_, uold_;           // hot start: the solution before the last one (extrapolation)
   bool extrapolate_ = false;
+  Vector Ax_;
   int iterations_ = 0;
   std::chrono::steady_clock::time_point start_;
 };
