@@ -191,6 +191,16 @@ void bind_dynamics(py::module_& m) {
     return out;
   }, py::arg("model"), py::arg("v"), py::arg("smooth_velocity") = 0.0,
      "-damping v - friction sign(v) (tanh(v / smooth_velocity) when smooth_velocity > 0)");
+  py::class_<FlexibleJoint>(m, "FlexibleJoint",
+                            "series-elastic joint: motor (reflected inertia B = N^2 J_m) -> spring K, damper D -> link")
+      .def(py::init([](double K, double D, double B) { return FlexibleJoint{K, D, B}; }), py::arg("stiffness"),
+           py::arg("damping"), py::arg("motor_inertia"))
+      .def_readwrite("stiffness", &FlexibleJoint::stiffness)
+      .def_readwrite("damping", &FlexibleJoint::damping)
+      .def_readwrite("motor_inertia", &FlexibleJoint::motor_inertia)
+      .def("spring_torque", &FlexibleJoint::spring_torque, py::arg("theta"), py::arg("thetad"), py::arg("q"), py::arg("qd"),
+           "K (theta - q) + D (thetad - qd): the torque on the link")
+      .def("motor_acceleration", &FlexibleJoint::motor_acceleration, py::arg("tau_m"), py::arg("tau_s"));
   m.def("set_armature", &set_armature, py::arg("model"), py::arg("dof"), py::arg("gear_ratio"), py::arg("rotor_inertia"),
         "armature[dof] = gear_ratio^2 rotor_inertia (1-dof joints only); make Data after this");
 }

@@ -132,3 +132,21 @@ def test_contact_and_impulse_dynamics():
     np.testing.assert_allclose(J @ vp, 0, atol=1e-10)
     with pytest.raises(ValueError, match="contact type"):
         sinew.contact_forward_dynamics(m, d, q, v, tau, feet, type="plane")
+
+
+def test_flexible_joint_energy_exchange():
+    """A motor and a link joined by a spring and no damping exchange energy without loss."""
+    fj = sinew.FlexibleJoint(stiffness=400.0, damping=0.0, motor_inertia=0.5)
+    J_link, dt = 0.2, 1e-5
+    theta, thetad, q, qd = 0.1, 0.0, 0.0, 0.0
+    def energy():
+        return 0.5 * fj.motor_inertia * thetad**2 + 0.5 * J_link * qd**2 + 0.5 * fj.stiffness * (theta - q) ** 2
+    E0 = energy()
+    for _ in range(20000):  # symplectic Euler
+        ts = fj.spring_torque(theta, thetad, q, qd)
+        thetad += dt * fj.motor_acceleration(0.0, ts)
+        qd += dt * ts / J_link
+        theta += dt * thetad
+        q += dt * qd
+    assert abs(energy() - E0) < 1e-3 * E0
+    assert fj.spring_torque(1.0, 0.0, 0.5, 0.0) == pytest.approx(200.0)
