@@ -1,5 +1,5 @@
 # sinew_qp: the dense QP solver and the hierarchical QP (Eigen only, no robot types).
-add_library(sinew_qp SHARED problem.cpp dual_active_set.cpp hierarchy.cpp)
+add_library(sinew_qp SHARED problem.cpp dual_active_set.cpp hot_start.cpp hierarchy.cpp)
 add_library(sinew::sinew_qp ALIAS sinew_qp)
 target_include_directories(sinew_qp PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
