@@ -37,5 +37,6 @@ void add_bench_qp(CLI::App& bench);  ///< `sinew bench qp FILE` (apps/sinew/qp.c
 void setup_dyn(CLI::App& app);
 void setup_rt_check(CLI::App& app);
 void setup_bus(CLI::App& app);
+void setup_joint(CLI::App& app);  ///< `sinew joint` (apps/sinew/joint.cpp)
 
 }  // namespace sinew::cli

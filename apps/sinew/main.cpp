@@ -3,6 +3,7 @@
 //   sinew fk ROBOT --q ...    frame placements
 //   sinew dyn ROBOT --q --v --a [--tau]   tau, M, h, G (and qdd)
 //   sinew bench kin ROBOT     sinew vs KDL vs MuJoCo timings
+//   sinew joint --example     the worked single-joint control example
 // Every subcommand takes --json. Errors: one line on stderr, exit code 1 (2 for usage errors).
 #include <iostream>
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   sinew::cli::setup_qp(app);
   sinew::cli::setup_rt_check(app);
   sinew::cli::setup_bus(app);
+  sinew::cli::setup_joint(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -184,3 +184,33 @@ def test_dyn_json_matches_python_module(name, ff):
     assert "qdd" not in json.loads(run("dyn", name, *extra, "--json").stdout)
     human = run("dyn", name, *extra).stdout
     assert "M(q) qdd + h(q, v) = tau" in human and "tau" in human
+
+
+def test_joint_example_json_and_csv(tmp_path):
+    csv = tmp_path / "joint.csv"
+    out = json.loads(run("joint", "--example", "--json", "--csv", str(csv)).stdout)
+    assert out["J_total"] == pytest.approx(1.0, abs=1e-12)
+    assert out["Kp"] == pytest.approx(900.0, abs=1e-9) and out["Kd"] == pytest.approx(53.9, abs=1e-9)
+    assert out["omega_n"] == 30 and out["zeta"] == 0.9
+    assert out["step_torque"] == pytest.approx(900.0) and out["step_motor_torque"] == pytest.approx(9.0)
+    assert out["step_current"] == pytest.approx(90.0) and out["step_current"] > out["I_max"] == 10
+    shaped = out["shaped"]
+    for k in ("peak_current", "rise_time", "overshoot", "settling_time", "time_saturated"):
+        assert k in shaped
+    assert shaped["peak_current"] < out["I_max"] and shaped["time_saturated"] == 0
+    assert out["step"]["time_saturated"] > 0 and out["step"]["peak_current"] == pytest.approx(10.0)
+    rows = np.loadtxt(csv, delimiter=",", skiprows=1)
+    assert rows.shape[1] == 6 and rows.shape[0] > 400
+    assert np.abs(rows[:, 5]).max() == pytest.approx(shaped["peak_current"])
+    assert rows[-1, 2] == pytest.approx(1.0, abs=1e-3)
+    human = run("joint", "--example").stdout
+    assert "Kp = J w_n^2 = 900" in human and "90 A (over I_max = 10 A)" in human
+
+
+def test_joint_options_change_the_example():
+    out = json.loads(run("joint", "--json", "--gear", "50", "--shape", "trapezoid", "--wn", "20").stdout)
+    assert out["J_total"] == pytest.approx(0.5 + 50 ** 2 * 5e-5)
+    assert out["Kp"] == pytest.approx(out["J_total"] * 400)
+    assert out["shaped"]["shape"] == "trapezoid" and out["params"]["N"] == 50
+    p = run("joint", "--shape", "sine", check=False)
+    assert p.returncode == 1 and p.stderr.count("\n") == 1 and "sine" in p.stderr

@@ -1,0 +1,124 @@
+// `sinew joint --example [--json] [--csv FILE]`: the worked single-joint example of issue 6
+// (include/sinew/control/joint_example.hpp): pole-placement PD on the geared joint, an unshaped
+// 1 rad step (which asks for more current than the drive has) and a shaped reference
+// (S-curve by default) with feed-forward. Every parameter has an option.
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli.hpp"
+#include "sinew/control/joint_example.hpp"
+#include "sinew/error.hpp"
+
+namespace sinew::cli {
+
+namespace {
+struct JointArgs {
+  control::JointExampleConfig c;
+  std::string shape = "scurve", csv;
+  bool example = false, json = false, no_ff = false;
+  double rate = 500.0;
+};
+
+nlohmann::json metrics_json(const control::JointMetrics& m) {
+  return {{"peak_current", m.peak_current},   {"peak_command_current", m.peak_command},
+          {"rise_time", m.rise_time},         {"overshoot", m.overshoot},
+          {"settling_time", m.settling_time}, {"time_saturated", m.time_saturated},
+          {"final_error", m.final_error}};
+}
+
+// Shortest decimal form (6 significant digits): 0.5, 5e-05, 53.9.
+std::string num(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+void print_metrics(const char* title, const control::JointMetrics& m, double I_max) {
+  std::cout << title << "\n"
+            << "  peak current     " << fmt(m.peak_current, 4) << " A (asked " << fmt(m.peak_command, 4) << " A, limit "
+            << fmt(I_max, 4) << " A)\n"
+            << "  rise time        " << fmt(m.rise_time, 4) << " s (10-90 %)\n"
+            << "  overshoot        " << fmt(100.0 * m.overshoot, 4) << " %\n"
+            << "  settling time    " << fmt(m.settling_time, 4) << " s (2 %)\n"
+            << "  time saturated   " << fmt(m.time_saturated, 4) << " s\n"
+            << "  final error      " << fmt(m.final_error, 3) << " rad\n";
+}
+
+void run(JointArgs& a) {
+  control::JointExampleConfig& c = a.c;
+  c.shape = control::shape_from_string(a.shape);
+  c.feedforward = !a.no_ff;
+  if (!(a.rate > 0.0)) throw ArgumentError("--rate must be > 0");
+  c.Ts = 1.0 / a.rate;
+  const control::JointSummary s = control::joint_summary(c);
+  control::JointExampleConfig step = c;
+  step.shape = control::Shape::Step;
+  const control::JointRun rs = control::run_joint(step, false);
+  const control::JointRun r = control::run_joint(c, true);
+  if (!a.csv.empty()) {
+    std::ofstream f(a.csv);
+    if (!f) throw Error("cannot write '" + a.csv + "'");
+    f << "t,q_ref,q,v,i_cmd,i\n";
+    f.precision(9);
+    for (std::size_t k = 0; k < r.t.size(); ++k)
+      f << r.t[k] << "," << r.q_ref[k] << "," << r.q[k] << "," << r.v[k] << "," << r.i_cmd[k] << "," << r.i[k] << "\n";
+    if (!f) throw Error("writing '" + a.csv + "' failed");
+  }
+  const control::JointParams& j = c.joint;
+  if (a.json) {
+    nlohmann::json out = {
+        {"J_total", s.J_total}, {"Kp", s.Kp}, {"Kd", s.Kd}, {"omega_n", c.wn}, {"zeta", c.zeta},
+        {"target", c.target}, {"I_max", j.I_max},
+        {"step_torque", s.step_torque}, {"step_motor_torque", s.step_motor_torque}, {"step_current", s.step_current},
+        {"step", metrics_json(rs.metrics)},
+        {"shaped", metrics_json(r.metrics)},
+        {"params", {{"J_L", j.J_L}, {"J_m", j.J_m}, {"N", j.N}, {"b", j.b}, {"tau_c", j.tau_c}, {"K_t", j.K_t},
+                    {"shape", control::to_string(c.shape)}, {"v_max", c.v_max}, {"a_max", c.a_max}, {"j_max", c.j_max},
+                    {"feedforward", c.feedforward}, {"rate", a.rate}, {"dt", c.dt}, {"duration", c.duration}}}};
+    out["shaped"]["shape"] = control::to_string(c.shape);
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  std::cout << "joint: J_total = J_L + N^2 J_m = " << num(j.J_L) << " + " << num(j.N) << "^2 * " << num(j.J_m) << " = "
+            << num(s.J_total) << " kg m^2\n"
+            << "PD by pole placement (w_n " << num(c.wn) << " rad/s, zeta " << num(c.zeta) << "): Kp = J w_n^2 = " << num(s.Kp)
+            << ", Kd = 2 zeta w_n J - b = " << num(s.Kd) << "\n"
+            << "a " << num(c.target) << " rad step asks for " << num(s.step_torque) << " Nm, " << num(s.step_motor_torque)
+            << " Nm at the motor, " << num(s.step_current) << " A" << (s.step_current > j.I_max ? " (over I_max = " : " (I_max = ")
+            << num(j.I_max) << " A)\n";
+  print_metrics("unshaped step:", rs.metrics, j.I_max);
+  print_metrics((std::string(control::to_string(c.shape)) + " reference:").c_str(), r.metrics, j.I_max);
+  if (!a.csv.empty()) std::cout << "time series of the " << control::to_string(c.shape) << " run: " << a.csv << "\n";
+}
+}  // namespace
+
+void setup_joint(CLI::App& app) {
+  auto a = std::make_shared<JointArgs>();
+  CLI::App* cmd = app.add_subcommand("joint", "single-joint control: the worked example (PD, geared joint, current limit, shaped reference)");
+  control::JointExampleConfig& c = a->c;
+  cmd->add_flag("--example", a->example, "the worked example of issue 6 (the defaults of every option below)");
+  cmd->add_flag("--json", a->json, "print the figures as JSON");
+  cmd->add_option("--csv", a->csv, "write the time series of the shaped run (t, q_ref, q, v, i_cmd, i) to FILE");
+  cmd->add_option("--shape", a->shape, "reference: step, trapezoid or scurve")->capture_default_str();
+  cmd->add_option("--J-load", c.joint.J_L, "load inertia J_L [kg m^2]")->capture_default_str();
+  cmd->add_option("--J-motor", c.joint.J_m, "rotor inertia J_m [kg m^2]")->capture_default_str();
+  cmd->add_option("--gear", c.joint.N, "gear ratio N")->capture_default_str();
+  cmd->add_option("--b", c.joint.b, "viscous friction at the joint [Nm s/rad]")->capture_default_str();
+  cmd->add_option("--coulomb", c.joint.tau_c, "Coulomb friction at the joint [Nm]")->capture_default_str();
+  cmd->add_option("--Kt", c.joint.K_t, "motor torque constant [Nm/A]")->capture_default_str();
+  cmd->add_option("--I-max", c.joint.I_max, "current limit [A]")->capture_default_str();
+  cmd->add_option("--wn", c.wn, "closed-loop natural frequency [rad/s]")->capture_default_str();
+  cmd->add_option("--zeta", c.zeta, "closed-loop damping ratio")->capture_default_str();
+  cmd->add_option("--target", c.target, "move [rad]")->capture_default_str();
+  cmd->add_option("--v-max", c.v_max, "reference velocity limit [rad/s]")->capture_default_str();
+  cmd->add_option("--a-max", c.a_max, "reference acceleration limit [rad/s^2]")->capture_default_str();
+  cmd->add_option("--j-max", c.j_max, "reference jerk limit [rad/s^3] (S-curve)")->capture_default_str();
+  cmd->add_flag("--no-feedforward", a->no_ff, "no velocity and acceleration feed-forward");
+  cmd->add_option("--rate", a->rate, "position loop rate [Hz]")->capture_default_str();
+  cmd->add_option("--duration", c.duration, "simulated time [s]")->capture_default_str();
+  cmd->callback([a] { run(*a); });
+}
+
+}  // namespace sinew::cli
