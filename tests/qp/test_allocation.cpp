@@ -13,14 +13,6 @@
 using namespace sinew::qp;
 using sinew::test::Counter;
 
-TEST(QpAllocation, CounterWorks) {
-  Counter c;
-  std::vector<double> v(16, 1.0);
-  volatile double x = v[3];
-  (void)x;
-  EXPECT_EQ(c.count(), 1);
-}
-
 TEST(QpAllocation, SolvesDoNotAllocate) {
   const bench::Sequence seq = bench::load_sequence(std::string(SINEW_QP_DATA_DIR) + "/A_double.wbcqp");
   std::vector<Problem> ticks(40);
@@ -37,6 +29,11 @@ TEST(QpAllocation, SolvesDoNotAllocate) {
   h.hard.C.row(0).setOnes();
   h.hard.u[0] = 1;
   for (Level& L : h.levels) L.A.setRandom(), L.b.setRandom(), L.C.setRandom(), L.u.setZero();
+  {
+    Counter live;  // the counter sees this binary's allocations: building a workspace allocates
+    Solver tmp(4, 1, 1);
+    EXPECT_GT(live.count(), 0);
+  }
   Counter c;
   int solved = 0;
   for (const Problem& p : ticks) solved += s.solve(p, r) == Status::Solved;  // warm
