@@ -37,9 +37,8 @@ int Solver::refine(int& steps) noexcept {
       else if (k < me_ + mi_) ui[k - me_] = side_[j] * u_[j];
       else ub[k - me_ - mi_] = side_[j] * u_[j];
     }
-    f.noalias() = -(p.H.selfadjointView<Eigen::Lower>() * x);
-    f -= p.g;
-    f += ub;
+    f.noalias() = p.H.selfadjointView<Eigen::Lower>() * x;
+    f = ub - f - p.g;
     f.noalias() += p.A.transpose() * ue;
     f.noalias() += p.C.transpose() * ui;
     Cx_.head(mi_).noalias() = p.C * x;

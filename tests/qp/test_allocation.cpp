@@ -1,8 +1,12 @@
 // No allocation during a solve: after the Solver (and Result, Problem, Hierarchy) exist, warm and
 // cold solves of a WBC sequence, a semidefinite QP, an infeasible QP and a hierarchy solve run with
-// a global operator new that counts (DESIGN.md "Model and Data").
+// counting allocators (DESIGN.md "Model and Data"). Eigen allocates with malloc, not operator new,
+// so besides the shared operator-new counter this binary interposes malloc, calloc, realloc and
+// the aligned variants (glibc's __libc_* functions do the work).
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cstdlib>
 #include <vector>
 
 #include "alloc_counter.hpp"
@@ -10,8 +14,60 @@
 #include "sinew/qp/hierarchy.hpp"
 #include "wbcqp.hpp"
 
+namespace {
+std::atomic<long> g_mallocs{0};
+std::atomic<bool> g_count_mallocs{false};
+void count_malloc() {
+  if (g_count_mallocs) ++g_mallocs;
+}
+}  // namespace
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void* malloc(std::size_t n) {
+  count_malloc();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t s) {
+  count_malloc();
+  return __libc_calloc(n, s);
+}
+void* realloc(void* p, std::size_t n) {
+  count_malloc();
+  return __libc_realloc(p, n);
+}
+void* memalign(std::size_t a, std::size_t n) {
+  count_malloc();
+  return __libc_memalign(a, n);
+}
+void* aligned_alloc(std::size_t a, std::size_t n) {
+  count_malloc();
+  return __libc_memalign(a, n);
+}
+int posix_memalign(void** p, std::size_t a, std::size_t n) {
+  count_malloc();
+  *p = __libc_memalign(a, n);
+  return *p ? 0 : 12;  // ENOMEM
+}
+}
+
 using namespace sinew::qp;
-using sinew::test::Counter;
+
+namespace {
+// operator new (the shared counter) and malloc (Eigen) together
+struct Counter {
+  sinew::test::Counter news;
+  Counter() {
+    g_mallocs = 0;
+    g_count_mallocs = true;
+  }
+  ~Counter() { g_count_mallocs = false; }
+  long count() const { return news.count() + g_mallocs.load(); }
+};
+}  // namespace
 
 TEST(QpAllocation, SolvesDoNotAllocate) {
   const bench::Sequence seq = bench::load_sequence(std::string(SINEW_QP_DATA_DIR) + "/A_double.wbcqp");
@@ -24,7 +80,7 @@ TEST(QpAllocation, SolvesDoNotAllocate) {
   infeasible.C.row(1) = infeasible.C.row(0);
   infeasible.l[0] = -kInf, infeasible.u[0] = 0, infeasible.l[1] = 1, infeasible.u[1] = kInf;
   Solver s2(20, 5, 15);
-  Result r2(20, 5, 15);
+  Result r2(20, 5, 15), r3(12, 3, 8);  // a Result is sized for its problem
   Hierarchy h(8, 0, 1, {{3, 2}, {4, 0}, {8, 0}});
   h.hard.C.row(0).setOnes();
   h.hard.u[0] = 1;
@@ -40,7 +96,7 @@ TEST(QpAllocation, SolvesDoNotAllocate) {
   s.settings.warm_start = false;
   for (const Problem& p : ticks) solved += s.solve(p, r) == Status::Solved;  // cold
   solved += s2.solve(psd, r2) == Status::Solved;
-  solved += s2.solve(infeasible, r2) == Status::Infeasible;
+  solved += s2.solve(infeasible, r3) == Status::Infeasible;  // a smaller problem in the same workspace
   solved += h.solve() == Status::Solved;
   solved += h.solve() == Status::Solved;
   const long allocations = c.count();
