@@ -24,6 +24,7 @@ void bind_spatial(py::module_& m);
 void bind_model(py::module_& m);
 void bind_kinematics(py::module_& m);
 void bind_dynamics(py::module_& m);
+void bind_ik(py::module_& m);
 void bind_qp(py::module_& m);
 
 }  // namespace sinew::python

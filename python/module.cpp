@@ -48,6 +48,7 @@ PYBIND11_MODULE(sinew, m) {
   sinew::python::bind_model(m);
   sinew::python::bind_kinematics(m);
   sinew::python::bind_dynamics(m);
+  sinew::python::bind_ik(m);
   sinew::python::bind_qp(m);
   sinew::python::bind_rt(m);
 }

@@ -214,3 +214,15 @@ def test_joint_options_change_the_example():
     assert out["shaped"]["shape"] == "trapezoid" and out["params"]["N"] == 50
     p = run("joint", "--shape", "sine", check=False)
     assert p.returncode == 1 and p.stderr.count("\n") == 1 and "sine" in p.stderr
+
+
+def test_ik_json_round_trip():
+    q = [0.3, -1.2, 1.4, -0.5, 1.2, 0.2]
+    f = json.loads(run("fk", "ur5", "--frame", "tool0", "--json", "--q", *map(str, q)).stdout)["frames"][0]
+    out = json.loads(run("ik", "ur5", "--tip", "tool0", "--json", "--target",
+                         *map(repr, f["translation"] + f["quaternion"])).stdout)
+    assert out["converged"] and out["status"] == "converged" and out["error"] < 1e-5
+    back = json.loads(run("fk", "ur5", "--frame", "tool0", "--json", "--q", *map(repr, out["q"])).stdout)["frames"][0]
+    np.testing.assert_allclose(back["translation"], f["translation"], atol=1e-5)
+    far = run("ik", "ur5", "--tip", "tool0", "--mode", "position", "--target", "3", "0", "0", "--budget-ms", "2", check=False)
+    assert far.returncode != 0 and "not converged" in far.stderr

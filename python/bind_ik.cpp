@@ -1,0 +1,64 @@
+// Python bindings of the ik layer: IkSolver with its options and results.
+#include "bindings.hpp"
+#include "sinew/error.hpp"
+#include "sinew/ik/numerical.hpp"
+
+namespace sinew::python {
+
+void bind_ik(py::module_& m) {
+  py::enum_<IkMethod>(m, "IkMethod")
+      .value("DAMPED_LEAST_SQUARES", IkMethod::DampedLeastSquares)
+      .value("LEVENBERG_MARQUARDT", IkMethod::LevenbergMarquardt);
+  py::enum_<IkStatus>(m, "IkStatus")
+      .value("CONVERGED", IkStatus::Converged)
+      .value("NOT_CONVERGED", IkStatus::NotConverged)
+      .value("INVALID_TARGET", IkStatus::InvalidTarget);
+  py::class_<IkOptions>(m, "IkOptions")
+      .def(py::init<>())
+      .def_readwrite("method", &IkOptions::method)
+      .def_readwrite("tolerance", &IkOptions::tolerance)
+      .def_readwrite("max_iterations", &IkOptions::max_iterations)
+      .def_readwrite("time_budget", &IkOptions::time_budget, "seconds")
+      .def_readwrite("random_restarts", &IkOptions::random_restarts)
+      .def_readwrite("seed", &IkOptions::seed)
+      .def_readwrite("w0", &IkOptions::w0)
+      .def_readwrite("lambda_max", &IkOptions::lambda_max)
+      .def_readwrite("mu0", &IkOptions::mu0)
+      .def_readwrite("max_step", &IkOptions::max_step);
+  py::class_<IkResult>(m, "IkResult")
+      .def_readonly("status", &IkResult::status)
+      .def_readonly("q", &IkResult::q)
+      .def_readonly("error", &IkResult::error)
+      .def_readonly("iterations", &IkResult::iterations)
+      .def_readonly("restarts", &IkResult::restarts)
+      .def_readonly("seconds", &IkResult::seconds)
+      .def_property_readonly("converged", [](const IkResult& r) { return r.status == IkStatus::Converged; });
+  // The solver keeps a reference to the model: keep the model alive as long as the solver.
+  py::class_<IkSolver>(m, "IkSolver", "numerical IK of one frame (LM or DLS, limits, restarts)")
+      .def(py::init<const Model&, const IkOptions&>(), py::arg("model"), py::arg("options") = IkOptions(),
+           py::keep_alive<1, 2>())
+      .def(
+          "solve",
+          [](IkSolver& s, const FrameArg& frame, const SE3& pose, const VectorX& seed, const std::string& mode,
+             std::optional<Vector6> weights) {
+            const Model& mm = s.model();
+            IkTarget t;
+            t.frame = frame_index(mm, frame);
+            t.pose = pose;
+            if (mode == "pose") t.mode = IkTarget::Mode::Pose;
+            else if (mode == "position") t.mode = IkTarget::Mode::Position;
+            else if (mode == "orientation") t.mode = IkTarget::Mode::Orientation;
+            else throw ArgumentError("mode must be 'pose', 'position' or 'orientation', got '" + mode + "'");
+            if (weights) t.weights = *weights;
+            mm.check_q(seed.size(), "seed");
+            const IkResult& r = s.solve(t, seed);
+            if (r.status == IkStatus::InvalidTarget) throw ArgumentError("ik: invalid target (non-finite pose or weights <= 0)");
+            return r;
+          },
+          py::arg("frame"), py::arg("pose"), py::arg("seed"), py::arg("mode") = "pose", py::arg("weights") = py::none(),
+          "solve for the frame to reach pose (an SE3); returns an IkResult (a copy)")
+      .def_property("options", [](IkSolver& s) { return s.options(); },
+                    [](IkSolver& s, const IkOptions& o) { s.options() = o; });
+}
+
+}  // namespace sinew::python

@@ -1,0 +1,182 @@
+// Numerical IK by damped least squares and Levenberg-Marquardt; equations in
+// include/sinew/ik/numerical.hpp.
+#include "sinew/ik/numerical.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
+
+#include "sinew/kinematics/forward.hpp"
+#include "sinew/kinematics/jacobian.hpp"
+#include "sinew/spatial/se3_lie.hpp"
+#include "sinew/spatial/so3.hpp"
+
+namespace sinew {
+
+const char* ik_status_name(IkStatus s) {
+  switch (s) {
+    case IkStatus::Converged: return "converged";
+    case IkStatus::NotConverged: return "not converged";
+    case IkStatus::InvalidTarget: return "invalid target";
+  }
+  return "?";
+}
+
+IkSolver::IkSolver(const Model& model, const IkOptions& options)
+    : model_(model),
+      options_(options),
+      data_(model),
+      J_(MatrixX::Zero(6, model.nv)),
+      Je_(Matrix6X::Zero(6, model.nv)),
+      dq_(VectorX::Zero(model.nv)),
+      q_(VectorX::Zero(model.nq)),
+      q_try_(VectorX::Zero(model.nq)),
+      rng_(options.seed) {
+  result_.q = VectorX::Zero(model.nq);
+}
+
+void IkSolver::project(VectorRef q) const noexcept {
+  for (int i = 1; i < model_.njoints(); ++i) {
+    const JointModel& j = model_.joints[i];
+    if (j.nq != 1 || j.unbounded) continue;
+    const int k = j.idx_q;
+    q[k] = std::min(std::max(q[k], model_.lower_position_limit[k]), model_.upper_position_limit[k]);
+  }
+}
+
+double IkSolver::evaluate(const IkTarget& t, ConstVectorRef q, bool with_jacobian) noexcept {
+  using Mode = IkTarget::Mode;
+  const ReferenceFrame rf = t.mode == Mode::Position ? ReferenceFrame::LocalWorldAligned : ReferenceFrame::Local;
+  if (with_jacobian) compute_frame_jacobian(model_, data_, q, t.frame, rf, J_);
+  else {
+    forward_kinematics(model_, data_, q);
+    update_frame_placement(model_, data_, t.frame);
+  }
+  const SE3& T = data_.oMf[t.frame];
+  switch (t.mode) {
+    case Mode::Pose: {
+      const Motion err = log6(t.pose.actInv(T));
+      e_ = err.vector();
+      m_ = 6;
+      if (with_jacobian) Je_.noalias() = Jr6_inv(err) * J_;
+      break;
+    }
+    case Mode::Position:
+      e_.head<3>() = T.translation - t.pose.translation;
+      m_ = 3;
+      if (with_jacobian) Je_.topRows<3>() = J_.topRows<3>();
+      break;
+    case Mode::Orientation: {
+      const Vector3 w = log3(t.pose.rotation.transpose() * T.rotation);
+      e_.head<3>() = w;
+      m_ = 3;
+      if (with_jacobian) Je_.topRows<3>().noalias() = Jr3_inv(w) * J_.bottomRows<3>();
+      break;
+    }
+  }
+  // rows past m are zero, so every buffer stays 6 long (fixed-size code, no branches on m below)
+  for (int r = 0; r < 6; ++r) {
+    if (r >= m_) e_[r] = 0.0;
+    ew_[r] = t.weights[r] * e_[r];
+    if (with_jacobian) {
+      if (r >= m_) Je_.row(r).setZero();
+      else Je_.row(r) *= t.weights[r];
+    }
+  }
+  return 0.5 * ew_.squaredNorm();
+}
+
+const IkResult& IkSolver::solve(const IkTarget& t, ConstVectorRef q_seed) noexcept {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  IkResult& r = result_;
+  r.iterations = 0;
+  r.restarts = 0;
+  r.status = IkStatus::NotConverged;
+  r.error = std::numeric_limits<double>::infinity();
+  const bool target_ok = t.frame >= 0 && t.frame < model_.nframes() && t.pose.rotation.allFinite() &&
+                         t.pose.translation.allFinite() && t.weights.allFinite() && (t.weights.array() > 0).all() &&
+                         q_seed.size() == model_.nq && q_seed.allFinite();
+  if (!target_ok) {
+    r.status = IkStatus::InvalidTarget;
+    r.q.setZero();
+    return r;
+  }
+  q_ = q_seed;
+  project(q_);
+  r.q = q_;
+  const double tol = options_.tolerance;
+  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+  for (;;) {
+    double mu = options_.mu0;
+    double cost = evaluate(t, q_, true);
+    double last_check = cost;
+    for (int it = 0; it < options_.max_iterations; ++it) {
+      ++r.iterations;
+      const double err = e_.cwiseAbs().maxCoeff();
+      if (err < r.error) {
+        r.error = err;
+        r.q = q_;
+      }
+      if (err < tol) {
+        r.status = IkStatus::Converged;
+        r.seconds = elapsed();
+        return r;
+      }
+      Matrix6 A;
+      A.noalias() = Je_ * Je_.transpose();
+      for (int k = m_; k < 6; ++k) A(k, k) = 1.0;  // unused rows: identity
+      double damping = mu;
+      if (options_.method == IkMethod::DampedLeastSquares) {
+        // w = sqrt(det(J J^T)) = product of the Cholesky diagonal (the unused rows of A are identity)
+        const Eigen::LLT<Matrix6> chol(A);
+        const double w = chol.info() == Eigen::Success ? chol.matrixLLT().diagonal().prod() : 0.0;
+        const double lambda = w >= options_.w0 ? 0.0 : options_.lambda_max * (1.0 - w / options_.w0) * (1.0 - w / options_.w0);
+        damping = std::max(lambda * lambda, 1e-12);
+      }
+      for (int k = 0; k < m_; ++k) A(k, k) += damping;
+      const Eigen::LLT<Matrix6> llt(A);
+      const Vector6 y = llt.solve(ew_);
+      dq_.noalias() = -Je_.transpose() * y;
+      const double biggest = dq_.cwiseAbs().maxCoeff();
+      if (biggest > options_.max_step) dq_ *= options_.max_step / biggest;  // trust region
+      integrate(model_, q_, dq_, q_try_);
+      project(q_try_);
+      if (options_.method == IkMethod::DampedLeastSquares) {
+        q_ = q_try_;
+        cost = evaluate(t, q_, true);
+      } else {
+        const double c_try = evaluate(t, q_try_, false);
+        if (c_try < cost) {
+          q_ = q_try_;
+          mu = std::max(mu / 3.0, 1e-12);
+          cost = evaluate(t, q_, true);
+        } else {
+          mu = std::min(mu * 4.0, 1e6);
+          evaluate(t, q_, true);  // restore e and J at q
+        }
+      }
+      if ((it + 1) % 10 == 0) {
+        if (cost > (1.0 - 1e-3) * last_check) break;  // stalled
+        last_check = cost;
+      }
+      if ((it & 7) == 7 && elapsed() > options_.time_budget) break;
+    }
+    const double err = e_.cwiseAbs().maxCoeff();
+    if (err < r.error) {
+      r.error = err;
+      r.q = q_;
+    }
+    if (r.error < tol) {
+      r.status = IkStatus::Converged;
+      break;
+    }
+    if (!options_.random_restarts || elapsed() > options_.time_budget) break;
+    ++r.restarts;
+    random_configuration(model_, rng_, q_);
+  }
+  r.seconds = elapsed();
+  return r;
+}
+
+}  // namespace sinew

@@ -1,0 +1,43 @@
+"""Numerical IK from Python: round trips FK -> IK -> FK, partial targets, errors."""
+import os
+
+import numpy as np
+import pytest
+
+import sinew
+
+MODELS = os.environ.get("SINEW_MODELS_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "models"))
+
+
+def test_round_trip_and_modes():
+    m = sinew.load_urdf(os.path.join(MODELS, "panda.urdf"))
+    d = sinew.Data(m)
+    opts = sinew.IkOptions()
+    opts.time_budget = 0.05
+    solver = sinew.IkSolver(m, opts)
+    seed = sinew.neutral(m)
+    for s in range(10):
+        q = sinew.random_configuration(m, 300 + s)
+        sinew.forward_kinematics(m, d, q)
+        goal = sinew.frame_placement(m, d, "panda_link8")
+        r = solver.solve("panda_link8", goal, seed)
+        assert r.converged and r.status == sinew.IkStatus.CONVERGED
+        sinew.forward_kinematics(m, d, r.q)
+        got = sinew.frame_placement(m, d, "panda_link8")
+        np.testing.assert_allclose(got.translation, goal.translation, atol=1e-5)
+        np.testing.assert_allclose(got.rotation, goal.rotation, atol=2e-5)  # entries: up to sqrt(2) x the angle
+        assert np.all(r.q >= m.lower_position_limit - 1e-12) and np.all(r.q <= m.upper_position_limit + 1e-12)
+    p = solver.solve("panda_link8", goal, seed, mode="position")
+    assert p.converged
+
+
+def test_errors():
+    m = sinew.load_urdf(os.path.join(MODELS, "ur5_robot.urdf"))
+    solver = sinew.IkSolver(m)
+    goal = sinew.SE3.identity()
+    with pytest.raises(ValueError):
+        solver.solve("tool0", goal, np.zeros(3))
+    with pytest.raises(ValueError, match="mode"):
+        solver.solve("tool0", goal, sinew.neutral(m), mode="elbow")
+    with pytest.raises(ValueError):
+        solver.solve("no_such_frame", goal, sinew.neutral(m))
