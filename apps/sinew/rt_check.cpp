@@ -54,7 +54,7 @@ void setup_rt_check(CLI::App& app) {
   cmd->add_option("--period", a->period, "loop period (250us or more)")->capture_default_str();
   cmd->add_option("--duration", a->duration, "how long to run")->capture_default_str();
   cmd->add_option("--priority", a->priority, "SCHED_FIFO priority, 0 for the normal scheduler")->capture_default_str();
-  cmd->add_option("--cpu", a->cpu, "pin both loops to this CPU (-1: no pinning)")->capture_default_str();
+  cmd->add_option("--cpu", a->cpu, "pin both loops to this CPU (-1: sinew on the last CPU, cyclictest on CPU 0)")->capture_default_str();
   cmd->add_flag("--load", a->load, "synthetic compute in the stages and a CPU hog on every core");
   cmd->add_flag("--no-cyclictest", a->no_cyclictest, "run only sinew's loop");
   cmd->add_flag("--json", a->json, "print JSON");

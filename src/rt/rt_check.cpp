@@ -37,7 +37,6 @@ RtCheckResult run_rt_check(const RtCheckOptions& opt) {
   cfg.cycles = opt.duration_ns / opt.period_ns;
   cfg.watchdog_misses = 0;  // a measurement: never stop
   const std::vector<Stage> stages = opt.load ? humanoid_budget_1khz() : std::vector<Stage>{};
-  Loop loop(cfg, stages);
   RtCheckResult res;
 
   std::atomic<bool> stop_hogs{false};
@@ -45,29 +44,55 @@ RtCheckResult run_rt_check(const RtCheckOptions& opt) {
   if (opt.load)
     for (unsigned i = 0; i < std::max(1u, std::thread::hardware_concurrency()); ++i) hogs.emplace_back(hog, std::cref(stop_hogs));
 
-  CyclictestOptions co;
-  co.period_ns = opt.period_ns;
-  co.loops = cfg.cycles;
-  co.priority = opt.priority;
-  co.cpu = opt.cpu;
-  const std::string histfile = "/tmp/sinew-cyclictest-" + std::to_string(getpid()) + ".hist";
+  // Both loops in the same run, each on a CPU of its own so neither delays the other; halfway they
+  // swap CPUs, so that neither is favoured by a quieter CPU (on this VM the two differ by up to 1.6x
+  // at p99). --cpu puts both on one CPU for the whole run. Fewer than 2 CPUs: no pinning.
+  const int ncpu = static_cast<int>(std::thread::hardware_concurrency());
+  const bool swap = opt.cpu < 0 && ncpu >= 2;
+  const int phases = swap ? 2 : 1;
+  const std::int64_t per_phase = cfg.cycles / phases;
+  if (per_phase < 1) throw ArgumentError("rt-check duration is shorter than two periods");
+  Loop loop({.period_ns = cfg.period_ns, .cycles = per_phase, .watchdog_misses = 0}, stages);
+  Histogram ct_hist(20000, kMicro);
   std::string err;
-  const int pid = opt.cyclictest ? start_cyclictest(co, histfile, res.cyclictest_command, err) : -1;
-
-  std::thread rt([&] {
-    RtSetup setup({.priority = opt.priority, .cpu = opt.cpu, .lock_memory = true, .dma_latency = true});
-    res.warnings = setup.warnings();
-    res.applied = setup.applied();
-    const double f = opt.load_fraction;
-    res.status = loop.run([&](Cycle& c) noexcept {
-      for (std::size_t i = 0; i < stages.size(); ++i) {
-        spin_for(static_cast<Nanos>(f * static_cast<double>(stages[i].budget_ns * opt.period_ns / kMilli)));
-        c.mark(static_cast<int>(i));
-      }
-      return true;
+  bool ct_ran = opt.cyclictest;
+  for (int phase = 0; phase < phases; ++phase) {
+    const int sinew_cpu = swap ? (phase == 0 ? ncpu - 1 : 0) : opt.cpu;
+    CyclictestOptions co;
+    co.period_ns = opt.period_ns;
+    co.loops = per_phase;
+    co.priority = opt.priority;
+    co.cpu = swap ? (phase == 0 ? 0 : ncpu - 1) : opt.cpu;
+    const std::string histfile = "/tmp/sinew-cyclictest-" + std::to_string(getpid()) + ".hist";
+    std::string command;
+    const int pid = ct_ran ? start_cyclictest(co, histfile, command, err) : -1;
+    res.cyclictest_command += (res.cyclictest_command.empty() ? "" : "; then ") + command;
+    std::thread rt([&] {
+      RtSetup setup({.priority = opt.priority, .cpu = sinew_cpu, .lock_memory = true, .dma_latency = true});
+      if (phase == 0) res.warnings = setup.warnings(), res.applied = setup.applied();
+      const double f = opt.load_fraction;
+      res.status = loop.run([&](Cycle& c) noexcept {
+        for (std::size_t i = 0; i < stages.size(); ++i) {
+          spin_for(static_cast<Nanos>(f * static_cast<double>(stages[i].budget_ns * opt.period_ns / kMilli)));
+          c.mark(static_cast<int>(i));
+        }
+        return true;
+      });
     });
-  });
-  rt.join();
+    rt.join();
+    if (!ct_ran) continue;
+    if (pid < 0) {
+      ct_ran = false;
+      continue;
+    }
+    const CyclictestResult ct = wait_cyclictest(pid, histfile, co);
+    if (!ct.ran) {
+      err = ct.error;
+      ct_ran = false;
+      continue;
+    }
+    ct_hist.add_counts(ct.latency.bins(), ct.latency.overflow(), ct.latency.max());
+  }
   stop_hogs = true;
   for (auto& h : hogs) h.join();
 
@@ -77,20 +102,15 @@ RtCheckResult run_rt_check(const RtCheckOptions& opt) {
   res.budget_table = loop.stats().budget_table(opt.period_ns);
   if (!opt.cyclictest) {
     res.cyclictest.note = "not run (--no-cyclictest)";
-  } else if (pid < 0) {
+  } else if (!ct_ran) {
     res.cyclictest.note = err;
   } else {
-    CyclictestResult ct = wait_cyclictest(pid, histfile, co);
-    res.cyclictest.ran = ct.ran;
-    res.cyclictest.note = ct.error;
-    if (ct.ran) {
-      res.cyclictest.latency_us = ct.latency.percentiles();
-      // cyclictest has no compute step: a wake-up a whole period late is its missed cycle
-      const auto& b = ct.latency.bins();
-      const std::size_t from = static_cast<std::size_t>(opt.period_ns / kMicro);
-      for (std::size_t i = from; i < b.size(); ++i) res.cyclictest.overruns += b[i];
-      res.cyclictest.overruns += ct.latency.overflow();
-    }
+    res.cyclictest.ran = true;
+    res.cyclictest.latency_us = ct_hist.percentiles();
+    // cyclictest has no compute step: a wake-up a whole period late is its missed cycle
+    const auto& b = ct_hist.bins();
+    for (std::size_t i = static_cast<std::size_t>(opt.period_ns / kMicro); i < b.size(); ++i) res.cyclictest.overruns += b[i];
+    res.cyclictest.overruns += ct_hist.overflow();
   }
   return res;
 }

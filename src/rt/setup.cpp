@@ -7,6 +7,7 @@
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -41,6 +42,7 @@ RtSetup::RtSetup(const RtOptions& opt) {
     if (err == 0) applied_.push_back("CPU " + std::to_string(opt.cpu));
     else warnings_.push_back("could not pin to CPU " + std::to_string(opt.cpu) + why(err));
   }
+  prctl(PR_SET_TIMERSLACK, 1UL);  // 1 ns: no timer coalescing for this thread (as cyclictest does not coalesce either)
   if (opt.priority > 0) {
     sched_param sp{};
     sp.sched_priority = opt.priority;

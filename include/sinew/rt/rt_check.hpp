@@ -16,7 +16,7 @@ struct RtCheckOptions {
   bool load = false;           ///< synthetic compute in the sinew stages and a background CPU hog
   double load_fraction = 0.3;  ///< share of each stage budget the synthetic compute uses
   bool cyclictest = true;
-  int cpu = -1;
+  int cpu = -1;  ///< both loops on this CPU; -1: sinew on the last CPU, cyclictest on CPU 0 (2+ CPUs)
 };
 
 struct RtCheckSide {
