@@ -36,7 +36,8 @@ Solver::Solver(int n, int m_eq, int m_in)
       in_ws_(IndexVector::Zero(m_eq + m_in + n)), redundant_(IndexVector::Zero(m_eq)),
       warm_act_(IndexVector::Zero(n)), warm_side_(IndexVector::Zero(n)), ue_(Vector::Zero(m_eq)),
       ui_(Vector::Zero(m_in)), ub_(Vector::Zero(n)), f_(Vector::Zero(n)), e_(Vector::Zero(n)),
-      xold_(Vector::Zero(n)), uold_(Vector::Zero(n)), Ax_(Vector::Zero(m_eq)) {}
+      xold_(Vector::Zero(n)), uold_(Vector::Zero(n)), xold2_(Vector::Zero(n)), uold2_(Vector::Zero(n)),
+      Ax_(Vector::Zero(m_eq)) {}
 
 // ---- constraint access: code k, side +1 (n^T x >= lo) or -1 (-n^T x >= -up) ----
 
@@ -311,7 +312,7 @@ Status Solver::solve(const Problem& p, Result& r) noexcept {
   save_warm_set();  // the inequalities of the working set start the next solve
   warm_valid_ = s != Status::InvalidInput && s != Status::NotConvex;
   factor_valid_ = s == Status::Solved && rho_ == 0;
-  extrapolate_ = false;
+  history_ = 0;
   fill_result(r);
   r.iterations = iterations_;
   r.status = s;

@@ -3,7 +3,7 @@
 // N_old) preconditions iterative refinement (Wilkinson 1963; Higham 2002, ch. 12) of the new
 // problem's KKT system on W:
 //   K_new [x; u] = [-g; b_W],   K = [H  -N_W; N_W^T  0],   [x; u] += K_old^-1 (residual)
-// started from the linear extrapolation of the last two solutions. Working-set changes on the
+// started from the extrapolation of the last three solutions. Working-set changes on the
 // old factor follow the primal-dual active-set rule (Hintermueller, Ito and Kunisch 2002). The
 // point is accepted only where the KKT conditions of the new QP hold (residual refine_tol, signs,
 // feasibility), so the result is as exact as a fresh solve; anything else falls back to one.
@@ -76,17 +76,21 @@ int Solver::refine(int& steps) noexcept {
 // new problem hold; otherwise the caller factors H and runs the dual method.
 bool Solver::hot_start(Result& r) noexcept {
   const int n = n_;
-  // start from the linear extrapolation of the last two solutions when both had this working set
-  for (int i = 0; i < n; ++i) std::swap(x_[i], xold_[i]);
-  for (int j = 0; j < q_; ++j) std::swap(u_[j], uold_[j]);
-  if (extrapolate_) {
-    x_.head(n) = 2 * xold_.head(n) - x_.head(n);
-    u_.head(q_) = 2 * uold_.head(q_) - u_.head(q_);
-  } else {
-    x_.head(n) = xold_.head(n);
-    u_.head(q_) = uold_.head(q_);
+  // start from the extrapolation of the last solutions that had this working set (up to 3:
+  // quadratic), x1 the last one
+  const int q = q_;
+  for (int i = 0; i < n; ++i) {
+    const double x1 = x_[i], x2 = xold_[i], x3 = xold2_[i];
+    x_[i] = history_ >= 2 ? 3 * (x1 - x2) + x3 : history_ == 1 ? 2 * x1 - x2 : x1;
+    xold2_[i] = x2, xold_[i] = x1;
   }
-  extrapolate_ = false;
+  for (int j = 0; j < q; ++j) {
+    const double u1 = u_[j], u2 = uold_[j], u3 = uold2_[j];
+    u_[j] = history_ >= 2 ? 3 * (u1 - u2) + u3 : history_ == 1 ? 2 * u1 - u2 : u1;
+    uold2_[j] = u2, uold_[j] = u1;
+  }
+  const int history = history_;
+  history_ = 0;
   int steps = 0, changes = 0;
   for (;;) {
     const int st = refine(steps);
@@ -114,7 +118,7 @@ bool Solver::hot_start(Result& r) noexcept {
   r.refinements = steps;
   r.iterations = changes;
   if (changes > 0) save_warm_set();
-  extrapolate_ = changes == 0;
+  history_ = changes == 0 ? std::min(history + 1, 2) : 0;
   return true;
 }
 

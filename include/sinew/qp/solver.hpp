@@ -85,8 +85,8 @@ class Solver {
   bool warm_valid_ = false;
   bool factor_valid_ = false;  // JT_, R_, act_ hold a factor of a previous problem's working set
   Vector ue_, ui_, ub_, f_, e_;  // hot start: multipliers by constraint, KKT residuals
-  Vector xold_, uold_;           // hot start: the solution before the last one (extrapolation)
-  bool extrapolate_ = false;
+  Vector xold_, uold_, xold2_, uold2_;  // hot start: the two solutions before the last one
+  int history_ = 0;                      // how many of them had the current working set
   Vector Ax_;
   int iterations_ = 0;
   std::chrono::steady_clock::time_point start_;
