@@ -35,6 +35,16 @@ IkSolver::IkSolver(const Model& model, const IkOptions& options)
   result_.q = VectorX::Zero(model.nq);
 }
 
+void IkSolver::freeze_blocked_joints() noexcept {
+  for (int i = 1; i < model_.njoints(); ++i) {
+    const JointModel& j = model_.joints[i];
+    if (j.nq != 1 || j.unbounded) continue;
+    const double qi = q_[j.idx_q], d = dq_[j.idx_v];
+    if ((qi <= model_.lower_position_limit[j.idx_q] && d < 0) || (qi >= model_.upper_position_limit[j.idx_q] && d > 0))
+      Je_.col(j.idx_v).setZero();
+  }
+}
+
 void IkSolver::project(VectorRef q) const noexcept {
   for (int i = 1; i < model_.njoints(); ++i) {
     const JointModel& j = model_.joints[i];
@@ -122,6 +132,13 @@ const IkResult& IkSolver::solve(const IkTarget& t, ConstVectorRef q_seed) noexce
         r.status = IkStatus::Converged;
         r.seconds = elapsed();
         return r;
+      }
+      // Joints resting on a limit that the Gauss-Newton direction pushes further out are frozen for
+      // this step (their columns removed), so the others make progress instead of zig-zagging
+      // against the projection: a one-pass active set on the bounds.
+      if (options_.method == IkMethod::LevenbergMarquardt) {
+        dq_.noalias() = -Je_.transpose() * ew_;  // steepest-descent direction decides which bounds bind
+        freeze_blocked_joints();
       }
       Matrix6 A;
       A.noalias() = Je_ * Je_.transpose();

@@ -12,6 +12,7 @@
 //    lambda_max (1 - w / w0)^2 below (Nakamura and Hanafusa 1986; Chiaverini 1997), every step taken.
 //  - LevenbergMarquardt: mu adapted to the cost (Marquardt 1963): a step that lowers the cost is
 //    taken and mu shrinks (/3); one that does not is refused and mu grows (x4).
+// LM freezes, for a step, the joints resting on a limit that the descent direction pushes outward.
 // Each step is scaled down to at most max_step per joint (a trust region: without it DLS overshoots
 // far from the goal). Joint limits by projection: after each step, bounded 1-dof joints are clamped to their limits
 // (continuous joints are not), so every iterate and the result respect them.
@@ -73,6 +74,7 @@ class IkSolver {
  private:
   double evaluate(const IkTarget& target, ConstVectorRef q, bool with_jacobian) noexcept;  // returns the weighted cost
   void project(VectorRef q) const noexcept;
+  void freeze_blocked_joints() noexcept;
 
   const Model& model_;
   IkOptions options_;
