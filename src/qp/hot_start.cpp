@@ -94,9 +94,9 @@ bool Solver::hot_start(Result& r) noexcept {
   int steps = 0, changes = 0;
   for (;;) {
     const int st = refine(steps);
-    if (st == 1) return false;
+    if (st == 1) return give_up(changes);
     if (st == 0 && !working_set_changes(0)) break;
-    if (changes == settings.max_hot_changes) return false;
+    if (changes == settings.max_hot_changes) return give_up(changes);
     int worst = -1;
     for (int j = n_eq_active_; j < q_; ++j)
       if (u_[j] < 0 && (worst < 0 || u_[j] < u_[worst])) worst = j;
@@ -104,9 +104,9 @@ bool Solver::hot_start(Result& r) noexcept {
       remove_from_factor(worst);
     } else {
       int k = -1, side = 1;
-      if (!most_violated(k, side)) return false;
+      if (!most_violated(k, side)) return give_up(changes);
       dual_direction(k, side);
-      if (!add_to_factor(k, side)) return false;
+      if (!add_to_factor(k, side)) return give_up(changes);
       u_[q_ - 1] = 0;
     }
     ++changes;
@@ -120,6 +120,12 @@ bool Solver::hot_start(Result& r) noexcept {
   if (changes > 0) save_warm_set();
   history_ = changes == 0 ? std::min(history + 1, 2) : 0;
   return true;
+}
+
+// A failed hot start hands its working set, changed towards the new optimum, to the dual method.
+bool Solver::give_up(int changes) noexcept {
+  if (changes > 0) save_warm_set();
+  return false;
 }
 
 void Solver::save_warm_set() noexcept {

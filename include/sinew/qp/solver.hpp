@@ -62,6 +62,7 @@ class Solver {
   bool hot_start(Result& r) noexcept;                   // refinement with the previous factor
   int refine(int& steps) noexcept;
   void save_warm_set() noexcept;
+  bool give_up(int changes) noexcept;
   bool working_set_changes(double margin) noexcept;
   bool most_violated(int& k, int& side) const noexcept;
   bool out_of_time() const noexcept;
