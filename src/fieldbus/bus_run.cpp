@@ -75,7 +75,7 @@ BusRunResult run_bus(const BusRunOptions& o) {
     res.warnings = setup.warnings();
     loop.run([&](rt::Cycle& c) noexcept {
       const double t = static_cast<double>(c.index) * static_cast<double>(o.period_ns) * 1e-9;
-      const double s = o.amplitude_rad * std::sin(2 * M_PI * o.frequency_hz * t);
+      const double s = o.amplitude_rad * (1 - std::cos(2 * M_PI * o.frequency_hz * t));  // a sine that starts at rest
       for (int i = 0; i < n; ++i) m.set_target_position(i, p0[static_cast<std::size_t>(i)] + static_cast<std::int32_t>(std::lround(s * cpr)));
       const rt::Nanos c0 = thread_cpu_ns();
       const CycleResult r = m.cycle();

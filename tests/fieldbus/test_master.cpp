@@ -124,7 +124,7 @@ TEST(Master, BringsDrivesToOpAndTracksCsp) {
   for (int i = 0; i < 4; ++i) p0.push_back(r.m.position(i));
   for (int k = 0; k < 1000; ++k) {
     for (int i = 0; i < 4; ++i)
-      r.m.set_target_position(i, p0[static_cast<std::size_t>(i)] + static_cast<std::int32_t>(cpr * 0.5 * std::sin(2 * M_PI * k * 1e-3)));
+      r.m.set_target_position(i, p0[static_cast<std::size_t>(i)] + static_cast<std::int32_t>(cpr * 0.25 * (1 - std::cos(2 * M_PI * k * 1e-3))));  // from rest
     ASSERT_EQ(r.step().status, CycleStatus::Ok) << k;
   }
   for (int i = 0; i < 4; ++i) EXPECT_LT(r.bus.slaves[static_cast<std::size_t>(i)].drive().max_tracking_error(), 0.05);

@@ -1,24 +1,23 @@
 #pragma once
 // A simulated CiA 402 servo drive: object dictionary (device type 0x1000 = 0x00020192, identity
 // 0x1018, PDO mapping 0x1600 / 0x1A00 and assignment 0x1C12 / 0x1C13, the drive objects), the
-// power state machine, and a motor: a rigid inertia with viscous friction, J ddq = tau - b dq,
-// under the drive's own position / velocity / torque loops in CSP, CSV and CST. sinew has no
-// control-layer motor model yet; this one is local to the simulated drive.
+// power state machine, and the motor: the control layer's geared joint (control::JointPlant,
+// J_total qdd = tau - b qd - tau_c sign(qd), current-limited) under the drive's own position /
+// velocity / torque loops in CSP, CSV and CST, which command the motor current.
 #include <cstdint>
 
+#include "sinew/control/joint_plant.hpp"
 #include "sinew/fieldbus/cia402.hpp"
 #include "sinew/fieldbus/object_dictionary.hpp"
 
 namespace sinew::fieldbus {
 
 struct MotorParams {
-  double inertia = 2e-3;          ///< kg m^2 (rotor and load)
-  double damping = 2e-3;          ///< N m s / rad
-  double rated_torque = 2.0;      ///< N m; 0x6071 / 0x6077 are in thousandths of it
-  double peak_torque = 6.0;       ///< N m
-  double counts_per_rad = 131072.0 / 6.283185307179586;  ///< 17-bit encoder
-  double bandwidth_hz = 60.0;     ///< position loop
-  double quick_stop_decel = 200;  ///< rad/s^2
+  control::JointParams joint;     ///< the joint and motor (control layer defaults: J_total 1 kg m^2, N 100, 10 A)
+  double rated_torque = 20.0;     ///< N m at the joint; 0x6071 / 0x6077 are in thousandths of it
+  double counts_per_rad = 131072.0 / 6.283185307179586;  ///< 17-bit encoder at the joint
+  double bandwidth_hz = 20.0;     ///< position loop
+  double quick_stop_decel = 50;   ///< rad/s^2
 };
 
 class SimDrive {
@@ -37,8 +36,8 @@ class SimDrive {
   void inject_fault(std::uint16_t error_code = 0x7300) noexcept { fault_pending_ = error_code; }
 
   cia402::State state() const noexcept { return state_; }
-  double position() const noexcept { return q_; }
-  double velocity() const noexcept { return dq_; }
+  double position() const noexcept { return plant_.q(); }
+  double velocity() const noexcept { return plant_.v(); }
   double torque() const noexcept { return tau_; }
   /// |commanded - actual| position at the last step in operation enabled (rad), and its maximum.
   double tracking_error() const noexcept { return err_; }
@@ -50,7 +49,8 @@ class SimDrive {
   cia402::State state_ = cia402::State::NotReadyToSwitchOn;
   std::uint16_t prev_cw_ = 0;
   std::uint16_t fault_pending_ = 0;
-  double q_ = 0, dq_ = 0, tau_ = 0, prev_target_ = 0, err_ = 0, max_err_ = 0;
+  control::JointPlant plant_;
+  double tau_ = 0, prev_target_ = 0, err_ = 0, max_err_ = 0;
   bool have_prev_target_ = false;
   OdEntry *cw_, *sw_, *mode_, *mode_disp_, *tpos_, *tvel_, *ttrq_, *apos_, *avel_, *atrq_, *err_code_;
 };
