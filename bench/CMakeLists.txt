@@ -42,3 +42,9 @@ if(benchmark_FOUND)
   target_link_libraries(bench_dynamics PRIVATE sinew_bench_dyn sinew_bench_kin sinew_flags benchmark::benchmark)
   target_compile_definitions(bench_dynamics PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 endif()
+
+# IK benchmark (ik_bench.hpp): the TRAC-IK protocol, sinew's solvers and KDL's NR_JL / LMA.
+# KDL is reached only through reference/kdl_reference.hpp (plain types, baseline flags).
+add_library(sinew_bench_ik STATIC ik_bench.cpp)
+target_include_directories(sinew_bench_ik PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sinew_bench_ik PUBLIC sinew PRIVATE sinew_flags sinew_kdl_reference)

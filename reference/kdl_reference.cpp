@@ -6,6 +6,9 @@
 #include <kdl/chainfdsolver_recursive_newton_euler.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/jacobian.hpp>
@@ -13,6 +16,7 @@
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
+#include <chrono>
 #include <stdexcept>
 
 namespace sinew::reference {
@@ -103,11 +107,6 @@ std::vector<double> KdlChain::jacobian(const std::vector<double>& q, int segment
   return out;
 }
 
-void KdlChain::set_gravity(double gx, double gy, double gz) {
-  impl_->gravity = KDL::Vector(gx, gy, gz);
-  impl_->make_dynamics();
-}
-
 namespace {
 std::vector<double> from_jnt(const KDL::JntArray& a) {
   std::vector<double> out(a.rows());
@@ -118,6 +117,48 @@ void check_rc(int rc, const char* what) {
   if (rc < 0) throw std::runtime_error(std::string("KDL ") + what + " failed: " + std::to_string(rc));
 }
 }  // namespace
+namespace {
+KDL::Frame frame_from(const std::vector<double>& p) {
+  return KDL::Frame(KDL::Rotation(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8]), KDL::Vector(p[9], p[10], p[11]));
+}
+}  // namespace
+
+bool KdlChain::ik_nr_jl(const std::vector<double>& lower, const std::vector<double>& upper, const std::vector<double>& pose12,
+                        const std::vector<double>& seed, double eps, double timeout_s, std::vector<double>& q_out) const {
+  const int n = num_joints();
+  KDL::ChainIkSolverVel_pinv vik(impl_->chain);
+  KDL::ChainIkSolverPos_NR_JL ik(impl_->chain, to_jnt(lower, n), to_jnt(upper, n), *impl_->fk, vik, 1, eps);
+  const KDL::Frame T = frame_from(pose12);
+  KDL::JntArray q = to_jnt(seed, n), out(static_cast<unsigned>(n));
+  const auto start = std::chrono::steady_clock::now();
+  bool converged = false;
+  for (;;) {
+    converged = ik.CartToJnt(q, T, out) >= 0;
+    q = out;
+    if (converged || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > timeout_s) break;
+  }
+  q_out = from_jnt(q);
+  return converged;
+}
+
+bool KdlChain::ik_lma(const std::vector<double>& pose12, const std::vector<double>& seed, double eps,
+                      std::vector<double>& q_out) const {
+  const int n = num_joints();
+  // weights L = 1 on every component, as in the anchors (KDL's default L de-weights orientation 100x
+  // and then fails every check at 1e-5 per component)
+  const Eigen::Matrix<double, 6, 1> L = Eigen::Matrix<double, 6, 1>::Ones();
+  KDL::ChainIkSolverPos_LMA ik(impl_->chain, L, eps, 500, 1e-15);
+  KDL::JntArray out(static_cast<unsigned>(n));
+  const bool converged = ik.CartToJnt(to_jnt(seed, n), frame_from(pose12), out) >= 0;
+  q_out = from_jnt(out);
+  return converged;
+}
+
+void KdlChain::set_gravity(double gx, double gy, double gz) {
+  impl_->gravity = KDL::Vector(gx, gy, gz);
+  impl_->make_dynamics();
+}
+
 
 std::vector<double> KdlChain::inverse_dynamics(const std::vector<double>& q, const std::vector<double>& qd,
                                                const std::vector<double>& qdd, const std::vector<double>& f_ext) const {

@@ -38,6 +38,16 @@ class KdlChain {
   /// [linear; angular], reference point at that frame's origin, axes of the base frame.
   std::vector<double> jacobian(const std::vector<double>& q, int segments = -1) const;
 
+  // ---- inverse kinematics (the TRAC-IK paper's baselines) -----------------------------------
+  /// ChainIkSolverPos_NR_JL with ChainIkSolverVel_pinv, maxiter 1, called again from its last
+  /// result until it converges (eps per twist component) or timeout_s passes, as TRAC-IK's
+  /// ik_tests.cpp does. pose12 as fk() returns it (tip in the base frame). Returns whether it
+  /// converged; q_out holds the last iterate.
+  bool ik_nr_jl(const std::vector<double>& lower, const std::vector<double>& upper, const std::vector<double>& pose12,
+                const std::vector<double>& seed, double eps, double timeout_s, std::vector<double>& q_out) const;
+  /// ChainIkSolverPos_LMA (weights L = 1, eps, 500 iterations, no joint limits), one call.
+  bool ik_lma(const std::vector<double>& pose12, const std::vector<double>& seed, double eps, std::vector<double>& q_out) const;
+
   // ---- dynamics (ChainIdSolver_RNE, ChainDynParam, ChainFdSolver_RNE) ----------------------
   /// Gravity (base frame) of the dynamics solvers below; default (0, 0, -9.81). Recreates them.
   void set_gravity(double gx, double gy, double gz);

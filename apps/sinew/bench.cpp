@@ -108,6 +108,7 @@ void setup_bench(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   dyn->callback([dargs] { run_dyn(*dargs); });
   add_bench_qp(*bench);
+  add_bench_ik(*bench);
 }
 
 }  // namespace sinew::cli
