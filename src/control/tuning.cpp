@@ -41,34 +41,40 @@ PdGains pd_pole_placement(double J, double b, double wn, double zeta) {
 
 RelayTuner::RelayTuner(double d, double eps, double Ts, int periods, int skip)
     : d_(d), eps_(eps), Ts_(Ts), periods_(periods), skip_(skip) {
-  if (!(d > 0.0 && eps >= 0.0 && Ts > 0.0 && periods >= 1 && skip >= 0 && std::isfinite(d) && std::isfinite(eps)))
-    throw ArgumentError("RelayTuner: need d > 0, eps >= 0, Ts > 0, periods >= 1, skip >= 0");
+  if (!(d > 0.0 && eps >= 0.0 && Ts > 0.0 && periods >= 1 && periods <= max_periods && skip >= 0 && std::isfinite(d) &&
+        std::isfinite(eps)))
+    throw ArgumentError("RelayTuner: need d > 0, eps >= 0, Ts > 0, 1 <= periods <= " + std::to_string(max_periods) + ", skip >= 0");
   reset();
 }
 
 void RelayTuner::reset() noexcept {
   status_ = Status::Running;
-  t_ = 0.0, u_ = d_, ymax_ = -INFINITY, ymin_ = INFINITY, t_up_ = -1.0, a_sum_ = 0.0, a_ = Tu_ = Ku_ = 0.0;
-  t_first_ = 0.0, cycles_ = 0;
+  t_ = 0.0, u_ = d_, ymax_ = -INFINITY, ymin_ = INFINITY, t_up_ = -1.0, a_ = Tu_ = Ku_ = 0.0;
+  period_.fill(0.0), amp_.fill(0.0);
+  cycles_ = 0;
 }
 
 double RelayTuner::tick(double r, double y) noexcept {
   t_ += Ts_;
-  if (status_ == Status::Done) return 0.0;
+  if (status_ != Status::Running) return 0.0;
   ymax_ = std::fmax(ymax_, y), ymin_ = std::fmin(ymin_, y);
   const double e = r - y;
   if (u_ < 0.0 && e > eps_) {
     // An upward switch closes one period: [ymin, ymax] is this period's swing.
     u_ = d_;
     if (t_up_ >= 0.0) {
+      period_[cycles_ % periods_] = t_ - t_up_, amp_[cycles_ % periods_] = 0.5 * (ymax_ - ymin_);
       ++cycles_;
-      if (cycles_ == skip_ + 1) t_first_ = t_up_;
-      if (cycles_ > skip_) a_sum_ += 0.5 * (ymax_ - ymin_);
-      if (cycles_ == skip_ + periods_) {
-        a_ = a_sum_ / periods_;
-        Tu_ = (t_ - t_first_) / periods_;
-        Ku_ = 4.0 * d_ / (std::numbers::pi * a_);
-        status_ = Status::Done;
+      if (cycles_ >= std::max(skip_, periods_)) {
+        double T = 0.0, a = 0.0, dT = 0.0, da = 0.0;
+        for (int k = 0; k < periods_; ++k) T += period_[k] / periods_, a += amp_[k] / periods_;
+        for (int k = 0; k < periods_; ++k) dT = std::fmax(dT, std::abs(period_[k] - T)), da = std::fmax(da, std::abs(amp_[k] - a));
+        if (dT <= 0.02 * T && da <= 0.02 * a && a > 0.0) {
+          a_ = a, Tu_ = T, Ku_ = 4.0 * d_ / (std::numbers::pi * a_);
+          status_ = Status::Done;
+        } else if (cycles_ >= 200) {
+          status_ = Status::Failed;
+        }
       }
     }
     t_up_ = t_;
@@ -76,7 +82,7 @@ double RelayTuner::tick(double r, double y) noexcept {
   } else if (u_ > 0.0 && e < -eps_) {
     u_ = -d_;
   }
-  return status_ == Status::Done ? 0.0 : u_;
+  return status_ == Status::Running ? u_ : 0.0;
 }
 
 }  // namespace sinew::control

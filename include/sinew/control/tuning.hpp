@@ -13,6 +13,8 @@
 //
 // Pole placement of a PD on the plant J s^2 + b s: the closed loop J s^2 + (b + Kd) s + Kp
 // has natural frequency w_n and damping zeta when Kp = J w_n^2, Kd = 2 zeta w_n J - b.
+#include <array>
+
 #include "sinew/control/pid.hpp"
 
 namespace sinew::control {
@@ -35,12 +37,14 @@ PdGains pd_pole_placement(double J, double b, double wn, double zeta);
 
 /// The relay experiment, one sample at a time: u = +d when e = r - y > eps, -d when e < -eps
 /// (hysteresis eps), keeping its sign in between. Peaks of y between switches give the
-/// amplitude a (half of peak-to-peak, averaged), switch times the period T_u (averaged over the
-/// last `periods` periods after `skip` settling periods).
+/// amplitude a (half of peak-to-peak), upward switch times the period T_u; both are averaged
+/// over the last `periods` periods once these agree within 2 % (the oscillation has settled),
+/// after at least `skip` periods. Failed after 200 periods without a settled oscillation.
 class RelayTuner {
  public:
-  enum class Status { Running, Done };
-  /// Throws ArgumentError unless d > 0, eps >= 0, periods >= 1, skip >= 0, Ts > 0.
+  enum class Status { Running, Done, Failed };
+  static constexpr int max_periods = 16;
+  /// Throws ArgumentError unless d > 0, eps >= 0, 1 <= periods <= max_periods, skip >= 0, Ts > 0.
   RelayTuner(double d, double eps, double Ts, int periods = 4, int skip = 2);
   /// One sample; returns the relay output. noexcept, allocation-free.
   double tick(double r, double y) noexcept;
@@ -54,8 +58,8 @@ class RelayTuner {
   double d_, eps_, Ts_;
   int periods_, skip_;
   Status status_ = Status::Running;
-  double t_ = 0.0, u_ = 0.0, ymax_ = 0.0, ymin_ = 0.0, t_up_ = -1.0, a_sum_ = 0.0, a_ = 0.0, Tu_ = 0.0, Ku_ = 0.0;
-  double t_first_ = 0.0;
+  double t_ = 0.0, u_ = 0.0, ymax_ = 0.0, ymin_ = 0.0, t_up_ = -1.0, a_ = 0.0, Tu_ = 0.0, Ku_ = 0.0;
+  std::array<double, max_periods> period_{}, amp_{};  ///< ring of the last periods
   int cycles_ = 0;
 };
 
