@@ -37,7 +37,7 @@ Solver::Solver(int n, int m_eq, int m_in)
       warm_act_(IndexVector::Zero(n)), warm_side_(IndexVector::Zero(n)), ue_(Vector::Zero(m_eq)),
       ui_(Vector::Zero(m_in)), ub_(Vector::Zero(n)), f_(Vector::Zero(n)), e_(Vector::Zero(n)),
       xold_(Vector::Zero(n)), uold_(Vector::Zero(n)), xold2_(Vector::Zero(n)), uold2_(Vector::Zero(n)),
-      Ax_(Vector::Zero(m_eq)) {}
+      Ax_(Vector::Zero(m_eq)), work_(Vector::Zero(std::max({n, m_eq, m_in}))) {}
 
 // ---- constraint access: code k, side +1 (n^T x >= lo) or -1 (-n^T x >= -up) ----
 
@@ -282,7 +282,7 @@ Status Solver::solve(const Problem& p, Result& r) noexcept {
   if (warm && factor_valid_ && settings.max_refinements > 0 && hot_start(r)) {
     fill_result(r);
     r.status = Status::Solved;
-    kkt_residuals(p, r, tmp_);
+    kkt_residuals(p, r, work_);
     return r.status;
   }
   r.refinements = -1;  // refactored
@@ -316,7 +316,7 @@ Status Solver::solve(const Problem& p, Result& r) noexcept {
   fill_result(r);
   r.iterations = iterations_;
   r.status = s;
-  kkt_residuals(p, r, tmp_);
+  kkt_residuals(p, r, work_);
   return s;
 }
 

@@ -1,7 +1,7 @@
 // Problem and Result construction, input checks, and the KKT residuals of a solution:
 //   primal: max |A x - b|,  max(l - C x, C x - u, 0),  max(x_min - x, x - x_max, 0)
 //   dual:   max |H x + g + A^T y + C^T z + w|
-// Uses the caller's work vector (n entries), so nothing here allocates.
+// Uses the caller's work vector (max(n, m_eq, m_in) entries), so nothing here allocates.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -58,23 +58,23 @@ const char* to_string(Status s) noexcept {
 }
 
 void kkt_residuals(const Problem& p, Result& r, Vector& work) noexcept {
-  const int n = p.n();
+  const int n = p.n(), me = p.m_eq(), mi = p.m_in();
   auto s = work.head(n);  // H x + g + A^T y + C^T z + w
   s.noalias() = p.H.selfadjointView<Eigen::Lower>() * r.x;
-  const double f = r.x.dot(0.5 * s + p.g);
+  r.objective = r.x.dot(0.5 * s + p.g);
   s += p.g + r.w;
   s.noalias() += p.A.transpose() * r.y;
   s.noalias() += p.C.transpose() * r.z;
+  r.dual_residual = n ? s.cwiseAbs().maxCoeff() : 0.0;
   double primal = 0;
-  for (int i = 0; i < p.m_eq(); ++i) primal = std::max(primal, std::abs(p.A.row(i).dot(r.x) - p.b[i]));
-  for (int i = 0; i < p.m_in(); ++i) {
-    const double c = p.C.row(i).dot(r.x);
-    primal = std::max({primal, p.l[i] - c, c - p.u[i]});
-  }
+  auto Ax = work.head(me);
+  Ax.noalias() = p.A * r.x;
+  for (int i = 0; i < me; ++i) primal = std::max(primal, std::abs(Ax[i] - p.b[i]));
+  auto Cx = work.head(mi);
+  Cx.noalias() = p.C * r.x;
+  for (int i = 0; i < mi; ++i) primal = std::max({primal, p.l[i] - Cx[i], Cx[i] - p.u[i]});
   for (int i = 0; i < (p.has_bounds() ? n : 0); ++i) primal = std::max({primal, p.x_min[i] - r.x[i], r.x[i] - p.x_max[i]});
   r.primal_residual = primal;
-  r.dual_residual = s.cwiseAbs().maxCoeff();
-  r.objective = f;
 }
 
 }  // namespace sinew::qp

@@ -2,6 +2,7 @@
 // Helpers of the qp tests: seeded random problems with a known feasible point, and the KKT check.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "sinew/error.hpp"
@@ -56,7 +57,7 @@ inline void expect_kkt(const Problem& p, const Result& r, double tol) {
   EXPECT_LE(r.primal_residual, tol);
   EXPECT_LE(r.dual_residual, tol);
   Result check = r;  // the residuals recomputed independently of the solver's own report
-  Vector work(p.n());
+  Vector work(std::max({p.n(), p.m_eq(), p.m_in()}));
   kkt_residuals(p, check, work);
   EXPECT_LE(check.primal_residual, tol);
   EXPECT_LE(check.dual_residual, tol);

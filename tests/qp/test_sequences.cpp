@@ -27,7 +27,7 @@ TEST_P(Sequences, EveryTickSolvedWarmAndCold) {
     // objective there comes from that slack in the equalities: compare only where it is exact
     Result rr = rc;
     rr.x = ref.x[static_cast<std::size_t>(k)];
-    Vector work(seq.n);
+    Vector work(std::max({seq.n, seq.m_eq, seq.m_in}));
     kkt_residuals(p, rr, work);
     const bool ref_exact = std::isfinite(ref.f_best[static_cast<std::size_t>(k)]) && rr.primal_residual <= 1e-9;
     exact_ticks += ref_exact;

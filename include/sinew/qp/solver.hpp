@@ -89,12 +89,13 @@ class Solver {
   Vector xold_, uold_, xold2_, uold2_;  // hot start: the two solutions before the last one
   int history_ = 0;                      // how many of them had the current working set
   Vector Ax_;
+  Vector work_;  // kkt_residuals: max(n, m_eq, m_in)
   int iterations_ = 0;
   std::chrono::steady_clock::time_point start_;
 };
 
 /// Residuals and objective of r.x with multipliers (r.y, r.z, r.w) for p, into r; work needs at
-/// least n entries (no allocation).
+/// least max(n, m_eq, m_in) entries (no allocation).
 void kkt_residuals(const Problem& p, Result& r, Vector& work) noexcept;
 
 }  // namespace sinew::qp
