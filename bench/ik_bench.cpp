@@ -105,6 +105,7 @@ std::vector<IkSolverStats> run_ik_bench(const IkBenchOptions& o) {
     opt.tolerance = o.tolerance;
     opt.time_budget = o.timeout;
     IkSolver solver(model, opt);
+    solver.set_chain(base, tip);
     run(method == IkMethod::LevenbergMarquardt ? "sinew_lm" : "sinew_dls", [&](int s) {
       IkTarget t;
       t.frame = tip;

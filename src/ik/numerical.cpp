@@ -3,9 +3,11 @@
 #include "sinew/ik/numerical.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "sinew/error.hpp"
 #include "sinew/kinematics/forward.hpp"
 #include "sinew/kinematics/jacobian.hpp"
 #include "sinew/spatial/se3_lie.hpp"
@@ -31,9 +33,25 @@ IkSolver::IkSolver(const Model& model, const IkOptions& options)
       dq_(VectorX::Zero(model.nv)),
       q_(VectorX::Zero(model.nq)),
       q_try_(VectorX::Zero(model.nq)),
+      q_seed_(VectorX::Zero(model.nq)),
+      active_(model.nv, 1),
       rng_(options.seed) {
   result_.q = VectorX::Zero(model.nq);
 }
+
+void IkSolver::set_chain(int base_frame, int tip_frame) {
+  if (base_frame < 0 || base_frame >= model_.nframes() || tip_frame < 0 || tip_frame >= model_.nframes())
+    throw ArgumentError("set_chain: frame index out of range");
+  std::fill(active_.begin(), active_.end(), 0);
+  const int tip_joint = model_.frames[tip_frame].parent_joint, base_joint = model_.frames[base_frame].parent_joint;
+  const auto& below_base = model_.supports[base_joint];
+  for (int j : model_.supports[tip_joint]) {
+    if (std::find(below_base.begin(), below_base.end(), j) != below_base.end()) continue;  // above the base
+    for (int k = 0; k < model_.joints[j].nv; ++k) active_[model_.joints[j].idx_v + k] = 1;
+  }
+}
+
+void IkSolver::clear_chain() { std::fill(active_.begin(), active_.end(), 1); }
 
 void IkSolver::freeze_blocked_joints() noexcept {
   for (int i = 1; i < model_.njoints(); ++i) {
@@ -84,6 +102,9 @@ double IkSolver::evaluate(const IkTarget& t, ConstVectorRef q, bool with_jacobia
       break;
     }
   }
+  if (with_jacobian)
+    for (int k = 0; k < model_.nv; ++k)
+      if (!active_[k]) Je_.col(k).setZero();
   // rows past m are zero, so every buffer stays 6 long (fixed-size code, no branches on m below)
   for (int r = 0; r < 6; ++r) {
     if (r >= m_) e_[r] = 0.0;
@@ -114,6 +135,7 @@ const IkResult& IkSolver::solve(const IkTarget& t, ConstVectorRef q_seed) noexce
   }
   q_ = q_seed;
   project(q_);
+  q_seed_ = q_;
   r.q = q_;
   const double tol = options_.tolerance;
   auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
@@ -191,6 +213,11 @@ const IkResult& IkSolver::solve(const IkTarget& t, ConstVectorRef q_seed) noexce
     if (!options_.random_restarts || elapsed() > options_.time_budget) break;
     ++r.restarts;
     random_configuration(model_, rng_, q_);
+    // joints outside the chain keep their seed values (1-dof joints: q index = their only coordinate)
+    for (int i = 1; i < model_.njoints(); ++i) {
+      const JointModel& j = model_.joints[i];
+      if (!active_[j.idx_v]) q_.segment(j.idx_q, j.nq) = q_seed_.segment(j.idx_q, j.nq);
+    }
   }
   r.seconds = elapsed();
   return r;

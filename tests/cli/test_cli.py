@@ -226,3 +226,18 @@ def test_ik_json_round_trip():
     np.testing.assert_allclose(back["translation"], f["translation"], atol=1e-5)
     far = run("ik", "ur5", "--tip", "tool0", "--mode", "position", "--target", "3", "0", "0", "--budget-ms", "2", check=False)
     assert far.returncode != 0 and "not converged" in far.stderr
+
+
+def test_bench_ik_json():
+    p = run("bench", "ik", "ur5", "--base", "base_link", "--tip", "tool0", "--n", "20", "--timeout-ms", "1", "--json",
+            check=False)
+    if "built without the benchmarks" in p.stderr:
+        pytest.skip("benchmarks not built")
+    assert p.returncode == 0, p.stderr
+    out = json.loads(p.stdout)
+    names = [s["name"] for s in out["solvers"]]
+    assert names == ["sinew_lm", "sinew_dls", "kdl_nr_jl", "kdl_lma"]
+    for s in out["solvers"]:
+        assert set(s) >= {"name", "success_rate", "mean_us", "median_us", "p99_us", "max_error"}
+        assert 0.0 <= s["success_rate"] <= 1.0
+    assert out["solvers"][0]["success_rate"] >= 0.9  # LM solves (almost) all of them even in 1 ms

@@ -137,3 +137,30 @@ TEST(Ik, SolveDoesNotAllocate) {
 }
 
 }  // namespace
+
+TEST(Ik, ChainKeepsOtherJointsAtTheSeed) {
+  const Model m = load("talos_reduced.urdf");
+  const int base = m.frame_id("torso_2_link"), tip = m.frame_id("gripper_left_base_link");
+  IkSolver solver(m);
+  solver.set_chain(base, tip);
+  const VectorX seed = midpoint(m);
+  int solved = 0;
+  for (int s = 0; s < 20; ++s) {
+    VectorX q_goal = seed;
+    const VectorX r = random_configuration(m, 900 + s);
+    for (int k = 1; k <= 7; ++k) {  // the left arm
+      const int iq = m.joints[m.joint_id("arm_left_" + std::to_string(k) + "_joint")].idx_q;
+      q_goal[iq] = r[iq];
+    }
+    IkTarget t{tip, fk(m, q_goal, tip)};
+    const IkResult& res = solver.solve(t, seed);
+    if (res.status != IkStatus::Converged) continue;
+    ++solved;
+    for (int i = 1; i < m.njoints(); ++i) {
+      const std::string& name = m.joints[i].name;
+      if (name.rfind("arm_left_", 0) == 0) continue;
+      EXPECT_EQ(res.q[m.joints[i].idx_q], seed[m.joints[i].idx_q]) << name << " moved";
+    }
+  }
+  EXPECT_GE(solved, 19);
+}

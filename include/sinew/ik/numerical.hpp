@@ -19,9 +19,11 @@
 // Convergence: every component of the unweighted e below the tolerance (m and rad; the TRAC-IK
 // benchmark's 1e-5). When an attempt stalls (no 1e-3 relative progress in 10 iterations, or its
 // iteration limit), the solver restarts from a random configuration within limits while the time
-// budget lasts, and returns the best configuration seen if none converges.
+// budget lasts, and returns the best configuration seen if none converges. set_chain() restricts
+// the solve to the joints between two frames (the others keep their seed values).
 #include <chrono>
 #include <cstdint>
+#include <vector>
 
 #include "sinew/model/configuration.hpp"
 #include "sinew/model/data.hpp"
@@ -68,6 +70,11 @@ class IkSolver {
  public:
   explicit IkSolver(const Model& model, const IkOptions& options = {});
   const IkResult& solve(const IkTarget& target, ConstVectorRef q_seed) noexcept;
+  /// Solve with only the joints between the frames `base` and `tip` (the chain of a KDL / TRAC-IK
+  /// solver); the other joints keep their seed values. Throws ArgumentError on unknown frames.
+  void set_chain(int base_frame, int tip_frame);
+  /// All joints move again (the default).
+  void clear_chain();
   IkOptions& options() { return options_; }
   const Model& model() const { return model_; }
 
@@ -83,7 +90,8 @@ class IkSolver {
   Matrix6X Je_;          // rows of the weighted error Jacobian
   Vector6 e_, ew_;       // error, weighted error
   int m_ = 6;            // error rows
-  VectorX dq_, q_, q_try_;
+  VectorX dq_, q_, q_try_, q_seed_;
+  std::vector<char> active_;  // per dof
   IkResult result_;
   std::uint64_t rng_;
 };
