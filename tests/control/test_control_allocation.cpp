@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "alloc_counter.hpp"
+#include "sinew/control/cascade.hpp"
 #include "sinew/control/joint_plant.hpp"
 #include "sinew/control/pid.hpp"
 #include "sinew/control/trajectory.hpp"
@@ -39,6 +40,18 @@ TEST(ControlAllocation, TicksAreAllocationFree) {
     plant.step_current(1.0, 1e-4);
     sink += relay.tick(0.0, plant.q());
   }
+  // the cascade's current-loop tick (with its velocity and position ticks), the motor, the inverter
+  Cascade ctl{CascadeConfig{}};
+  Pmsm motor{PmsmParams{}};
+  for (int k = 0; k < 2000; ++k) {
+    const double th = 400.0 * plant.q();
+    const Abc i = inverse_clarke(inverse_park(motor.current(), th));
+    const Svpwm p = ctl.tick(sc.sample(k * 5e-5), {quantize(i.a, 0.01), quantize(i.b, 0.01), quantize(i.c, 0.01)},
+                             encoder_angle(100.0 * plant.q(), 4096));
+    motor.step(park(clarke(inverter_voltages(p.duty, 60.0)), th), 100.0 * plant.v(), 5e-5);
+    plant.step(100.0 * motor.torque(), 5e-5);
+  }
+  ctl.reset(), motor.reset();
   pos.reset(), inc.reset(1.0), relay.reset(), plant.reset();
   EXPECT_EQ(c.count(), 0);
   EXPECT_TRUE(std::isfinite(sink));
