@@ -57,6 +57,10 @@ void bind_ik(py::module_& m) {
           },
           py::arg("frame"), py::arg("pose"), py::arg("seed"), py::arg("mode") = "pose", py::arg("weights") = py::none(),
           "solve for the frame to reach pose (an SE3); returns an IkResult (a copy)")
+      .def("set_chain", [](IkSolver& s, const FrameArg& base, const FrameArg& tip) {
+        s.set_chain(frame_index(s.model(), base), frame_index(s.model(), tip));
+      }, py::arg("base"), py::arg("tip"), "move only the joints between these frames; the others keep the seed")
+      .def("clear_chain", &IkSolver::clear_chain)
       .def_property("options", [](IkSolver& s) { return s.options(); },
                     [](IkSolver& s, const IkOptions& o) { s.options() = o; });
 }

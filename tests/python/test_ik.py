@@ -29,6 +29,10 @@ def test_round_trip_and_modes():
         assert np.all(r.q >= m.lower_position_limit - 1e-12) and np.all(r.q <= m.upper_position_limit + 1e-12)
     p = solver.solve("panda_link8", goal, seed, mode="position")
     assert p.converged
+    solver.set_chain("panda_link0", "panda_link4")  # only joints 1-4 may move
+    r = solver.solve("panda_link4", goal, seed, mode="position")
+    np.testing.assert_array_equal(r.q[4:], seed[4:])
+    solver.clear_chain()
 
 
 def test_errors():
