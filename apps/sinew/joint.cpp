@@ -1,14 +1,18 @@
 // `sinew joint --example [--json] [--csv FILE]`: the worked single-joint example of issue 6
 // (include/sinew/control/joint_example.hpp): pole-placement PD on the geared joint, an unshaped
 // 1 rad step (which asks for more current than the drive has) and a shaped reference
-// (S-curve by default) with feed-forward. Every parameter has an option.
+// (S-curve by default) with feed-forward, then the same reference through the drive's cascade
+// (PMSM with FOC current PI, velocity PI, position P, each at its own rate; cascade.hpp).
+// Every parameter has an option.
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "cli.hpp"
+#include "sinew/control/cascade.hpp"
 #include "sinew/control/joint_example.hpp"
+#include "sinew/control/trajectory.hpp"
 #include "sinew/error.hpp"
 
 namespace sinew::cli {
@@ -16,6 +20,7 @@ namespace sinew::cli {
 namespace {
 struct JointArgs {
   control::JointExampleConfig c;
+  control::CascadeConfig cascade;
   std::string shape = "scurve", csv;
   bool example = false, json = false, no_ff = false;
   double rate = 500.0;
@@ -57,6 +62,19 @@ void run(JointArgs& a) {
   step.shape = control::Shape::Step;
   const control::JointRun rs = control::run_joint(step, false);
   const control::JointRun r = control::run_joint(c, true);
+  // the same reference through the drive's cascade: PMSM + FOC current loop, velocity PI, position P
+  control::CascadeConfig& cc = a.cascade;
+  cc.joint = c.joint, cc.feedforward = c.feedforward, cc.motor.lambda_m = c.joint.K_t / (1.5 * cc.motor.pole_pairs);
+  const bool with_cascade = c.shape != control::Shape::Step;
+  control::CascadeRun rc;
+  if (with_cascade) {
+    const control::Profile ref = c.shape == control::Shape::Trapezoid
+                                     ? control::Profile::trapezoid(0.0, c.target, c.v_max, c.a_max)
+                                     : control::Profile::scurve(0.0, c.target, c.v_max, c.a_max, c.j_max);
+    rc = control::run_cascade(cc, ref, c.duration, false);
+  }
+  const control::LoopSeparation sep = control::loop_separation(cc.current_bw, cc.velocity_bw, cc.position_bw);
+  const control::CascadeMetrics& mc = rc.metrics;
   if (!a.csv.empty()) {
     std::ofstream f(a.csv);
     if (!f) throw Error("cannot write '" + a.csv + "'");
@@ -78,6 +96,14 @@ void run(JointArgs& a) {
                     {"shape", control::to_string(c.shape)}, {"v_max", c.v_max}, {"a_max", c.a_max}, {"j_max", c.j_max},
                     {"feedforward", c.feedforward}, {"rate", a.rate}, {"dt", c.dt}, {"duration", c.duration}}}};
     out["shaped"]["shape"] = control::to_string(c.shape);
+    if (with_cascade)
+      out["cascade"] = {{"peak_current", mc.peak_current}, {"max_tracking_error", mc.max_tracking_error},
+                        {"final_error", mc.final_error}, {"max_abs_id", mc.max_abs_id},
+                        {"time_current_limited", mc.time_current_limited}, {"time_voltage_limited", mc.time_voltage_limited},
+                        {"rates_hz", {cc.current_rate, cc.velocity_rate, cc.position_rate}},
+                        {"bandwidths", {cc.current_bw, cc.velocity_bw, cc.position_bw}},
+                        {"separation", {sep.current_to_velocity, sep.velocity_to_position}}, {"separation_in_5_to_10", sep.in_band},
+                        {"v_dc", cc.v_dc}};
     std::cout << out.dump(2) << "\n";
     return;
   }
@@ -90,6 +116,16 @@ void run(JointArgs& a) {
             << num(j.I_max) << " A)\n";
   print_metrics("unshaped step:", rs.metrics, j.I_max);
   print_metrics((std::string(control::to_string(c.shape)) + " reference:").c_str(), r.metrics, j.I_max);
+  if (with_cascade)
+    std::cout << "cascade (PMSM + FOC, current PI " << num(cc.current_rate / 1000) << " kHz, velocity PI " << num(cc.velocity_rate / 1000)
+              << " kHz, position P " << num(cc.position_rate) << " Hz; bandwidths " << num(cc.current_bw) << " / " << num(cc.velocity_bw)
+              << " / " << num(cc.position_bw) << " rad/s, ratios " << fmt(sep.current_to_velocity, 1) << " and "
+              << fmt(sep.velocity_to_position, 1) << (sep.in_band ? ", within 5-10x" : ", outside 5-10x") << "):\n"
+              << "  peak current     " << fmt(mc.peak_current, 4) << " A\n"
+              << "  tracking error   " << fmt(mc.max_tracking_error, 5) << " rad (max)\n"
+              << "  final error      " << fmt(mc.final_error, 6) << " rad\n"
+              << "  max |i_d|        " << fmt(mc.max_abs_id, 4) << " A\n"
+              << "  current limited  " << fmt(mc.time_current_limited, 4) << " s, voltage limited " << fmt(mc.time_voltage_limited, 4) << " s\n";
   if (!a.csv.empty()) std::cout << "time series of the " << control::to_string(c.shape) << " run: " << a.csv << "\n";
 }
 }  // namespace
@@ -118,6 +154,14 @@ void setup_joint(CLI::App& app) {
   cmd->add_flag("--no-feedforward", a->no_ff, "no velocity and acceleration feed-forward");
   cmd->add_option("--rate", a->rate, "position loop rate [Hz]")->capture_default_str();
   cmd->add_option("--duration", c.duration, "simulated time [s]")->capture_default_str();
+  control::CascadeConfig& cc = a->cascade;
+  cmd->add_option("--current-rate", cc.current_rate, "cascade: current loop rate [Hz]")->capture_default_str();
+  cmd->add_option("--velocity-rate", cc.velocity_rate, "cascade: velocity loop rate [Hz]")->capture_default_str();
+  cmd->add_option("--position-rate", cc.position_rate, "cascade: position loop rate [Hz]")->capture_default_str();
+  cmd->add_option("--current-bw", cc.current_bw, "cascade: current loop bandwidth [rad/s]")->capture_default_str();
+  cmd->add_option("--velocity-bw", cc.velocity_bw, "cascade: velocity loop bandwidth [rad/s]")->capture_default_str();
+  cmd->add_option("--position-bw", cc.position_bw, "cascade: position loop bandwidth [rad/s]")->capture_default_str();
+  cmd->add_option("--vdc", cc.v_dc, "cascade: bus voltage [V]")->capture_default_str();
   cmd->callback([a] { run(*a); });
 }
 

@@ -203,7 +203,12 @@ def test_joint_example_json_and_csv(tmp_path):
     assert rows.shape[1] == 6 and rows.shape[0] > 400
     assert np.abs(rows[:, 5]).max() == pytest.approx(shaped["peak_current"])
     assert rows[-1, 2] == pytest.approx(1.0, abs=1e-3)
+    cas = out["cascade"]  # the same reference through PMSM + FOC current PI, velocity PI, position P
+    assert cas["peak_current"] < out["I_max"] and cas["time_current_limited"] == 0
+    assert cas["max_tracking_error"] < 0.01 and abs(cas["final_error"]) < 1e-3
+    assert cas["rates_hz"] == [20000, 2000, 200] and cas["separation_in_5_to_10"]
     human = run("joint", "--example").stdout
+    assert "cascade (PMSM + FOC" in human
     assert "Kp = J w_n^2 = 900" in human and "90 A (over I_max = 10 A)" in human
 
 
@@ -212,6 +217,8 @@ def test_joint_options_change_the_example():
     assert out["J_total"] == pytest.approx(0.5 + 50 ** 2 * 5e-5)
     assert out["Kp"] == pytest.approx(out["J_total"] * 400)
     assert out["shaped"]["shape"] == "trapezoid" and out["params"]["N"] == 50
+    p = run("joint", "--velocity-bw", "900", check=False)  # current loop only 2.2x the velocity loop
+    assert p.returncode == 1 and "5 times" in p.stderr
     p = run("joint", "--shape", "sine", check=False)
     assert p.returncode == 1 and p.stderr.count("\n") == 1 and "sine" in p.stderr
 
