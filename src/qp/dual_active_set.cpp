@@ -37,7 +37,8 @@ Solver::Solver(int n, int m_eq, int m_in)
       warm_act_(IndexVector::Zero(n)), warm_side_(IndexVector::Zero(n)), ue_(Vector::Zero(m_eq)),
       ui_(Vector::Zero(m_in)), ub_(Vector::Zero(n)), f_(Vector::Zero(n)), e_(Vector::Zero(n)),
       xold_(Vector::Zero(n)), uold_(Vector::Zero(n)), xold2_(Vector::Zero(n)), uold2_(Vector::Zero(n)),
-      Ax_(Vector::Zero(m_eq)), work_(Vector::Zero(std::max({n, m_eq, m_in}))) {}
+      Ax_(Vector::Zero(m_eq)), work_(Vector::Zero(std::max({n, m_eq, m_in}))),
+      Hfull_(Matrix::Zero(n, n)) {}
 
 // ---- constraint access: code k, side +1 (n^T x >= lo) or -1 (-n^T x >= -up) ----
 

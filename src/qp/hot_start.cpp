@@ -37,7 +37,7 @@ int Solver::refine(int& steps) noexcept {
       else if (k < me_ + mi_) ui[k - me_] = side_[j] * u_[j];
       else ub[k - me_ - mi_] = side_[j] * u_[j];
     }
-    f.noalias() = p.H.selfadjointView<Eigen::Lower>() * x;
+    f.noalias() = Hfull_.topLeftCorner(n, n) * x;
     f = ub - f - p.g;
     f.noalias() += p.A.transpose() * ue;
     f.noalias() += p.C.transpose() * ui;
@@ -91,6 +91,8 @@ bool Solver::hot_start(Result& r) noexcept {
   }
   const int history = history_;
   history_ = 0;
+  // H from its lower triangle, once: a plain product per step is faster than a symmetric one
+  Hfull_.topLeftCorner(n, n) = p_->H.selfadjointView<Eigen::Lower>();
   int steps = 0, changes = 0;
   for (;;) {
     const int st = refine(steps);

@@ -90,6 +90,7 @@ class Solver {
   int history_ = 0;                      // how many of them had the current working set
   Vector Ax_;
   Vector work_;  // kkt_residuals: max(n, m_eq, m_in)
+  Matrix Hfull_;  // hot start: H with both triangles
   int iterations_ = 0;
   std::chrono::steady_clock::time_point start_;
 };
