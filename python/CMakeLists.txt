@@ -10,6 +10,8 @@ target_sources(sinew_py PRIVATE bind_qp.cpp)
 target_link_libraries(sinew_py PRIVATE sinew_qp)
 target_sources(sinew_py PRIVATE bind_rt.cpp)
 target_link_libraries(sinew_py PRIVATE sinew_rt sinew_fieldbus)
+target_sources(sinew_py PRIVATE bind_control.cpp)
+target_link_libraries(sinew_py PRIVATE sinew_control)
 set(SINEW_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)
 set(SINEW_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "")
 execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"

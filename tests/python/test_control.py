@@ -1,0 +1,85 @@
+"""sinew.control from Python: the worked single-joint example, PID, tuning, trajectories, FOC."""
+import math
+
+import numpy as np
+import pytest
+
+import sinew
+
+ctl = sinew.control
+
+
+def test_worked_example_numbers():
+    cfg = ctl.JointExampleConfig()
+    s = ctl.joint_summary(cfg)
+    assert s["J_total"] == pytest.approx(1.0, abs=1e-12)
+    assert s["Kp"] == pytest.approx(900.0) and s["Kd"] == pytest.approx(53.9)
+    assert s["step_torque"] == pytest.approx(900.0)
+    assert s["step_motor_torque"] == pytest.approx(9.0)
+    assert s["step_current"] == pytest.approx(90.0)
+    assert ctl.pd_pole_placement(1.0, 0.1, 30.0, 0.9) == pytest.approx((900.0, 53.9))
+    cfg.shape = ctl.Shape.STEP
+    step = ctl.run_joint(cfg)
+    assert step["peak_command"] == pytest.approx(90.0) and step["peak_current"] == pytest.approx(10.0)
+    cfg.shape = ctl.Shape.SCURVE
+    shaped = ctl.run_joint(cfg)
+    assert shaped["peak_current"] < 10.0 and shaped["time_saturated"] == 0.0
+    assert np.abs(shaped["i"]).max() == pytest.approx(shaped["peak_current"])
+    assert shaped["q"][-1] == pytest.approx(1.0, abs=1e-3)
+
+
+def test_pid_limits_and_bad_gains():
+    g = ctl.PidGains()
+    g.Kp, g.u_max, g.u_min = 10.0, 2.0, -1.0
+    pid = ctl.Pid(g, 1e-3)
+    assert pid.tick(1.0, 0.0) == 2.0 and pid.saturation == ctl.Saturation.UPPER and pid.saturated
+    assert pid.unsaturated == 10.0
+    inc = ctl.Pid(g, 1e-3, ctl.PidForm.INCREMENTAL)
+    assert inc.tick(0.05, 0.0) == pytest.approx(0.5)
+    g.u_min = 5.0
+    with pytest.raises(ValueError, match="u_min <= u_max"):
+        ctl.Pid(g, 1e-3)
+
+
+def test_tuning_rules():
+    pid = ctl.ziegler_nichols(8.0, 2.0, ctl.ZnRule.PID)
+    assert (pid.Kp, pid.Ki, pid.Kd) == pytest.approx((4.8, 4.8, 1.2))
+    assert ctl.relay_ultimate_gain(1.0, 0.5) == pytest.approx(8.0 / math.pi)
+    with pytest.raises(ValueError):
+        ctl.pd_pole_placement(1.0, 10.0, 1.0, 0.5)
+
+
+def test_joint_plant_with_current_limit():
+    plant = ctl.JointPlant(ctl.JointParams())
+    for _ in range(1000):
+        plant.step_current(50.0, 1e-4)  # clamped to I_max = 10 A: 100 Nm on J_total = 1
+    assert plant.v == pytest.approx(0.1 * (100.0 - 0.1 * plant.v) / 1.0, rel=1e-2)
+
+
+def test_trajectories_honour_limits():
+    p = ctl.Profile.scurve(0.0, 1.0, 3.0, 50.0, 2000.0)
+    ts = np.linspace(0.0, p.duration, 20001)
+    pts = [p.sample(t) for t in ts]
+    assert max(abs(s.v) for s in pts) <= 3.0 * (1 + 1e-12)
+    assert max(abs(s.a) for s in pts) <= 50.0 * (1 + 1e-12)
+    assert max(abs(s.j) for s in pts) <= 2000.0 * (1 + 1e-12)
+    assert pts[-1].q == pytest.approx(1.0)
+    axes = ctl.synchronize([0.0, 0.0], [1.0, 0.2], [3.0, 3.0], [50.0, 50.0])
+    assert axes[0].duration == pytest.approx(axes[1].duration)
+    q = ctl.Polynomial.quintic(0, 0, 0, 1, 0, 0, ctl.min_duration_quintic(1.0, 2.0, 5.0, 40.0))
+    assert q.sample(q.duration).q == pytest.approx(1.0)
+    with pytest.raises(ValueError):
+        ctl.Profile.trapezoid(0.0, 1.0, -1.0, 1.0)
+
+
+def test_foc_and_cascade():
+    al, be = ctl.clarke(1.0, -0.5, -0.5)
+    assert (al, be) == pytest.approx((1.0, 0.0))
+    assert ctl.park(0.0, 2.0, math.pi / 2) == pytest.approx((2.0, 0.0))
+    duty, limited = ctl.svpwm(100.0, 0.0, 60.0)
+    assert limited and all(0.0 <= d <= 1.0 for d in duty)
+    sep = ctl.loop_separation(2000.0, 200.0, 30.0)
+    assert sep.separated and sep.in_band
+    r = ctl.run_cascade(ctl.CascadeConfig(), ctl.Profile.scurve(0.0, 1.0, 3.0, 50.0, 2000.0), 0.8)
+    assert r["peak_current"] < 10.0 and r["max_tracking_error"] < 0.01
+    assert len(r["t"]) == len(r["iq"]) > 100
