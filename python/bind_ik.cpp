@@ -20,6 +20,7 @@ void bind_ik(py::module_& m) {
       .def_readwrite("max_iterations", &IkOptions::max_iterations)
       .def_readwrite("time_budget", &IkOptions::time_budget, "seconds")
       .def_readwrite("random_restarts", &IkOptions::random_restarts)
+      .def_readwrite("max_restarts", &IkOptions::max_restarts)
       .def_readwrite("seed", &IkOptions::seed)
       .def_readwrite("w0", &IkOptions::w0)
       .def_readwrite("lambda_max", &IkOptions::lambda_max)

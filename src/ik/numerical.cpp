@@ -211,6 +211,7 @@ const IkResult& IkSolver::solve(const IkTarget& t, ConstVectorRef q_seed) noexce
       break;
     }
     if (!options_.random_restarts || elapsed() > options_.time_budget) break;
+    if (options_.max_restarts >= 0 && r.restarts >= options_.max_restarts) break;
     ++r.restarts;
     random_configuration(model_, rng_, q_);
     // joints outside the chain keep their seed values (1-dof joints: q index = their only coordinate)

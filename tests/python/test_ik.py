@@ -13,7 +13,8 @@ def test_round_trip_and_modes():
     m = sinew.load_urdf(os.path.join(MODELS, "panda.urdf"))
     d = sinew.Data(m)
     opts = sinew.IkOptions()
-    opts.time_budget = 0.05
+    opts.time_budget = 1e9  # reproducible: bounded by restarts, not by time
+    opts.max_restarts = 40
     solver = sinew.IkSolver(m, opts)
     seed = sinew.neutral(m)
     for s in range(10):

@@ -46,6 +46,7 @@ struct IkOptions {
   int max_iterations = 100;         ///< per attempt
   double time_budget = 5e-3;        ///< seconds for all attempts
   bool random_restarts = true;
+  int max_restarts = -1;            ///< -1: as many as the time budget allows (set it for reproducible runs)
   std::uint64_t seed = 42;          ///< restarts' random configurations (splitmix64 state)
   double w0 = 0.04;                 ///< DLS: manipulability below which damping starts
   double lambda_max = 0.2;          ///< DLS: damping at w = 0
