@@ -96,9 +96,16 @@ TEST(Cascade, LoopSeparation) {
 }
 
 // The worked example through the full cascade: 20 kHz current PI with FOC on the PMSM,
-// 2 kHz velocity PI, 200 Hz position P, feed-forward, S-curve of 1 rad.
+// 2 kHz velocity PI, 200 Hz position P, feed-forward, trapezoid and S-curve of 1 rad.
 TEST(Cascade, TracksTheWorkedExampleWithinTheCurrentLimit) {
   const CascadeConfig c;
+  {
+    const CascadeMetrics t = run_cascade(c, Profile::trapezoid(0.0, 1.0, 3.0, 50.0), 0.8, false).metrics;
+    EXPECT_LT(t.peak_current, c.joint.I_max);
+    EXPECT_EQ(t.time_current_limited, 0.0);
+    EXPECT_LT(t.max_tracking_error, 0.01);
+    EXPECT_LT(std::abs(t.final_error), 1e-3);
+  }
   const Profile ref = Profile::scurve(0.0, 1.0, 3.0, 50.0, 2000.0);
   const CascadeRun r = run_cascade(c, ref, 0.8);
   const CascadeMetrics& m = r.metrics;
