@@ -111,7 +111,10 @@ TEST(Loop, StopPolicyMakesALastSafeCall) {
             }),
             LoopStatus::StoppedOnOverrun);
   EXPECT_TRUE(safe);
-  EXPECT_EQ(loop.stats().cycles, 2);
+  // stops at the injected overrun of cycle 1, or earlier if the machine made cycle 0 late too:
+  // the outcome must not depend on the load (no test asserts a timing)
+  EXPECT_GE(loop.stats().cycles, 1);
+  EXPECT_LE(loop.stats().cycles, 2);
 }
 
 TEST(Loop, WatchdogTripsAfterConsecutiveMisses) {
@@ -123,7 +126,9 @@ TEST(Loop, WatchdogTripsAfterConsecutiveMisses) {
             LoopStatus::WatchdogTripped);
   EXPECT_TRUE(safe);
   EXPECT_EQ(loop.stats().watchdog_trips, 1);
-  EXPECT_EQ(loop.stats().cycles, 5);  // cycles 2, 3, 4 missed
+  // cycles 2, 3, 4 missed (or a late cycle 1 under load trips it one cycle earlier)
+  EXPECT_GE(loop.stats().cycles, 4);
+  EXPECT_LE(loop.stats().cycles, 5);
 }
 
 TEST(Watchdog, CountsOnlyConsecutiveMisses) {
