@@ -22,6 +22,15 @@ TEST(Allocation, CounterWorks) {
   EXPECT_EQ(c.count(), 1);  // proves the counter sees allocations at all
 }
 
+TEST(Allocation, CounterSeesEigenHeapAllocations) {
+  // Eigen allocates dynamic storage with malloc (not operator new): the counter must see it too
+  sinew::test::Counter c;
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(100, 1.0);
+  volatile double y = x[7];
+  (void)y;
+  EXPECT_EQ(c.count(), 1);
+}
+
 TEST(Allocation, KinematicsAndConfigurationDoNotAllocate) {
   for (const char* file : {"panda.urdf", "talos_reduced.urdf"}) {
     for (bool ff : {false, true}) {

@@ -1,8 +1,7 @@
 // No allocation during a solve: after the Solver (and Result, Problem, Hierarchy) exist, warm and
 // cold solves of a WBC sequence, a semidefinite QP, an infeasible QP and a hierarchy solve run with
-// counting allocators (DESIGN.md "Model and Data"). Eigen allocates with malloc, not operator new,
-// so besides the shared operator-new counter this binary interposes malloc, calloc, realloc and
-// the aligned variants (glibc's __libc_* functions do the work).
+// the shared counting allocator of tests/common, which sees malloc (Eigen) and operator new alike
+// (DESIGN.md "Model and Data").
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -14,59 +13,10 @@
 #include "sinew/qp/hierarchy.hpp"
 #include "wbcqp.hpp"
 
-namespace {
-std::atomic<long> g_mallocs{0};
-std::atomic<bool> g_count_mallocs{false};
-void count_malloc() {
-  if (g_count_mallocs) ++g_mallocs;
-}
-}  // namespace
-
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void* malloc(std::size_t n) {
-  count_malloc();
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t s) {
-  count_malloc();
-  return __libc_calloc(n, s);
-}
-void* realloc(void* p, std::size_t n) {
-  count_malloc();
-  return __libc_realloc(p, n);
-}
-void* memalign(std::size_t a, std::size_t n) {
-  count_malloc();
-  return __libc_memalign(a, n);
-}
-void* aligned_alloc(std::size_t a, std::size_t n) {
-  count_malloc();
-  return __libc_memalign(a, n);
-}
-int posix_memalign(void** p, std::size_t a, std::size_t n) {
-  count_malloc();
-  *p = __libc_memalign(a, n);
-  return *p ? 0 : 12;  // ENOMEM
-}
-}
-
 using namespace sinew::qp;
 
 namespace {
-// operator new (the shared counter) and malloc (Eigen) together
-struct Counter {
-  sinew::test::Counter news;
-  Counter() {
-    g_mallocs = 0;
-    g_count_mallocs = true;
-  }
-  ~Counter() { g_count_mallocs = false; }
-  long count() const { return news.count() + g_mallocs.load(); }
-};
+using Counter = sinew::test::Counter;  // counts malloc (Eigen) and operator new
 }  // namespace
 
 TEST(QpAllocation, SolvesDoNotAllocate) {
