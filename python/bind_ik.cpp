@@ -2,6 +2,7 @@
 #include "bindings.hpp"
 #include "sinew/error.hpp"
 #include "sinew/ik/numerical.hpp"
+#include "sinew/ik/redundancy.hpp"
 
 namespace sinew::python {
 
@@ -64,6 +65,28 @@ void bind_ik(py::module_& m) {
       .def("clear_chain", &IkSolver::clear_chain)
       .def_property("options", [](IkSolver& s) { return s.options(); },
                     [](IkSolver& s, const IkOptions& o) { s.options() = o; });
+  m.def("redundancy_step", [](const MatrixX& J, const VectorX& xd, const VectorX& qd0, double damping) {
+    if (J.rows() < 1 || J.rows() > 6) throw ArgumentError("J must have 1 to 6 rows");
+    if (xd.size() != J.rows() || qd0.size() != J.cols()) throw ArgumentError("xd needs J.rows() entries and qd0 J.cols()");
+    VectorX qd(J.cols());
+    if (!redundancy_step(J, xd, qd0, damping, qd)) throw Error("redundancy_step: J J^T + damping^2 I is singular");
+    return qd;
+  }, py::arg("J"), py::arg("xd"), py::arg("qd0"), py::arg("damping") = 0.0,
+     "qd = J# xd + (I - J# J) qd0: the task exactly (damping 0, full row rank), qd0 in its null space");
+  m.def("joint_limit_gradient", [](const Model& mm, const VectorX& q) {
+    mm.check_q(q.size());
+    VectorX g(mm.nv);
+    joint_limit_gradient(mm, q, g);
+    return g;
+  }, py::arg("model"), py::arg("q"));
+  m.def("manipulability_gradient", [](const Model& mm, Data& d, const VectorX& q, const FrameArg& frame) {
+    check_data(mm, d);
+    mm.check_q(q.size());
+    RedundancyWorkspace ws(mm);
+    VectorX g(mm.nv);
+    manipulability_gradient(mm, d, q, frame_index(mm, frame), ws, g);
+    return g;
+  }, py::arg("model"), py::arg("data"), py::arg("q"), py::arg("frame"));
 }
 
 }  // namespace sinew::python

@@ -46,3 +46,17 @@ def test_errors():
         solver.solve("tool0", goal, sinew.neutral(m), mode="elbow")
     with pytest.raises(ValueError):
         solver.solve("no_such_frame", goal, sinew.neutral(m))
+
+
+def test_redundancy_keeps_the_task():
+    m = sinew.load_urdf(os.path.join(MODELS, "panda.urdf"))
+    d = sinew.Data(m)
+    q = sinew.random_configuration(m, 2)
+    J = sinew.compute_frame_jacobian(m, d, q, "panda_link8", sinew.ReferenceFrame.LOCAL_WORLD_ALIGNED)[:, :7]
+    xd = np.array([0.1, -0.2, 0.05, 0.0, 0.3, -0.1])
+    qd0 = -50 * sinew.joint_limit_gradient(m, q)[:7]
+    qd = sinew.redundancy_step(J, xd, qd0)
+    np.testing.assert_allclose(J @ qd, xd, atol=1e-12)
+    assert sinew.manipulability_gradient(m, d, q, "panda_link8").shape == (m.nv,)
+    with pytest.raises(ValueError):
+        sinew.redundancy_step(J, xd[:3], qd0)
