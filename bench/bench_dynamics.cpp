@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_main.hpp"
 #include "bench_models.hpp"
 #include "dyn_cases.hpp"
 #include "sinew/error.hpp"
@@ -57,13 +58,7 @@ const Target kTargets[] = {
     {"talos_reduced", "aba_derivatives", Versus::OwnAba, 2.9},
 };
 
-struct Prepared {
-  BenchModel model;
-  std::string urdf;  ///< the file all three libraries load
-  bool temporary = false;
-  DynCases cases;
-  std::vector<DynBenchRow> rows;
-};
+using Prepared = sinew::bench::Prepared<DynCases, DynBenchRow>;
 
 std::string fmt(const std::optional<double>& x, const char* f = "%.0f") {
   if (!x || std::isnan(*x)) return "-";
@@ -122,85 +117,17 @@ void print_tables(const std::vector<Prepared>& all, const char* how) {
   std::fflush(stdout);
 }
 
-std::string case_name(const Prepared& p, const TimedCase& c) {
-  return "dyn/" + p.model.name + "/" + c.algorithm + "/" + library_name(c.library);
-}
-
-bool starts_with(const char* s, const char* prefix) { return std::strncmp(s, prefix, std::strlen(prefix)) == 0; }
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  bool table_only = false;
-  double seconds = 0.2;
-  std::string only;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--table") == 0) table_only = true;
-    else if (starts_with(argv[i], "--seconds=")) seconds = std::atof(argv[i] + 10);
-    else if (starts_with(argv[i], "--models=")) only = std::string(",") + (argv[i] + 9) + ",";
-    else {
-      std::fprintf(stderr, "unknown argument %s\nusage: %s [--table [--seconds=S]] [--models=a,b] [GB flags]\n",
-                   argv[i], argv[0]);
-      return 2;
-    }
-  }
-
-  std::vector<Prepared> all;
-  try {
-    for (const BenchModel& m : bench_models()) {
-      if (!only.empty() && only.find("," + m.name + ",") == std::string::npos) continue;
-      Prepared p{m, std::string(SINEW_MODELS_DIR) + "/" + m.file, false, {}, {}};
-      if (!m.remove.empty()) {
-        p.urdf = write_urdf_without(p.urdf, m.remove);
-        p.temporary = true;
-      }
-      DynBenchOptions o;
-      o.urdf_path = p.urdf;
-      o.free_flyer = m.free_flyer;
-      o.seconds_per_case = seconds;
-      p.cases = make_dyn_cases(o);
-      all.push_back(std::move(p));
-    }
-  } catch (const sinew::Error& e) {
-    std::fprintf(stderr, "bench_dynamics: %s\n", e.what());
-    return 1;
-  }
-
-  if (table_only) {
-    for (Prepared& p : all) {
-      std::vector<std::optional<double>> ns;
-      for (const TimedCase& c : p.cases.cases) ns.push_back(time_case_ns(c, kKinSamples, seconds));
-      p.rows = assemble_dyn_rows(p.cases, ns);
-    }
-    print_tables(all, "run_dyn_bench protocol: 1000 samples, warm-up, ~1 ms repeats, median of repeats");
-  } else {
-    constexpr benchmark::IterationCount kBatch = 100;
-    for (const Prepared& p : all)
-      for (const TimedCase& c : p.cases.cases)
-        benchmark::RegisterBenchmark(case_name(p, c).c_str(),
-                                     [&c](benchmark::State& st) {
-                                       while (st.KeepRunningBatch(kBatch)) c.run(kBatch);
-                                     })
-            ->Unit(benchmark::kNanosecond)
-            ->MinWarmUpTime(0.05)
-            ->MinTime(0.01)
-            ->Repetitions(21)
-            ->ReportAggregatesOnly(true);
-    MedianCollector reporter;
-    benchmark::RunSpecifiedBenchmarks(&reporter);
-    for (Prepared& p : all) {
-      std::vector<std::optional<double>> ns;
-      for (const TimedCase& c : p.cases.cases) {
-        const auto it = reporter.median_ns.find(case_name(p, c));
-        ns.push_back(it == reporter.median_ns.end() ? std::nullopt : std::optional<double>(it->second));
-      }
-      p.rows = assemble_dyn_rows(p.cases, ns);
-    }
-    print_tables(all, "Google Benchmark, median of 21 repetitions of 10 ms, 1000 samples cycled");
-  }
-  for (const Prepared& p : all)
-    if (p.temporary) std::remove(p.urdf.c_str());
-  benchmark::Shutdown();
-  return 0;
+  return run_bench_main<DynCases, DynBenchRow>(
+      argc, argv, "dyn", "run_dyn_bench protocol: 1000 samples, warm-up, ~1 ms repeats, median of repeats",
+      [](const std::string& urdf, bool free_flyer, double seconds) {
+        DynBenchOptions o;
+        o.urdf_path = urdf;
+        o.free_flyer = free_flyer;
+        o.seconds_per_case = seconds;
+        return make_dyn_cases(o);
+      },
+      assemble_dyn_rows, print_tables, kKinSamples);
 }
