@@ -1,5 +1,7 @@
 // `sinew bench kin ROBOT` and `sinew bench dyn ROBOT`: sinew, KDL and MuJoCo timed in one run on any robot.
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include "cli.hpp"
 #include "sinew/error.hpp"
@@ -13,6 +15,29 @@
 namespace sinew::cli {
 
 namespace {
+// The rows of `bench kin` and `bench dyn` (same fields): JSON or a table with the ratios.
+template <class Row>
+void print_rows(const std::vector<Row>& rows, const RobotArgs& a, const std::string& path, const char* what, int width) {
+  auto num = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
+  if (a.json) {
+    nlohmann::json out = {{"robot", path}, {"free_flyer", a.free_flyer}, {"rows", nlohmann::json::array()}};
+    for (const auto& r : rows)
+      out["rows"].push_back({{"algorithm", r.algorithm}, {"sinew_ns", r.sinew_ns}, {"kdl_ns", num(r.kdl_ns)},
+                             {"mujoco_ns", num(r.mujoco_ns)}});
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  std::cout << what << " timings for " << path << " (ns per call, median; lower is better)\n\n";
+  std::printf("  %-*s %10s %10s %10s %12s %12s\n", width, "algorithm", "sinew", "KDL", "MuJoCo", "sinew/KDL", "sinew/MuJoCo");
+  auto cell = [](const std::optional<double>& x) { return x ? fmt(*x, 1) : std::string("-"); };
+  for (const auto& r : rows) {
+    std::printf("  %-*s %10s %10s %10s %12s %12s\n", width, r.algorithm.c_str(), fmt(r.sinew_ns, 1).c_str(),
+                cell(r.kdl_ns).c_str(), cell(r.mujoco_ns).c_str(),
+                r.kdl_ns ? fmt(r.sinew_ns / *r.kdl_ns, 2).c_str() : "-",
+                r.mujoco_ns ? fmt(r.sinew_ns / *r.mujoco_ns, 2).c_str() : "-");
+  }
+}
+
 struct BenchArgs : RobotArgs {
   std::string frame;
   double seconds = 0.2;
@@ -25,25 +50,7 @@ void run_kin(const BenchArgs& a) {
   opt.free_flyer = a.free_flyer;
   opt.frame = a.frame;
   opt.seconds_per_case = a.seconds;
-  const auto rows = sinew::bench::run_kin_bench(opt);
-  auto num = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
-  if (a.json) {
-    nlohmann::json out = {{"robot", opt.urdf_path}, {"free_flyer", a.free_flyer}, {"rows", nlohmann::json::array()}};
-    for (const auto& r : rows)
-      out["rows"].push_back({{"algorithm", r.algorithm}, {"sinew_ns", r.sinew_ns}, {"kdl_ns", num(r.kdl_ns)},
-                             {"mujoco_ns", num(r.mujoco_ns)}});
-    std::cout << out.dump(2) << "\n";
-    return;
-  }
-  std::cout << "kinematics timings for " << opt.urdf_path << " (ns per call, median; lower is better)\n\n";
-  std::printf("  %-22s %10s %10s %10s %12s %12s\n", "algorithm", "sinew", "KDL", "MuJoCo", "sinew/KDL", "sinew/MuJoCo");
-  auto cell = [](const std::optional<double>& x) { return x ? fmt(*x, 1) : std::string("-"); };
-  for (const auto& r : rows) {
-    std::printf("  %-22s %10s %10s %10s %12s %12s\n", r.algorithm.c_str(), fmt(r.sinew_ns, 1).c_str(),
-                cell(r.kdl_ns).c_str(), cell(r.mujoco_ns).c_str(),
-                r.kdl_ns ? fmt(r.sinew_ns / *r.kdl_ns, 2).c_str() : "-",
-                r.mujoco_ns ? fmt(r.sinew_ns / *r.mujoco_ns, 2).c_str() : "-");
-  }
+  print_rows(sinew::bench::run_kin_bench(opt), a, opt.urdf_path, "kinematics", 22);
 #else
   (void)a;
   throw Error("this sinew was built without the benchmarks (needs Google Benchmark, KDL and MuJoCo)");
@@ -63,25 +70,8 @@ void run_dyn(const DynArgs& a) {
   opt.free_flyer = a.free_flyer;
   opt.tip = a.tip;
   opt.seconds_per_case = a.seconds;
-  const auto rows = sinew::bench::run_dyn_bench(opt);
-  auto num = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
-  if (a.json) {
-    nlohmann::json out = {{"robot", opt.urdf_path}, {"free_flyer", a.free_flyer}, {"rows", nlohmann::json::array()}};
-    for (const auto& r : rows)
-      out["rows"].push_back({{"algorithm", r.algorithm}, {"sinew_ns", r.sinew_ns}, {"kdl_ns", num(r.kdl_ns)},
-                             {"mujoco_ns", num(r.mujoco_ns)}});
-    std::cout << out.dump(2) << "\n";
-    return;
-  }
-  std::cout << "dynamics timings for " << opt.urdf_path << " (ns per call, median; lower is better)\n\n";
-  std::printf("  %-16s %10s %10s %10s %12s %12s\n", "algorithm", "sinew", "KDL", "MuJoCo", "sinew/KDL", "sinew/MuJoCo");
-  auto cell = [](const std::optional<double>& x) { return x ? fmt(*x, 1) : std::string("-"); };
-  for (const auto& r : rows) {
-    std::printf("  %-16s %10s %10s %10s %12s %12s\n", r.algorithm.c_str(), fmt(r.sinew_ns, 1).c_str(),
-                cell(r.kdl_ns).c_str(), cell(r.mujoco_ns).c_str(),
-                r.kdl_ns ? fmt(r.sinew_ns / *r.kdl_ns, 2).c_str() : "-",
-                r.mujoco_ns ? fmt(r.sinew_ns / *r.mujoco_ns, 2).c_str() : "-");
-  }
+  print_rows(sinew::bench::run_dyn_bench(opt), a, opt.urdf_path, "dynamics", 16);
+  if (a.json) return;
   std::cout << "\nKDL is timed on fixed-base serial chains only; MuJoCo with damping, friction loss and armature "
                "zeroed; aba is mj_forward for MuJoCo and ChainFdSolver_RNE for KDL.\n";
 #else
