@@ -37,21 +37,6 @@ SINEW_BENCH_NOINLINE void call_gravity(State& s, std::size_t i) { s.dyn->JntToGr
 SINEW_BENCH_NOINLINE void call_crba(State& s, std::size_t i) { s.dyn->JntToMass(s.q[i], s.H); }
 SINEW_BENCH_NOINLINE void call_aba(State& s, std::size_t i) { s.fd->CartToJnt(s.q[i], s.v[i], s.a[i], s.f_ext, s.out); }
 
-template <class F>
-std::function<void(std::size_t)> batch(std::shared_ptr<State> s, F f) {
-  return [s = std::move(s), f](std::size_t n) {
-    State& st = *s;
-    std::size_t i = st.i;
-    const std::size_t count = st.q.size();
-    for (std::size_t c = 0; c < n; ++c) {
-      f(st, i);
-      clobber_memory();
-      if (++i == count) i = 0;
-    }
-    st.i = i;
-  };
-}
-
 std::shared_ptr<State> make_state(const KdlSetup& setup, const KDL::Tree& tree, std::string& error) {
   auto s = std::make_shared<State>();
   std::vector<int> q_index;

@@ -75,20 +75,7 @@ SINEW_BENCH_NOINLINE void call_forward(const Shared& s, mjData* d, std::size_t i
   mj_forward(m, d);
 }
 
-template <class F>
-std::function<void(std::size_t)> batch(std::shared_ptr<State> s, F f) {
-  return [s = std::move(s), f](std::size_t n) {
-    State& st = *s;
-    std::size_t i = st.i;
-    const std::size_t count = st.shared->qpos.size();
-    for (std::size_t c = 0; c < n; ++c) {
-      f(st, i);
-      clobber_memory();
-      if (++i == count) i = 0;
-    }
-    st.i = i;
-  };
-}
+std::size_t samples_of(const State& s) { return s.shared->qpos.size(); }
 
 }  // namespace
 

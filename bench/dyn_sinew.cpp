@@ -62,21 +62,6 @@ SINEW_BENCH_NOINLINE void call_aba_derivatives(const Model& m, Data& d, const Ve
   aba_derivatives(m, d, q, v, tau);
 }
 
-template <class F>
-std::function<void(std::size_t)> batch(std::shared_ptr<State> s, F f) {
-  return [s = std::move(s), f](std::size_t n) {
-    State& st = *s;
-    std::size_t i = st.i;
-    const std::size_t count = st.q.size();
-    for (std::size_t c = 0; c < n; ++c) {
-      f(st, i);
-      clobber_memory();
-      if (++i == count) i = 0;
-    }
-    st.i = i;
-  };
-}
-
 std::vector<double> to_vec(const VectorX& x) { return {x.data(), x.data() + x.size()}; }
 
 }  // namespace

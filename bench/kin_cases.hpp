@@ -22,6 +22,30 @@ namespace sinew::bench {
 
 inline void clobber_memory() { asm volatile("" : : : "memory"); }
 
+/// Number of samples a state cycles through: state.q by default; a state keeping them elsewhere
+/// provides its own samples_of(const State&) (found by argument-dependent lookup).
+template <class State>
+std::size_t samples_of(const State& s) {
+  return s.q.size();
+}
+
+/// n calls of f(state, sample index), cycling through the state's samples from state.i: the batch
+/// function every timed case of the kinematics and dynamics benchmarks runs.
+template <class State, class F>
+std::function<void(std::size_t)> batch(std::shared_ptr<State> s, F f) {
+  return [s = std::move(s), f](std::size_t n) {
+    State& st = *s;
+    std::size_t i = st.i;
+    const std::size_t count = samples_of(st);
+    for (std::size_t c = 0; c < n; ++c) {
+      f(st, i);
+      clobber_memory();
+      if (++i == count) i = 0;
+    }
+    st.i = i;
+  };
+}
+
 /// Samples per model (dynamics-anchors.md section 4).
 constexpr int kKinSamples = 1000;
 

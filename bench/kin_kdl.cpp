@@ -35,21 +35,6 @@ SINEW_BENCH_NOINLINE void call_jac(KDL::ChainJntToJacSolver& jac, const KDL::Jnt
   jac.JntToJac(q, J);
 }
 
-template <class F>
-std::function<void(std::size_t)> batch(std::shared_ptr<State> s, F f) {
-  return [s = std::move(s), f](std::size_t n) {
-    State& st = *s;
-    std::size_t i = st.i;
-    const std::size_t count = st.q.size();
-    for (std::size_t c = 0; c < n; ++c) {
-      f(st, i);
-      clobber_memory();
-      if (++i == count) i = 0;
-    }
-    st.i = i;
-  };
-}
-
 // A fresh state per case, so that no two cases share solver workspaces.
 std::shared_ptr<State> make_state(const KdlSetup& setup, const KDL::Tree& tree, std::string& error) {
   auto s = std::make_shared<State>();

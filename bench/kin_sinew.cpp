@@ -51,22 +51,6 @@ SINEW_BENCH_NOINLINE void call_com_jacobian(const Model& m, Data& d, const Vecto
   jacobian_center_of_mass(m, d, q);
 }
 
-// n calls of f(state, sample index), cycling through the samples.
-template <class F>
-std::function<void(std::size_t)> batch(std::shared_ptr<State> s, F f) {
-  return [s = std::move(s), f](std::size_t n) {
-    State& st = *s;
-    std::size_t i = st.i;
-    const std::size_t count = st.q.size();
-    for (std::size_t c = 0; c < n; ++c) {
-      f(st, i);
-      clobber_memory();
-      if (++i == count) i = 0;
-    }
-    st.i = i;
-  };
-}
-
 }  // namespace
 
 LibraryCases make_sinew_cases(std::shared_ptr<const Model> model, int ee, std::shared_ptr<const Samples> samples) {
