@@ -60,17 +60,6 @@ const Target kTargets[] = {
 
 using Prepared = sinew::bench::Prepared<DynCases, DynBenchRow>;
 
-std::string fmt(const std::optional<double>& x, const char* f = "%.0f") {
-  if (!x || std::isnan(*x)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, *x);
-  return buf;
-}
-
-std::optional<double> ratio(double a, const std::optional<double>& b) {
-  if (!b || !(*b > 0) || std::isnan(a)) return std::nullopt;
-  return a / *b;
-}
 
 const char* versus_name(Versus v) {
   return v == Versus::Kdl ? "KDL" : v == Versus::Mujoco ? "MuJoCo" : v == Versus::OwnRnea ? "own RNEA" : "own ABA";

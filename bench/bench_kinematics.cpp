@@ -44,17 +44,6 @@ const Target kTargets[] = {
 
 using Prepared = sinew::bench::Prepared<KinCases, KinBenchRow>;
 
-std::string fmt(const std::optional<double>& x, const char* f = "%.0f") {
-  if (!x || std::isnan(*x)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, *x);
-  return buf;
-}
-
-std::optional<double> ratio(double a, const std::optional<double>& b) {
-  if (!b || !(*b > 0)) return std::nullopt;
-  return a / *b;
-}
 
 void print_tables(const std::vector<Prepared>& all, const char* how) {
   std::printf("\n# Kinematics: ns per call (median; %s)\n", how);

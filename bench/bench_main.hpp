@@ -7,6 +7,7 @@
 //   <binary> --table [--seconds=S] [--models=a,b]      the anchors' protocol, no GB
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -20,6 +21,20 @@
 #include "urdf_edit.hpp"
 
 namespace sinew::bench {
+
+/// A table cell: "-" when absent or NaN.
+inline std::string fmt(const std::optional<double>& x, const char* f = "%.0f") {
+  if (!x || std::isnan(*x)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, *x);
+  return buf;
+}
+
+/// a / b, absent when b is absent or not positive.
+inline std::optional<double> ratio(double a, const std::optional<double>& b) {
+  if (!b || !(*b > 0) || std::isnan(a)) return std::nullopt;
+  return a / *b;
+}
 
 /// One model of the run: the URDF all libraries load, its cases and, after timing, its rows.
 template <class Cases, class Row>

@@ -139,19 +139,7 @@ DynCases make_dyn_cases(const DynBenchOptions& options) {
 }
 
 std::vector<DynBenchRow> assemble_dyn_rows(const DynCases& cases, const std::vector<std::optional<double>>& ns_per_case) {
-  std::vector<DynBenchRow> rows;
-  for (const std::string& algorithm : dyn_algorithms()) {
-    DynBenchRow row{algorithm, std::numeric_limits<double>::quiet_NaN(), std::nullopt, std::nullopt};
-    for (std::size_t i = 0; i < cases.cases.size(); ++i) {
-      const TimedCase& c = cases.cases[i];
-      if (c.algorithm != algorithm || i >= ns_per_case.size() || !ns_per_case[i]) continue;
-      if (c.library == Library::Sinew) row.sinew_ns = *ns_per_case[i];
-      if (c.library == Library::Kdl) row.kdl_ns = ns_per_case[i];
-      if (c.library == Library::Mujoco) row.mujoco_ns = ns_per_case[i];
-    }
-    rows.push_back(row);
-  }
-  return rows;
+  return rows_in_order(cases.cases, dyn_algorithms(), ns_per_case);
 }
 
 std::vector<DynBenchRow> run_dyn_bench(const DynBenchOptions& options) {

@@ -212,12 +212,13 @@ double time_case_ns(const TimedCase& c, int sample_count, double seconds) {
   return ns[repeats / 2];
 }
 
-std::vector<KinBenchRow> assemble_rows(const KinCases& cases, const std::vector<std::optional<double>>& ns_per_case) {
+std::vector<KinBenchRow> rows_in_order(const std::vector<TimedCase>& cases, const std::vector<std::string>& algorithms,
+                                       const std::vector<std::optional<double>>& ns_per_case) {
   std::vector<KinBenchRow> rows;
-  for (const std::string& algorithm : kin_algorithms()) {
+  for (const std::string& algorithm : algorithms) {
     KinBenchRow row{algorithm, std::numeric_limits<double>::quiet_NaN(), std::nullopt, std::nullopt};
-    for (std::size_t i = 0; i < cases.cases.size(); ++i) {
-      const TimedCase& c = cases.cases[i];
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const TimedCase& c = cases[i];
       if (c.algorithm != algorithm || i >= ns_per_case.size() || !ns_per_case[i]) continue;
       if (c.library == Library::Sinew) row.sinew_ns = *ns_per_case[i];
       if (c.library == Library::Kdl) row.kdl_ns = ns_per_case[i];
@@ -226,6 +227,10 @@ std::vector<KinBenchRow> assemble_rows(const KinCases& cases, const std::vector<
     rows.push_back(row);
   }
   return rows;
+}
+
+std::vector<KinBenchRow> assemble_rows(const KinCases& cases, const std::vector<std::optional<double>>& ns_per_case) {
+  return rows_in_order(cases.cases, kin_algorithms(), ns_per_case);
 }
 
 std::vector<KinBenchRow> run_kin_bench(const KinBenchOptions& options) {

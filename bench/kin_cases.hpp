@@ -115,6 +115,10 @@ KinCases make_kin_cases(const KinBenchOptions& options);
 /// ns per call of one case with the protocol of dynamics-anchors.md section 4.
 double time_case_ns(const TimedCase& c, int sample_count, double seconds);
 
+/// One row per algorithm, in the given order, from the per-case times (ns_per_case[i] belongs to
+/// cases[i]; absent where not timed). Shared by the kinematics and dynamics benchmarks.
+std::vector<KinBenchRow> rows_in_order(const std::vector<TimedCase>& cases, const std::vector<std::string>& algorithms,
+                                       const std::vector<std::optional<double>>& ns_per_case);
 /// Rows in kin_algorithms() order from the per-case times (ns_per_case[i] belongs to cases.cases[i];
 /// nullopt: not measured).
 std::vector<KinBenchRow> assemble_rows(const KinCases& cases, const std::vector<std::optional<double>>& ns_per_case);
