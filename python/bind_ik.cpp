@@ -3,6 +3,7 @@
 #include "sinew/error.hpp"
 #include "sinew/ik/numerical.hpp"
 #include "sinew/ik/redundancy.hpp"
+#include "sinew/ik/workspace.hpp"
 
 namespace sinew::python {
 
@@ -87,6 +88,27 @@ void bind_ik(py::module_& m) {
     manipulability_gradient(mm, d, q, frame_index(mm, frame), ws, g);
     return g;
   }, py::arg("model"), py::arg("data"), py::arg("q"), py::arg("frame"));
+  m.def("sample_workspace", [](const Model& mm, const FrameArg& frame, int samples, double voxel, std::uint64_t seed,
+                               double dexterous_fraction) {
+    WorkspaceOptions o;
+    o.samples = samples;
+    o.voxel = voxel;
+    o.seed = seed;
+    o.dexterous_fraction = dexterous_fraction;
+    const WorkspaceResult w = sample_workspace(mm, frame_index(mm, frame), o);
+    Eigen::MatrixX3d P(static_cast<Eigen::Index>(w.points.size()), 3);
+    for (std::size_t k = 0; k < w.points.size(); ++k) P.row(static_cast<Eigen::Index>(k)) = w.points[k].transpose();
+    py::dict out;
+    out["points"] = P;
+    out["volume"] = w.volume;
+    out["dexterous_volume"] = w.dexterous_volume;
+    out["voxels"] = w.voxels;
+    out["convergence"] = w.convergence;
+    out["lower"] = Vector3(w.lower);
+    out["upper"] = Vector3(w.upper);
+    return out;
+  }, py::arg("model"), py::arg("frame"), py::arg("samples") = 100000, py::arg("voxel") = 0.02, py::arg("seed") = 1,
+     py::arg("dexterous_fraction") = 0.5, "Monte-Carlo workspace: dict with points (N x 3), volume, dexterous_volume, ...");
 }
 
 }  // namespace sinew::python

@@ -36,6 +36,7 @@ void setup_qp(CLI::App& app);
 void add_bench_qp(CLI::App& bench);  ///< `sinew bench qp FILE` (apps/sinew/qp.cpp)
 void setup_dyn(CLI::App& app);
 void setup_ik(CLI::App& app);
+void setup_workspace(CLI::App& app);
 void add_bench_ik(CLI::App& bench);  ///< `sinew bench ik` (apps/sinew/bench_ik.cpp)
 void setup_rt_check(CLI::App& app);
 void setup_bus(CLI::App& app);

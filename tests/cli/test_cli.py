@@ -247,3 +247,14 @@ def test_bench_ik_json():
     for s in out["solvers"]:
         assert set(s) >= {"name", "success_rate", "mean_us", "median_us", "p99_us", "max_error"}
         assert 0.0 <= s["success_rate"] <= 1.0
+
+
+def test_workspace_json_and_files(tmp_path):
+    ply, csv = tmp_path / "w.ply", tmp_path / "w.csv"
+    out = json.loads(run("workspace", "ur5", "--tip", "tool0", "--samples", "20000", "--voxel", "0.1", "--json",
+                         "--ply", str(ply), "--csv", str(csv)).stdout)
+    assert out["volume"] > 0 and out["dexterous_volume"] <= out["volume"]
+    assert out["convergence"][-1]["samples"] == 20000
+    assert ply.read_text().startswith("ply") and csv.read_text().startswith("x,y,z")
+    # UR5 reach is about 0.95 m from the shoulder: the box stays within about a metre
+    assert max(abs(x) for x in out["lower"] + out["upper"]) < 1.2

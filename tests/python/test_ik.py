@@ -60,3 +60,10 @@ def test_redundancy_keeps_the_task():
     assert sinew.manipulability_gradient(m, d, q, "panda_link8").shape == (m.nv,)
     with pytest.raises(ValueError):
         sinew.redundancy_step(J, xd[:3], qd0)
+
+
+def test_workspace():
+    m = sinew.load_urdf(os.path.join(MODELS, "ur5_robot.urdf"))
+    w = sinew.sample_workspace(m, "tool0", samples=20000, voxel=0.1)
+    assert w["points"].shape[1] == 3 and w["volume"] > 0
+    assert np.all(np.linalg.norm(w["points"] - w["points"].mean(axis=0), axis=1) < 2.5)
