@@ -1,6 +1,6 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_executable(sinew_cli sinew/main.cpp sinew/robot.cpp sinew/info.cpp sinew/fk.cpp sinew/dyn.cpp sinew/ik.cpp sinew/workspace.cpp sinew/bench_ik.cpp sinew/bench.cpp
+add_executable(sinew_cli sinew/main.cpp sinew/robot.cpp sinew/info.cpp sinew/fk.cpp sinew/dyn.cpp sinew/ik.cpp sinew/workspace.cpp sinew/singularity.cpp sinew/bench_ik.cpp sinew/bench.cpp
   sinew/rt_check.cpp sinew/bus.cpp)
 set_target_properties(sinew_cli PROPERTIES OUTPUT_NAME sinew)
 target_link_libraries(sinew_cli PRIVATE sinew sinew_flags CLI11::CLI11 nlohmann_json::nlohmann_json)

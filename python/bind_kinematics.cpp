@@ -131,6 +131,23 @@ void bind_kinematics(py::module_& m) {
     return out;
   }, py::arg("model"), py::arg("data"), py::arg("frame"), py::arg("tol") = 1e-3,
      "after compute_joint_jacobians: regular, aligned_axes, boundary or internal");
+  m.def("singularity_report_along", [](const Model& mm, const FrameArg& frame, const VectorX& q0, const VectorX& q1,
+                                       int steps, double tol) {
+    py::list out;
+    for (const PathPoint& p : singularity_report_along(mm, frame_index(mm, frame), q0, q1, steps, tol)) {
+      py::dict d;
+      d["s"] = p.s;
+      d["type"] = singularity_type_name(p.report.type);
+      d["manipulability"] = p.report.manipulability;
+      d["condition_number"] = p.condition_number;
+      d["sigma_min"] = p.report.sigma_min;
+      d["sigma_max"] = p.report.sigma_max;
+      d["lost_direction"] = Vector6(p.report.lost_direction);
+      out.append(d);
+    }
+    return out;
+  }, py::arg("model"), py::arg("frame"), py::arg("q0"), py::arg("q1"), py::arg("steps") = 20, py::arg("tol") = 1e-3,
+     "analysis at steps + 1 points of interpolate(q0, q1, s): list of dicts");
 }
 
 }  // namespace sinew::python

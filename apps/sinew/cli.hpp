@@ -37,6 +37,7 @@ void add_bench_qp(CLI::App& bench);  ///< `sinew bench qp FILE` (apps/sinew/qp.c
 void setup_dyn(CLI::App& app);
 void setup_ik(CLI::App& app);
 void setup_workspace(CLI::App& app);
+void setup_singularity(CLI::App& app);
 void add_bench_ik(CLI::App& bench);  ///< `sinew bench ik` (apps/sinew/bench_ik.cpp)
 void setup_rt_check(CLI::App& app);
 void setup_bus(CLI::App& app);

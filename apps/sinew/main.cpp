@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   sinew::cli::setup_dyn(app);
   sinew::cli::setup_ik(app);
   sinew::cli::setup_workspace(app);
+  sinew::cli::setup_singularity(app);
   sinew::cli::setup_bench(app);
   sinew::cli::setup_qp(app);
   sinew::cli::setup_rt_check(app);

@@ -8,6 +8,9 @@
 #include <limits>
 
 #include "joint_kernels.hpp"
+#include "sinew/error.hpp"
+#include "sinew/kinematics/forward.hpp"
+#include "sinew/kinematics/jacobian.hpp"
 
 namespace sinew {
 
@@ -113,6 +116,30 @@ SingularityReport classify_singularity(const Model& model, const Data& data, int
   }
   r.type = SingularityType::Internal;
   return r;
+}
+
+std::vector<PathPoint> singularity_report_along(const Model& model, int frame, ConstVectorRef q0, ConstVectorRef q1,
+                                                int steps, double tol) {
+  if (steps < 1) throw ArgumentError("singularity_report_along: steps must be >= 1");
+  if (frame < 0 || frame >= model.nframes()) throw ArgumentError("singularity_report_along: frame index out of range");
+  model.check_q(q0.size(), "q0");
+  model.check_q(q1.size(), "q1");
+  Data data(model);
+  VectorX q(model.nq);
+  MatrixX J(6, model.nv);
+  std::vector<PathPoint> out;
+  for (int k = 0; k <= steps; ++k) {
+    PathPoint p;
+    p.s = static_cast<double>(k) / steps;
+    interpolate(model, q0, q1, p.s, q);
+    compute_joint_jacobians(model, data, q);
+    update_frame_placements(model, data);
+    p.report = classify_singularity(model, data, frame, tol);
+    frame_jacobian(model, data, frame, ReferenceFrame::LocalWorldAligned, J);
+    p.condition_number = condition_number(J);
+    out.push_back(p);
+  }
+  return out;
 }
 
 }  // namespace sinew

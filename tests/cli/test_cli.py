@@ -258,3 +258,13 @@ def test_workspace_json_and_files(tmp_path):
     assert ply.read_text().startswith("ply") and csv.read_text().startswith("x,y,z")
     # UR5 reach is about 0.95 m from the shoulder: the box stays within about a metre
     assert max(abs(x) for x in out["lower"] + out["upper"]) < 1.2
+
+
+def test_singularity_path_json():
+    q0 = ["0", "-1.2", "1.4", "-0.5", "1.2", "0.2"]
+    q1 = ["0", "-1.2", "0", "-0.5", "1.2", "0.2"]
+    out = json.loads(run("singularity", "ur5", "--tip", "tool0", "--from", *q0, "--to", *q1, "--steps", "10",
+                         "--json").stdout)
+    pts = out["points"]
+    assert len(pts) == 11 and pts[0]["type"] == "regular" and pts[-1]["type"] == "boundary"
+    assert pts[-1]["manipulability"] < 1e-6 and len(pts[0]["lost_direction"]) == 6

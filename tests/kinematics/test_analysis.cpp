@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 #include <numbers>
 
+#include "sinew/error.hpp"
 #include "sinew/kinematics/analysis.hpp"
 #include "sinew/kinematics/jacobian.hpp"
 #include "sinew/model/builder.hpp"
@@ -85,4 +86,24 @@ TEST(Analysis, CollinearAxesAreAlignedAxes) {
   EXPECT_EQ(r.type, SingularityType::AlignedAxes);
   EXPECT_EQ(r.joint_a, 1);
   EXPECT_EQ(r.joint_b, 3);
+}
+
+TEST(SingularityPath, ElbowStretchingEndsAtTheBoundary) {
+  const Model m = load_urdf(std::string(SINEW_MODELS_DIR) + "/ur5_robot.urdf");
+  const int tool = m.frame_id("tool0");
+  VectorX q0(6), q1(6);
+  q0 << 0.0, -1.2, 1.4, -0.5, 1.2, 0.2;
+  q1 = q0;
+  q1[2] = 0.0;  // elbow straight: the arm stretched, upper arm and forearm on one line
+  const auto path = singularity_report_along(m, tool, q0, q1, 20);
+  ASSERT_EQ(path.size(), 21u);
+  EXPECT_EQ(path.front().report.type, SingularityType::Regular);
+  EXPECT_EQ(path.back().report.type, SingularityType::Boundary);
+  EXPECT_LT(path.back().report.manipulability, 1e-6 * path.front().report.manipulability + 1e-12);
+  EXPECT_GT(path.back().condition_number, 1e6);
+  // the elbow opening monotonically lowers the manipulability over the last part of the path
+  for (size_t k = 15; k + 1 < path.size(); ++k)
+    EXPECT_GT(path[k].report.manipulability, path[k + 1].report.manipulability) << k;
+  EXPECT_DOUBLE_EQ(path[10].s, 0.5);
+  EXPECT_THROW(singularity_report_along(m, tool, q0, q1, 0), ArgumentError);
 }

@@ -67,3 +67,12 @@ def test_workspace():
     w = sinew.sample_workspace(m, "tool0", samples=20000, voxel=0.1)
     assert w["points"].shape[1] == 3 and w["volume"] > 0
     assert np.all(np.linalg.norm(w["points"] - w["points"].mean(axis=0), axis=1) < 2.5)
+
+
+def test_singularity_report_along():
+    m = sinew.load_urdf(os.path.join(MODELS, "ur5_robot.urdf"))
+    q0 = np.array([0, -1.2, 1.4, -0.5, 1.2, 0.2])
+    q1 = q0.copy()
+    q1[2] = 0.0
+    pts = sinew.singularity_report_along(m, "tool0", q0, q1, 10)
+    assert len(pts) == 11 and pts[-1]["type"] == "boundary" and pts[0]["type"] == "regular"

@@ -9,7 +9,9 @@
 //   internal:      any other rank loss inside the workspace.
 // All functions work on fixed-capacity (6 x 6) storage and do not allocate.
 #include <cstdint>
+#include <vector>
 
+#include "sinew/model/configuration.hpp"
 #include "sinew/model/data.hpp"
 
 namespace sinew {
@@ -39,5 +41,18 @@ struct SingularityReport {
 /// joint Jacobians for q: call compute_joint_jacobians first). Near-singular means
 /// sigma_min < tol * sigma_max.
 SingularityReport classify_singularity(const Model& model, const Data& data, int frame, double tol = 1e-3) noexcept;
+
+/// One point of a path report: its configuration's analysis for the frame.
+struct PathPoint {
+  double s = 0.0;                  ///< path parameter in [0, 1]
+  SingularityReport report;
+  double condition_number = 0.0;   ///< sigma_max / sigma_min (+inf when rank deficient)
+};
+
+/// Analysis along the straight joint-space path q(s) = interpolate(q0, q1, s) at `steps` + 1
+/// evenly spaced s (steps >= 1); the least-manipulable point of the path is the minimum of
+/// report.manipulability over the points. Allocates its result (not a control-path call).
+std::vector<PathPoint> singularity_report_along(const Model& model, int frame, ConstVectorRef q0, ConstVectorRef q1,
+                                                int steps, double tol = 1e-3);
 
 }  // namespace sinew
