@@ -16,6 +16,11 @@ say "Where is the UR5 tool flange with the elbow bent? (q in radians, model q or
 say "The same as JSON, for scripts" "sinew fk ur5 --q 0 -1.57 1.57 0 1.57 0 --frame tool0 --json"
 "$SINEW" fk ur5 --q 0 -1.57 1.57 0 1.57 0 --frame tool0 --json
 say "A quadruped with a floating base: q starts with [x y z qx qy qz qw]" "sinew info solo12 --free-flyer --json | head"
-"$SINEW" info solo12 --free-flyer --json | head -n 12
+"$SINEW" info solo12 --free-flyer --json | head -n 12 || true  # head closes the pipe early
+say "Torques that hold the UR5 there against gravity, and its mass matrix" "sinew dyn ur5 --q 0 -1.57 1.57 0 1.57 0"
+"$SINEW" dyn ur5 --q 0 -1.57 1.57 0 1.57 0
+say "Back from the tool pose to joint angles (inverse kinematics, joint limits respected)" \
+    "sinew ik ur5 --tip tool0 --target 0.47489 0.10922 0.41951 0.4998 0.5002 0.5002 0.4998"
+"$SINEW" ik ur5 --tip tool0 --target 0.47489 0.10922 0.41951 0.4998 0.5002 0.5002 0.4998 --tolerance 1e-4
 echo
 echo "Next: scripts/test.sh runs every test; 'build/apps/sinew bench kin panda' times sinew against KDL and MuJoCo."
