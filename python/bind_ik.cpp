@@ -2,6 +2,7 @@
 #include "bindings.hpp"
 #include "sinew/error.hpp"
 #include "sinew/ik/numerical.hpp"
+#include "sinew/ik/planar_analytic.hpp"
 #include "sinew/ik/redundancy.hpp"
 #include "sinew/ik/workspace.hpp"
 
@@ -109,6 +110,16 @@ void bind_ik(py::module_& m) {
     return out;
   }, py::arg("model"), py::arg("frame"), py::arg("samples") = 100000, py::arg("voxel") = 0.02, py::arg("seed") = 1,
      py::arg("dexterous_fraction") = 0.5, "Monte-Carlo workspace: dict with points (N x 3), volume, dexterous_volume, ...");
+  m.def("planar_ik", [](const Model& mm, const FrameArg& frame, const SE3& target, const VectorX& seed) {
+    mm.check_q(seed.size(), "seed");
+    const auto arm = detect_planar_arm(mm, frame_index(mm, frame));
+    if (!arm) throw ArgumentError("planar_ik: the chain to this frame is not a planar 2R or 3R arm");
+    const PlanarSolutions sol = planar_ik(mm, *arm, target, seed);
+    std::vector<VectorX> out;
+    for (int k = 0; k < sol.count; ++k) out.push_back(sol.q[k]);
+    return out;
+  }, py::arg("model"), py::arg("frame"), py::arg("target"), py::arg("seed"),
+     "every closed-form solution of a planar 2R / 3R arm within limits, closest to the seed first");
 }
 
 }  // namespace sinew::python

@@ -6,7 +6,7 @@ add_library(sinew SHARED
   dynamics/rnea.cpp dynamics/crba.cpp dynamics/cholesky.cpp dynamics/aba.cpp dynamics/coriolis.cpp
   dynamics/energy.cpp dynamics/centroidal.cpp dynamics/actuators.cpp
   dynamics/rnea_derivatives.cpp dynamics/aba_derivatives.cpp dynamics/contact_dynamics.cpp
-  ik/numerical.cpp ik/redundancy.cpp ik/workspace.cpp)
+  ik/numerical.cpp ik/redundancy.cpp ik/workspace.cpp ik/planar_analytic.cpp)
 add_library(sinew::sinew ALIAS sinew)
 target_include_directories(sinew PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

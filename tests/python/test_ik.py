@@ -76,3 +76,9 @@ def test_singularity_report_along():
     q1[2] = 0.0
     pts = sinew.singularity_report_along(m, "tool0", q0, q1, 10)
     assert len(pts) == 11 and pts[-1]["type"] == "boundary" and pts[0]["type"] == "regular"
+
+
+def test_planar_ik_refuses_a_spatial_arm():
+    m = sinew.load_urdf(os.path.join(MODELS, "ur5_robot.urdf"))
+    with pytest.raises(ValueError, match="planar"):
+        sinew.planar_ik(m, "tool0", sinew.SE3.identity(), sinew.neutral(m))
