@@ -4,6 +4,7 @@
 #include "bindings.hpp"
 #include "sinew/control/cascade.hpp"
 #include "sinew/control/joint_example.hpp"
+#include "sinew/control/joint_space.hpp"
 #include "sinew/control/tuning.hpp"
 
 namespace sinew::python {
@@ -202,6 +203,25 @@ void bind_control(py::module_& m) {
         d["i_cmd"] = array(r.i_cmd), d["i"] = array(r.i);
         return d;
       }, py::arg("config"), "metrics and time series (one row per PD tick) as a dict");
+  using control::JointSpaceController;
+  py::class_<JointSpaceController> js(c, "JointSpaceController",
+                                      "gravity compensation, computed torque or joint impedance of an arm (joint_space.hpp)");
+  py::enum_<JointSpaceController::Law>(js, "Law")
+      .value("GRAVITY_COMPENSATION", JointSpaceController::Law::GravityCompensation)
+      .value("COMPUTED_TORQUE", JointSpaceController::Law::ComputedTorque)
+      .value("IMPEDANCE", JointSpaceController::Law::Impedance);
+  js.def(py::init<const Model&, JointSpaceController::Law, const VectorX&, const VectorX&>(), py::arg("model"), py::arg("law"),
+         py::arg("kp"), py::arg("kd"), py::keep_alive<1, 2>())
+      .def("tick", [](JointSpaceController& ctl, const Model& mm, const VectorX& q, const VectorX& qd, const VectorX& q_d,
+                      const VectorX& qd_d, const VectorX& qdd_d) {
+        mm.check_q(q.size());
+        mm.check_q(q_d.size(), "q_d");
+        for (const VectorX* x : {&qd, &qd_d, &qdd_d}) mm.check_v(x->size(), "a velocity-sized argument");
+        VectorX tau(mm.nv);
+        ctl.tick(q, qd, q_d, qd_d, qdd_d, tau);
+        return tau;
+      }, py::arg("model"), py::arg("q"), py::arg("qd"), py::arg("q_d"), py::arg("qd_d"), py::arg("qdd_d"))
+      .def_static("critical_damping", &JointSpaceController::critical_damping, py::arg("model"), py::arg("q"), py::arg("K"));
 }
 
 }  // namespace sinew::python

@@ -83,3 +83,18 @@ def test_foc_and_cascade():
     r = ctl.run_cascade(ctl.CascadeConfig(), ctl.Profile.scurve(0.0, 1.0, 3.0, 50.0, 2000.0), 0.8)
     assert r["peak_current"] < 10.0 and r["max_tracking_error"] < 0.01
     assert len(r["t"]) == len(r["iq"]) > 100
+
+
+def test_joint_space_controller_gravity_compensation():
+    import os as _os
+    m = sinew.load_urdf(_os.path.join(_os.environ.get("SINEW_MODELS_DIR", "models"), "ur5_robot.urdf"))
+    d = sinew.Data(m)
+    q = sinew.random_configuration(m, 3)
+    z = np.zeros(m.nv)
+    JS = sinew.control.JointSpaceController
+    g = JS(m, JS.Law.GRAVITY_COMPENSATION, z, z)
+    np.testing.assert_allclose(g.tick(m, q, z, q, z, z), sinew.generalized_gravity(m, d, q), atol=1e-12)
+    K = np.full(m.nv, 100.0)
+    imp = JS(m, JS.Law.IMPEDANCE, K, JS.critical_damping(m, q, K))
+    q_d = q + 0.01
+    np.testing.assert_allclose(imp.tick(m, q, z, q_d, z, z), sinew.generalized_gravity(m, d, q) + K * 0.01, atol=1e-9)

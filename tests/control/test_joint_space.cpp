@@ -1,0 +1,94 @@
+// Joint-space model-based control of a UR5 simulated by ABA (the exact model): computed torque
+// gives the designed second-order error, impedance deflects by K^-1 tau_ext, gravity compensation
+// holds the arm still, and tick() does not allocate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "alloc_counter.hpp"
+#include "sinew/control/joint_space.hpp"
+#include "sinew/dynamics/aba.hpp"
+#include "sinew/error.hpp"
+#include "sinew/model/urdf.hpp"
+
+using namespace sinew;
+using control::JointSpaceController;
+
+namespace {
+
+Model ur5() { return load_urdf(std::string(SINEW_MODELS_DIR) + "/ur5_robot.urdf"); }
+
+// semi-implicit Euler on ABA: v += dt qdd, q = q (+) dt v
+struct Plant {
+  const Model& m;
+  Data d;
+  VectorX q, v, tau_ext;
+  explicit Plant(const Model& model, const VectorX& q0) : m(model), d(model), q(q0), v(VectorX::Zero(model.nv)), tau_ext(VectorX::Zero(model.nv)) {}
+  void step(const VectorX& tau, double dt) {
+    v += dt * aba(m, d, q, v, tau + tau_ext);
+    VectorX qn(m.nq);
+    integrate(m, q, dt * v, qn);
+    q = qn;
+  }
+};
+
+TEST(JointSpace, ComputedTorqueGivesTheDesignedErrorDynamics) {
+  const Model m = ur5();
+  const double w = 10.0;
+  JointSpaceController c(m, JointSpaceController::Law::ComputedTorque, VectorX::Constant(m.nv, w * w), VectorX::Constant(m.nv, 2 * w));
+  VectorX q0(6), qd(6);
+  q0 << 0.1, -1.0, 1.2, -0.4, 1.0, 0.3;
+  qd << 0.4, -0.7, 0.9, 0.1, 1.3, -0.2;
+  Plant p(m, q0);
+  const VectorX zero = VectorX::Zero(m.nv);
+  VectorX tau(m.nv);
+  const double dt = 1e-4, T = 0.5;
+  for (int k = 0; k < static_cast<int>(T / dt); ++k) {
+    c.tick(p.q, p.v, qd, zero, zero, tau);
+    p.step(tau, dt);
+  }
+  // critically damped: e(t) = e0 (1 + w t) exp(-w t), every joint independently
+  const double expected = (1 + w * T) * std::exp(-w * T);
+  for (int i = 0; i < m.nv; ++i) EXPECT_NEAR((qd[i] - p.q[i]) / (qd[i] - q0[i]), expected, 0.02 * expected) << i;
+}
+
+TEST(JointSpace, ImpedanceDeflectsByTheComplianceAndGravityCompensationHolds) {
+  const Model m = ur5();
+  VectorX q0(6);
+  q0 << 0.1, -1.0, 1.2, -0.4, 1.0, 0.3;
+  const VectorX K = VectorX::Constant(m.nv, 100.0);
+  JointSpaceController c(m, JointSpaceController::Law::Impedance, K, JointSpaceController::critical_damping(m, q0, K));
+  Plant p(m, q0);
+  p.tau_ext << 2.0, -3.0, 1.5, 0.5, -0.4, 0.2;
+  const VectorX zero = VectorX::Zero(m.nv);
+  VectorX tau(m.nv);
+  for (int k = 0; k < 8000; ++k) {
+    c.tick(p.q, p.v, q0, zero, zero, tau);
+    p.step(tau, 1e-3);
+  }
+  for (int i = 0; i < m.nv; ++i) EXPECT_NEAR(p.q[i] - q0[i], p.tau_ext[i] / K[i], 0.01 * std::abs(p.tau_ext[i] / K[i])) << i;
+  JointSpaceController g(m, JointSpaceController::Law::GravityCompensation, zero, zero);
+  Plant still(m, q0);
+  for (int k = 0; k < 1000; ++k) {
+    g.tick(still.q, still.v, q0, zero, zero, tau);
+    still.step(tau, 1e-3);
+  }
+  EXPECT_LT((still.q - q0).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(JointSpace, TickDoesNotAllocateAndBadGainsAreRefused) {
+  const Model m = ur5();
+  const VectorX q = VectorX::Constant(m.nv, 0.2), z = VectorX::Zero(m.nv), k = VectorX::Constant(m.nv, 10.0);
+  JointSpaceController a(m, JointSpaceController::Law::ComputedTorque, k, k), b(m, JointSpaceController::Law::Impedance, k, k);
+  VectorX tau(m.nv);
+  {
+    test::Counter c;
+    a.tick(q, z, z, z, z, tau);
+    b.tick(q, z, z, z, z, tau);
+    EXPECT_EQ(c.count(), 0);
+  }
+  EXPECT_THROW(JointSpaceController(m, JointSpaceController::Law::Impedance, -k, k), ArgumentError);
+  EXPECT_THROW(JointSpaceController(m, JointSpaceController::Law::Impedance, VectorX::Ones(2), k), ArgumentError);
+}
+
+}  // namespace
