@@ -5,6 +5,7 @@
 #include "sinew/control/cascade.hpp"
 #include "sinew/control/joint_example.hpp"
 #include "sinew/control/joint_space.hpp"
+#include "sinew/control/operational_space.hpp"
 #include "sinew/control/tuning.hpp"
 
 namespace sinew::python {
@@ -222,6 +223,27 @@ void bind_control(py::module_& m) {
         return tau;
       }, py::arg("model"), py::arg("q"), py::arg("qd"), py::arg("q_d"), py::arg("qd_d"), py::arg("qdd_d"))
       .def_static("critical_damping", &JointSpaceController::critical_damping, py::arg("model"), py::arg("q"), py::arg("K"));
+  using control::OperationalSpaceController;
+  py::class_<OperationalSpaceController>(c, "OperationalSpaceController",
+                                         "operational-space control of one frame with a null-space torque (operational_space.hpp)")
+      .def(py::init([](const Model& mm, const FrameArg& frame, const Vector6& K, const Vector6& D, double lambda) {
+             return std::make_unique<OperationalSpaceController>(mm, frame_index(mm, frame), K, D, lambda);
+           }),
+           py::arg("model"), py::arg("frame"), py::arg("K"), py::arg("D"), py::arg("damping") = 0.0, py::keep_alive<1, 2>())
+      .def("tick", [](OperationalSpaceController& ctl, const Model& mm, const VectorX& q, const VectorX& qd, const SE3& goal,
+                      const Vector6& xd_d, const Vector6& xdd_d, std::optional<VectorX> tau0) {
+        mm.check_q(q.size());
+        mm.check_v(qd.size(), "qd");
+        const VectorX t0 = tau0 ? *tau0 : VectorX::Zero(mm.nv);
+        mm.check_v(t0.size(), "tau0");
+        VectorX tau(mm.nv);
+        ctl.tick(q, qd, goal, xd_d, xdd_d, t0, tau);
+        return tau;
+      }, py::arg("model"), py::arg("q"), py::arg("qd"), py::arg("goal"), py::arg("xd_d"), py::arg("xdd_d"),
+         py::arg("tau0") = py::none())
+      .def_property_readonly("commanded_acceleration", [](const OperationalSpaceController& ctl) {
+        return Vector6(ctl.commanded_acceleration());
+      });
 }
 
 }  // namespace sinew::python

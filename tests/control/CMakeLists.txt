@@ -3,3 +3,5 @@ sinew_add_test(test_control_allocation test_control_allocation.cpp ../common/all
 sinew_add_test(test_joint_space test_joint_space.cpp ../common/alloc_counter.cpp LIBS sinew_control)
 target_include_directories(test_joint_space PRIVATE ../common)
 target_include_directories(test_control_allocation PRIVATE ../common)
+sinew_add_test(test_operational_space test_operational_space.cpp ../common/alloc_counter.cpp LIBS sinew_control)
+target_include_directories(test_operational_space PRIVATE ../common)

@@ -98,3 +98,19 @@ def test_joint_space_controller_gravity_compensation():
     imp = JS(m, JS.Law.IMPEDANCE, K, JS.critical_damping(m, q, K))
     q_d = q + 0.01
     np.testing.assert_allclose(imp.tick(m, q, z, q_d, z, z), sinew.generalized_gravity(m, d, q) + K * 0.01, atol=1e-9)
+
+
+def test_operational_space_controller_decouples():
+    import os as _os
+    m = sinew.load_urdf(_os.path.join(_os.environ.get("SINEW_MODELS_DIR", "models"), "ur5_robot.urdf"))
+    d = sinew.Data(m)
+    q = np.array([0.1, -1.0, 1.2, -0.4, 1.0, 0.3])
+    z = np.zeros(6)
+    sinew.forward_kinematics(m, d, q)
+    goal = sinew.frame_placement(m, d, "tool0")
+    osc = sinew.control.OperationalSpaceController(m, "tool0", np.full(6, 100.0), np.full(6, 20.0))
+    tau = osc.tick(m, q, z, goal, z, np.array([0.5, 0, 0, 0, 0, 0]))
+    qdd = sinew.aba(m, d, q, z, tau)
+    sinew.forward_kinematics(m, d, q, z, qdd)
+    a = sinew.frame_classical_acceleration(m, d, "tool0", sinew.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+    np.testing.assert_allclose(a, [0.5, 0, 0, 0, 0, 0], atol=1e-8)

@@ -1,0 +1,36 @@
+#pragma once
+// Operational-space control of one frame (Khatib 1987; Siciliano et al. 2009, section 9.6):
+//   Lambda = (J M^-1 J^T + lambda^2 I)^-1          task-space inertia (damped near singularities)
+//   xdd*   = xdd_d + K e + D (xd_d - J qd)           e = [p_d - p; log3(R_d R^T)] (world axes)
+//   tau    = J^T Lambda (xdd* - Jdot qd) + h(q, qd) + N^T tau0,
+//   N^T    = I - J^T Jbar^T,  Jbar = M^-1 J^T Lambda  (dynamically consistent null space)
+// With lambda = 0 and the exact model, the frame's acceleration (LOCAL_WORLD_ALIGNED, [linear;
+// angular]) is exactly xdd* whatever tau0 is: the task is decoupled and tau0 acts in the null space.
+// J is the frame's LOCAL_WORLD_ALIGNED Jacobian, Jdot qd its classical-acceleration bias. The
+// controller owns its Data and buffers: tick() is noexcept and does not allocate.
+#include "sinew/model/configuration.hpp"
+#include "sinew/model/data.hpp"
+
+namespace sinew::control {
+
+class OperationalSpaceController {
+ public:
+  /// K, D: 6 gains each ([linear; angular]); damping lambda of the task inertia's inverse.
+  OperationalSpaceController(const Model& model, int frame, const Vector6& K, const Vector6& D, double lambda = 0.0);
+  /// tau for the state (q, qd), the goal pose, twist and acceleration (world axes), and tau0 (nv).
+  void tick(ConstVectorRef q, ConstVectorRef qd, const SE3& goal, const Vector6& xd_d, const Vector6& xdd_d,
+            ConstVectorRef tau0, VectorRef tau) noexcept;
+  /// The commanded task acceleration xdd* of the last tick.
+  const Vector6& commanded_acceleration() const { return xdd_star_; }
+
+ private:
+  const Model& model_;
+  int frame_;
+  Vector6 K_, D_, xdd_star_ = Vector6::Zero();
+  double lambda_;
+  Data data_;
+  MatrixX J_, MinvJt_;  // 6 x nv, nv x 6
+  VectorX tmp_, f_;
+};
+
+}  // namespace sinew::control
