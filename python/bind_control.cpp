@@ -2,6 +2,7 @@
 // the PMSM, the drive cascade, trajectories, and the worked single-joint example. Bad parameters
 // raise ValueError (sinew::ArgumentError); time series come back as numpy arrays.
 #include "bindings.hpp"
+#include "sinew/error.hpp"
 #include "sinew/control/cascade.hpp"
 #include "sinew/control/joint_example.hpp"
 #include "sinew/control/joint_space.hpp"
@@ -237,7 +238,8 @@ void bind_control(py::module_& m) {
         const VectorX t0 = tau0 ? *tau0 : VectorX::Zero(mm.nv);
         mm.check_v(t0.size(), "tau0");
         VectorX tau(mm.nv);
-        ctl.tick(q, qd, goal, xd_d, xdd_d, t0, tau);
+        if (!ctl.tick(q, qd, goal, xd_d, xdd_d, t0, tau))
+          throw Error("operational-space controller: the task is singular here (give it damping)");
         return tau;
       }, py::arg("model"), py::arg("q"), py::arg("qd"), py::arg("goal"), py::arg("xd_d"), py::arg("xdd_d"),
          py::arg("tau0") = py::none())

@@ -2,6 +2,7 @@
 #include "sinew/control/operational_space.hpp"
 
 #include <Eigen/Cholesky>
+#include <limits>
 
 #include "sinew/dynamics/cholesky.hpp"
 #include "sinew/dynamics/crba.hpp"
@@ -21,7 +22,7 @@ OperationalSpaceController::OperationalSpaceController(const Model& model, int f
   if ((K.array() < 0).any() || (D.array() < 0).any() || !(lambda >= 0)) throw ArgumentError("operational-space controller: gains and damping must be >= 0");
 }
 
-void OperationalSpaceController::tick(ConstVectorRef q, ConstVectorRef qd, const SE3& goal, const Vector6& xd_d,
+bool OperationalSpaceController::tick(ConstVectorRef q, ConstVectorRef qd, const SE3& goal, const Vector6& xd_d,
                                       const Vector6& xdd_d, ConstVectorRef tau0, VectorRef tau) noexcept {
   // kinematics at (q, qd, 0): pose, J (LWA) and the bias Jdot qd (classical acceleration at qdd = 0)
   tmp_.setZero();
@@ -38,13 +39,20 @@ void OperationalSpaceController::tick(ConstVectorRef q, ConstVectorRef qd, const
   // h and the factor of M
   tau = nonlinear_effects(model_, data_, q, qd);
   crba(model_, data_, q);
-  factorize_mass_matrix(model_, data_);
+  if (!factorize_mass_matrix(model_, data_)) {
+    tau.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return false;
+  }
   MinvJt_ = J_.transpose();
   solve_mass_matrix_columns(data_, MinvJt_);
   Matrix6 A;
   A.noalias() = J_ * MinvJt_;
   A.diagonal().array() += lambda_ * lambda_;
   const Eigen::LLT<Matrix6> llt(A);
+  if (llt.info() != Eigen::Success) {
+    tau.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return false;
+  }
   const Vector6 F = llt.solve(Vector6(xdd_star_ - bias));  // Lambda (xdd* - Jdot qd)
   tau.noalias() += J_.transpose() * F;
   // N^T tau0 = tau0 - J^T Lambda J M^-1 tau0
@@ -52,6 +60,7 @@ void OperationalSpaceController::tick(ConstVectorRef q, ConstVectorRef qd, const
   const Vector6 y = llt.solve(Vector6(MinvJt_.transpose() * tau0));
   f_.noalias() -= J_.transpose() * y;
   tau += f_;
+  return true;
 }
 
 }  // namespace sinew::control

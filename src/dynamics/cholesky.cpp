@@ -20,9 +20,8 @@ bool factorize_mass_matrix(const Model& model, Data& data) noexcept {
   bool ok = true;
   for (int k = n - 1; k >= 0; --k) {
     const double d = U(k, k);
-    if (!(d > 0.0)) {
+    if (!(d > 0.0)) {  // not positive definite: report it; the factor is not usable
       ok = false;
-      U(k, k) = d;  // left as is; the factor is not usable
       continue;
     }
     for (int i = lambda[k]; i >= 0; i = lambda[i]) {

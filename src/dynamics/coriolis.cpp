@@ -7,19 +7,6 @@
 #include "checks.hpp"
 
 namespace sinew {
-namespace {
-
-// Matrix of m -> m x* f, for f = [f; n]: [[0, -[f]], [-[f], -[n]]] (skew-symmetric).
-Matrix6 force_cross_bar(const Force& f) {
-  Matrix6 X = Matrix6::Zero();
-  const Matrix3 F = hat(f.linear);
-  X.topRightCorner<3, 3>() = -F;
-  X.bottomLeftCorner<3, 3>() = -F;
-  X.bottomRightCorner<3, 3>() = -hat(f.angular);
-  return X;
-}
-
-}  // namespace
 
 const MatrixX& coriolis_matrix(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) noexcept {
   SINEW_CHECK_STATE(model, data, q, v);
@@ -33,7 +20,7 @@ const MatrixX& coriolis_matrix(const Model& model, Data& data, ConstVectorRef q,
     data.oYmat[i] = Y;
     // V x* = -(V x)^T
     data.oB[i].noalias() = 0.5 * (-Vx.transpose() * Y - Y * Vx);
-    data.oB[i] += 0.5 * force_cross_bar(oI * V);
+    data.oB[i] += 0.5 * detail::force_cross_bar((oI * V).vector());
   }
   for (int i = n - 1; i >= 1; --i) {
     const int p = model.joints[i].parent;

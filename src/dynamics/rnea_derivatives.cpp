@@ -10,21 +10,6 @@
 namespace sinew {
 namespace {
 
-// Matrix of m -> m x* f for f = [f; n] (skew): [[0, -[f]], [-[f], -[n]]].
-Matrix6 force_bar(const Vector6& f) {
-  Matrix6 X = Matrix6::Zero();
-  const Matrix3 F = hat(Vector3(f.head<3>()));
-  X.topRightCorner<3, 3>() = -F;
-  X.bottomLeftCorner<3, 3>() = -F;
-  X.bottomRightCorner<3, 3>() = -hat(Vector3(f.tail<3>()));
-  return X;
-}
-
-int subtree_dof_end(const Model& model, int i) {
-  const int e = model.subtree_end[i];
-  return e < model.njoints() ? model.joints[e].idx_v : model.nv;
-}
-
 // One joint of the forward pass; NV is 1 (most joints: fixed-size, unrolled) or Dynamic.
 template <int NV>
 void forward_step(const Model& model, Data& data, int i, const double* q, ConstVectorRef v, ConstVectorRef a,
@@ -60,14 +45,14 @@ void forward_step(const Model& model, Data& data, int i, const double* q, ConstV
   data.of[i].noalias() = Y * data.oa_gf[i] - adV.transpose() * h;
   // -(V x)^T Y - Y (V x) = -(X + X^T) with X = (V x)^T Y, since Y is symmetric
   const Matrix6 X = adV.transpose() * Y;
-  data.oB[i] = force_bar(h) - X - X.transpose();
+  data.oB[i] = detail::force_cross_bar(h) - X - X.transpose();
 }
 
 // One joint of the backward pass: its rows of dtau/dq and dtau/dv, then the composite sums.
 template <int NV>
 void backward_step(const Model& model, Data& data, int i) {
   const JointModel& j = model.joints[i];
-  const int iv = j.idx_v, nvi = j.nv, end = subtree_dof_end(model, i);
+  const int iv = j.idx_v, nvi = j.nv, end = data.dof_subtree_end[iv];
   const auto Ji = data.J.template middleCols<NV>(iv, nvi);
   const Matrix6& Yc = data.oYmat[i];
   const Matrix6& Dc = data.oB[i];

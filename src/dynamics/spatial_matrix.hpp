@@ -8,6 +8,17 @@ namespace sinew::detail {
 inline Vector6 vec(const Motion& m) { return m.vector(); }
 inline Vector6 vec(const Force& f) { return f.vector(); }
 
+/// Matrix of m -> m x* f for f = [f; n]: [[0, -[f]], [-[f], -[n]]] (skew-symmetric). Used by the
+/// body factorisation B = 1/2 (V x* I - I V x + (I V) xbar) of the Coriolis matrix and its derivatives.
+inline Matrix6 force_cross_bar(const Vector6& f) {
+  Matrix6 X = Matrix6::Zero();
+  const Matrix3 F = hat(Vector3(f.head<3>()));
+  X.topRightCorner<3, 3>() = -F;
+  X.bottomLeftCorner<3, 3>() = -F;
+  X.bottomRightCorner<3, 3>() = -hat(Vector3(f.tail<3>()));
+  return X;
+}
+
 /// Ip += X* Ia X^-1 for aMb = M with Ia in b (an articulated or composite inertia, 6x6 symmetric,
 /// acting on [v; w]). With Rot = diag(R, R) and P = [p]: I' = Rot Ia Rot^T = [[A, B], [B^T, C]],
 /// then the shift of the reference point gives [[A, B - A P], [., C + P (B - A P) - B^T P]].

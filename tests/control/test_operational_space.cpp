@@ -44,7 +44,7 @@ TEST(OperationalSpace, TaskIsDecoupledAndNullSpaceTorqueIsInvisible) {
       xd_d[k] = 2 * uniform01(seed) - 1;
       xdd_d[k] = 2 * uniform01(seed) - 1;
     }
-    osc.tick(q, v, goal, xd_d, xdd_d, VectorX::Zero(m.nv), tau);
+    ASSERT_TRUE(osc.tick(q, v, goal, xd_d, xdd_d, VectorX::Zero(m.nv), tau));
     const Vector6 commanded = osc.commanded_acceleration();
     EXPECT_LT((frame_acceleration_of(m, q, v, tau, ee) - commanded).cwiseAbs().maxCoeff(), 1e-8 * (1 + commanded.norm())) << s;
     osc.tick(q, v, goal, xd_d, xdd_d, tau0, tau_b);
@@ -72,6 +72,24 @@ TEST(OperationalSpace, AxisErrorAsksForThatAxisOnlyAndTickDoesNotAllocate) {
   const Vector6 a = frame_acceleration_of(m, q, z, tau, ee);
   EXPECT_NEAR(a[0], 400.0 * 0.01, 1e-8);
   EXPECT_LT(a.tail<5>().cwiseAbs().maxCoeff(), 1e-8);  // off-axis: nothing
+}
+
+TEST(OperationalSpace, SingularTaskWithoutDampingIsAStatus) {
+  const Model m = load_urdf(std::string(SINEW_MODELS_DIR) + "/ur5_robot.urdf");
+  const int ee = m.frame_id("tool0");
+  VectorX q(6), tau(6);
+  q << 0.1, -1.0, 0.0, -0.4, 1.0, 0.3;  // elbow straight: J loses rank
+  const VectorX z = VectorX::Zero(6);
+  Data d(m);
+  forward_kinematics(m, d, q);
+  const SE3 goal = update_frame_placement(m, d, ee);
+  OperationalSpaceController exact(m, ee, Vector6::Constant(10.0), Vector6::Constant(1.0), 0.0);
+  // undamped, the rank loss is reported (or, if rounding leaves Lambda barely definite, a finite tau)
+  const bool ok = exact.tick(q, z, goal, Vector6::Zero(), Vector6::Zero(), z, tau);
+  EXPECT_TRUE(ok ? tau.allFinite() : tau.array().isNaN().all());
+  OperationalSpaceController damped(m, ee, Vector6::Constant(10.0), Vector6::Constant(1.0), 1e-2);
+  EXPECT_TRUE(damped.tick(q, z, goal, Vector6::Zero(), Vector6::Zero(), z, tau));
+  EXPECT_TRUE(tau.allFinite());
 }
 
 }  // namespace

@@ -18,7 +18,9 @@ class OperationalSpaceController {
   /// K, D: 6 gains each ([linear; angular]); damping lambda of the task inertia's inverse.
   OperationalSpaceController(const Model& model, int frame, const Vector6& K, const Vector6& D, double lambda = 0.0);
   /// tau for the state (q, qd), the goal pose, twist and acceleration (world axes), and tau0 (nv).
-  void tick(ConstVectorRef q, ConstVectorRef qd, const SE3& goal, const Vector6& xd_d, const Vector6& xdd_d,
+  /// Returns false (tau NaN) when M or J M^-1 J^T + lambda^2 I is not positive definite (a
+  /// singular task without damping): numerical failure is a status, never a silent torque.
+  bool tick(ConstVectorRef q, ConstVectorRef qd, const SE3& goal, const Vector6& xd_d, const Vector6& xdd_d,
             ConstVectorRef tau0, VectorRef tau) noexcept;
   /// The commanded task acceleration xdd* of the last tick.
   const Vector6& commanded_acceleration() const { return xdd_star_; }
