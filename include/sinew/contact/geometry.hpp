@@ -1,0 +1,36 @@
+#pragma once
+// Collision geometry of a scene (contact layer). Shapes follow MuJoCo's conventions, so an MJCF
+// scene converts one to one: sizes are half-extents, capsules and cylinders lie along their
+// local z axis, a plane is the local z = 0 plane with its normal +z (infinite).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sinew/contact/types.hpp"
+#include "sinew/spatial/se3.hpp"
+
+namespace sinew::contact {
+
+enum class Shape : std::uint8_t { Plane, Sphere, Box, Capsule, Cylinder, Convex };
+const char* shape_name(Shape s);
+
+/// A convex polytope given by its vertices (local frame of its geom); hull faces are computed
+/// by the collision layer when it is added to a CollisionWorld.
+struct ConvexMesh {
+  std::string name;
+  std::vector<Vector3> vertices;
+};
+
+struct Geom {
+  std::string name;
+  Shape shape = Shape::Sphere;
+  int body = 0;            ///< sinew joint index the geom moves with (0: static, the world)
+  SE3 placement;           ///< pose in that joint's frame
+  Vector3 size = Vector3::Zero();  ///< sphere (r); box (hx, hy, hz); capsule/cylinder (r, half-length)
+  int mesh = -1;           ///< Convex: index into the world's meshes
+  Material material;
+  std::uint32_t contype = 1, conaffinity = 1;  ///< a pair collides if (ta & cb) || (tb & ca)
+  double margin = 0.0;     ///< contacts are reported while the gap is below this
+};
+
+}  // namespace sinew::contact
