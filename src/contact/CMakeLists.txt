@@ -1,0 +1,12 @@
+# sinew_contact: collision geometry and detection, friction cones (collision part), and the
+# contact problem and its solvers (added by their own target_sources line below).
+add_library(sinew_contact SHARED geometry.cpp)
+add_library(sinew::sinew_contact ALIAS sinew_contact)
+target_include_directories(sinew_contact PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(sinew_contact PUBLIC sinew Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:sinew_flags>)
+target_compile_options(sinew_contact PRIVATE -fno-semantic-interposition)
+set_target_properties(sinew_contact PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+install(TARGETS sinew_contact EXPORT sinewTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
