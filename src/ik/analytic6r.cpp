@@ -1,0 +1,275 @@
+// Closed-form 6R IK (spherical wrist and UR family): detection from the Model's geometry and
+// the solver; equations in include/sinew/ik/analytic6r.hpp.
+#include "sinew/ik/analytic6r.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rotation_subproblems.hpp"
+#include "sinew/kinematics/forward.hpp"
+#include "sinew/model/data.hpp"
+
+namespace sinew {
+namespace {
+
+using namespace ik_detail;
+
+constexpr double kParallel = 1e-9;  // |w_i x w_j| below this: parallel axes
+constexpr double kMeet = 1e-9;      // m: axes closer than this meet
+
+bool parallel(const Vector3& a, const Vector3& b) { return a.cross(b).norm() < kParallel; }
+
+// Closest point of line (p1, w1) to line (p2, w2) (not parallel), and the lines' distance.
+Vector3 closest_point(const Vector3& p1, const Vector3& w1, const Vector3& p2, const Vector3& w2, double& dist) {
+  const Vector3 n = w1.cross(w2);
+  const Vector3 d = p2 - p1;
+  dist = std::abs(d.dot(n)) / n.norm();
+  const double t1 = d.cross(w2).dot(n) / n.squaredNorm();
+  return p1 + t1 * w1;
+}
+
+// The 6 revolute joints of the chain to the tip and their axes at q = 0, or nothing.
+std::optional<Analytic6RArm> read_chain(const Model& model, int tip_frame) {
+  if (tip_frame < 0 || tip_frame >= model.nframes()) return std::nullopt;
+  const std::vector<int>& chain = model.supports[model.frames[tip_frame].parent_joint];
+  if (chain.size() != 6) return std::nullopt;
+  Data d(model);
+  forward_kinematics(model, d, neutral(model));
+  Analytic6RArm arm;
+  arm.tip_frame = tip_frame;
+  arm.nq = model.nq;
+  arm.tip_zero = update_frame_placement(model, d, tip_frame);
+  for (int k = 0; k < 6; ++k) {
+    const JointModel& j = model.joints[chain[k]];
+    if (!is_revolute(j.type) || j.nq != 1) return std::nullopt;
+    const Vector3 local = j.type == JointType::Revolute ? j.axis : Vector3::Unit(static_cast<int>(j.type));
+    arm.axis[k] = (d.oMi[chain[k]].rotation * local).normalized();
+    arm.point[k] = d.oMi[chain[k]].translation;
+    arm.idx_q[k] = j.idx_q;
+    arm.lower[k] = model.lower_position_limit[j.idx_q];
+    arm.upper[k] = model.upper_position_limit[j.idx_q];
+  }
+  return arm;
+}
+
+// Axes 2 and 3 parallel (u = w2), axis 1 not; the plane basis; the planar links to `end` non-zero.
+bool shoulder_and_elbow(Analytic6RArm& arm, const Vector3& end) {
+  const Vector3& u = arm.axis[1];
+  if (!parallel(u, arm.axis[2]) || parallel(arm.axis[0], u)) return false;
+  arm.s3 = u.dot(arm.axis[2]) > 0 ? 1.0 : -1.0;
+  arm.plane_a = u.unitOrthogonal();
+  arm.plane_b = u.cross(arm.plane_a);
+  auto in_plane = [&](const Vector3& v) { return (v - u.dot(v) * u).norm(); };
+  return in_plane(arm.point[2] - arm.point[1]) > 1e-9 && in_plane(end - arm.point[2]) > 1e-9;
+}
+
+}  // namespace
+
+const char* analytic_6r_kind_name(Analytic6RKind k) {
+  return k == Analytic6RKind::SphericalWrist ? "spherical wrist" : "universal robots";
+}
+
+const char* analytic_6r_status_name(Analytic6RStatus s) {
+  switch (s) {
+    case Analytic6RStatus::Solved: return "solved";
+    case Analytic6RStatus::Singular: return "singular";
+    case Analytic6RStatus::OutOfLimits: return "out of limits";
+    case Analytic6RStatus::Unreachable: return "unreachable";
+    case Analytic6RStatus::InvalidTarget: return "invalid target";
+  }
+  return "?";
+}
+
+std::optional<Analytic6RArm> detect_spherical_wrist_arm(const Model& model, int tip_frame) {
+  auto arm = read_chain(model, tip_frame);
+  if (!arm) return std::nullopt;
+  const auto& w = arm->axis;
+  const auto& p = arm->point;
+  if (parallel(w[3], w[4]) || parallel(w[4], w[5])) return std::nullopt;
+  double dist = 0;
+  const Vector3 c = closest_point(p[3], w[3], p[4], w[4], dist);
+  if (dist > kMeet || (c - p[5]).cross(w[5]).norm() > kMeet) return std::nullopt;  // axes 4, 5, 6 do not meet
+  if (!shoulder_and_elbow(*arm, c)) return std::nullopt;
+  arm->kind = Analytic6RKind::SphericalWrist;
+  arm->centre = c;
+  arm->centre_tip = arm->tip_zero.actInv(c);
+  arm->normal6 = w[5].unitOrthogonal();
+  return arm;
+}
+
+std::optional<Analytic6RArm> detect_ur_arm(const Model& model, int tip_frame) {
+  auto arm = read_chain(model, tip_frame);
+  if (!arm) return std::nullopt;
+  const auto& w = arm->axis;
+  const auto& p = arm->point;
+  if (!parallel(w[1], w[3]) || parallel(w[4], w[1]) || parallel(w[4], w[5])) return std::nullopt;
+  double dist = 0;
+  const Vector3 c = closest_point(p[4], w[4], p[5], w[5], dist);
+  if (dist > kMeet) return std::nullopt;  // axes 5 and 6 do not meet
+  if (!shoulder_and_elbow(*arm, p[3])) return std::nullopt;
+  arm->kind = Analytic6RKind::UniversalRobots;
+  arm->s4 = w[1].dot(w[3]) > 0 ? 1.0 : -1.0;
+  arm->centre = c;
+  arm->centre_tip = arm->tip_zero.actInv(c);
+  arm->normal6 = w[5].unitOrthogonal();
+  return arm;
+}
+
+std::optional<Analytic6RArm> detect_analytic_6r(const Model& model, int tip_frame) {
+  if (auto arm = detect_spherical_wrist_arm(model, tip_frame)) return arm;
+  return detect_ur_arm(model, tip_frame);
+}
+
+void set_chain_configuration(const Analytic6RArm& arm, const Vector6& chain, VectorRef q) noexcept {
+  for (int k = 0; k < 6; ++k) q[arm.idx_q[k]] = chain[k];
+}
+
+namespace {
+
+// Collects candidate solutions: limits, duplicates, order.
+struct Collector {
+  const Analytic6RArm& arm;
+  const Vector6& seed;
+  Analytic6RSolutions& out;
+  bool any = false;  // a geometric solution existed (before the limits)
+
+  void add(const Vector6& q_raw) noexcept {
+    any = true;
+    Vector6 q;
+    for (int k = 0; k < 6; ++k) {
+      // the 2 pi-equivalent nearest the seed, moved inside the limits when one is
+      double a = q_raw[k] + 2 * M_PI * std::round((seed[k] - q_raw[k]) / (2 * M_PI));
+      const double lo = arm.lower[k], hi = arm.upper[k];
+      while (a > hi && a - 2 * M_PI >= lo - 1e-12) a -= 2 * M_PI;
+      while (a < lo && a + 2 * M_PI <= hi + 1e-12) a += 2 * M_PI;
+      if (a < lo - 1e-12 || a > hi + 1e-12) return;
+      q[k] = std::clamp(a, lo, hi);
+    }
+    for (int i = 0; i < out.count; ++i)
+      if ((out.q[i] - q).cwiseAbs().maxCoeff() < 1e-9) return;  // a double root
+    if (out.count == 8) return;
+    // insertion by distance to the seed
+    const double dist = (q - seed).norm();
+    int i = out.count++;
+    for (; i > 0 && out.distance[i - 1] > dist; --i) {
+      out.q[i] = out.q[i - 1];
+      out.distance[i] = out.distance[i - 1];
+    }
+    out.q[i] = q;
+    out.distance[i] = dist;
+  }
+};
+
+// Roots of u . Rot(w, t) v = k; a free angle takes `free_value` and flags `singular`.
+int angle_roots(const Vector3& u, const Vector3& w, const Vector3& v, double k, double free_value, bool& singular,
+                double t[2]) noexcept {
+  const int n = dot_rotation_roots(u, w, v, k, t);
+  if (n >= 0) return n;
+  singular = true;
+  t[0] = free_value;
+  return 1;
+}
+
+// Joints 2 and 3 of a planar 2R arm bring `from` (at q2 = q3 = 0) to `to` (same u-component):
+// up to 2 (q2, q3) pairs.
+int planar_2r(const Analytic6RArm& arm, const Vector3& from, const Vector3& to, double q2[2], double q3[2]) noexcept {
+  const Vector3 &a = arm.plane_a, &b = arm.plane_b;
+  auto planar = [&](const Vector3& v) { return Eigen::Vector2d(a.dot(v), b.dot(v)); };
+  const Eigen::Vector2d l2 = planar(arm.point[2] - arm.point[1]), l3 = planar(from - arm.point[2]);
+  const Eigen::Vector2d dv = planar(to - arm.point[1]);
+  const double n2 = l2.norm(), n3 = l3.norm();
+  double c = (dv.squaredNorm() - n2 * n2 - n3 * n3) / (2 * n2 * n3);
+  if (std::abs(c) > 1.0 + 1e-9) return 0;
+  c = std::clamp(c, -1.0, 1.0);
+  const double beta = std::atan2(l3.y(), l3.x()) - std::atan2(l2.y(), l2.x());
+  const double g = std::acos(c);
+  for (int s = 0; s < 2; ++s) {
+    const double phi = (s == 0 ? g : -g) - beta;  // angle of joint 3 about +u
+    const Eigen::Vector2d v = l2 + Eigen::Rotation2Dd(phi) * l3;
+    q2[s] = std::atan2(v.x() * dv.y() - v.y() * dv.x(), v.dot(dv));
+    q3[s] = arm.s3 * phi;
+  }
+  return 2;
+}
+
+void solve_spherical_wrist(const Analytic6RArm& arm, const SE3& target, Collector& col, bool& singular) noexcept {
+  const auto& w = arm.axis;
+  const auto& p = arm.point;
+  const Vector3& u = w[1];
+  const Vector3 wt = target.act(arm.centre_tip);
+  const Matrix3 Rg = target.rotation * arm.tip_zero.rotation.transpose();
+  double t1[2];
+  const int n1 = angle_roots(u, w[0], wt - p[0], u.dot(arm.centre - p[0]), -col.seed[0], singular, t1);
+  for (int i1 = 0; i1 < n1; ++i1) {
+    const double q1 = -t1[i1];
+    const Vector3 wb = p[0] + rotate(w[0], -q1, wt - p[0]);  // wrist centre with joint 1 undone
+    double q2[2], q3[2];
+    const int n2 = planar_2r(arm, arm.centre, wb, q2, q3);
+    for (int i2 = 0; i2 < n2; ++i2) {
+      const Matrix3 R123 = rotation(w[0], q1) * rotation(w[1], q2[i2]) * rotation(w[2], q3[i2]);
+      const Matrix3 Rw = R123.transpose() * Rg;
+      const Vector3 Rw6 = Rw * w[5];
+      double q5[2];
+      const int n5 = angle_roots(w[3], w[4], w[5], w[3].dot(Rw6), col.seed[4], singular, q5);
+      for (int i5 = 0; i5 < n5; ++i5) {
+        double q4 = col.seed[3], q6 = 0;
+        if (!subproblem1(w[3], rotate(w[4], q5[i5], w[5]), Rw6, q4)) singular = true;  // axes 4 and 6 aligned
+        const Matrix3 R6 = (rotation(w[3], q4) * rotation(w[4], q5[i5])).transpose() * Rw;
+        subproblem1(w[5], arm.normal6, R6 * arm.normal6, q6);
+        Vector6 q;
+        q << q1, q2[i2], q3[i2], q4, q5[i5], q6;
+        col.add(q);
+      }
+    }
+  }
+}
+
+void solve_ur(const Analytic6RArm& arm, const SE3& target, Collector& col, bool& singular) noexcept {
+  const auto& w = arm.axis;
+  const auto& p = arm.point;
+  const Vector3& u = w[1];
+  const Vector3 qt = target.act(arm.centre_tip);
+  const Matrix3 Rg = target.rotation * arm.tip_zero.rotation.transpose();
+  double t1[2];
+  const int n1 = angle_roots(u, w[0], qt - p[0], u.dot(arm.centre - p[0]), -col.seed[0], singular, t1);
+  for (int i1 = 0; i1 < n1; ++i1) {
+    const double q1 = -t1[i1];
+    const Matrix3 N = rotation(w[0], -q1) * Rg;  // Rot(u, q234) R5 R6
+    double q5[2];
+    const int n5 = angle_roots(u, w[4], w[5], u.dot(N * w[5]), col.seed[4], singular, q5);
+    for (int i5 = 0; i5 < n5; ++i5) {
+      double q6 = col.seed[5], q234 = 0;
+      if (!subproblem1(w[5], N.transpose() * u, rotate(w[4], -q5[i5], u), q6)) singular = true;  // axes 6 and u aligned
+      const Matrix3 R234 = N * (rotation(w[4], q5[i5]) * rotation(w[5], q6)).transpose();
+      subproblem1(u, arm.plane_a, R234 * arm.plane_a, q234);
+      const Vector3 p4 = p[0] + rotate(w[0], -q1, qt - p[0]) - rotate(u, q234, arm.centre - p[3]);
+      double q2[2], q3[2];
+      const int n2 = planar_2r(arm, p[3], p4, q2, q3);
+      for (int i2 = 0; i2 < n2; ++i2) {
+        Vector6 q;
+        q << q1, q2[i2], q3[i2], arm.s4 * (q234 - q2[i2] - arm.s3 * q3[i2]), q5[i5], q6;
+        col.add(q);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void analytic_6r_ik(const Analytic6RArm& arm, const SE3& target, ConstVectorRef seed, Analytic6RSolutions& out) noexcept {
+  out.count = 0;
+  if (seed.size() != arm.nq || !seed.allFinite() || !target.rotation.allFinite() || !target.translation.allFinite()) {
+    out.status = Analytic6RStatus::InvalidTarget;
+    return;
+  }
+  Vector6 s;
+  for (int k = 0; k < 6; ++k) s[k] = seed[arm.idx_q[k]];
+  Collector col{arm, s, out};
+  bool singular = false;
+  if (arm.kind == Analytic6RKind::SphericalWrist) solve_spherical_wrist(arm, target, col, singular);
+  else solve_ur(arm, target, col, singular);
+  if (out.count > 0) out.status = singular ? Analytic6RStatus::Singular : Analytic6RStatus::Solved;
+  else out.status = col.any ? Analytic6RStatus::OutOfLimits : Analytic6RStatus::Unreachable;
+}
+
+}  // namespace sinew
