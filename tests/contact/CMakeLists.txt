@@ -1,1 +1,2 @@
 # Tests of the contact layer (collision, friction cones, contact solvers).
+sinew_add_test(test_collision_pairs test_collision_pairs.cpp LIBS sinew_contact)

@@ -31,6 +31,7 @@ struct Geom {
   Material material;
   std::uint32_t contype = 1, conaffinity = 1;  ///< a pair collides if (ta & cb) || (tb & ca)
   double margin = 0.0;     ///< contacts are reported while the gap is below this
+  double solmix = 1.0;     ///< weight of this geom's softness in a pair's average (MuJoCo's solmix)
 };
 
 }  // namespace sinew::contact

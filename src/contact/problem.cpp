@@ -1,0 +1,186 @@
+// Assembly of the velocity-level contact problem and the solver dispatch; equations in
+// include/sinew/contact/problem.hpp (Stewart and Trinkle 1996; Anitescu and Potra 1997).
+//
+// Contact k between bodies a and b at the world point p, frame F = (n, t1, t2):
+//   J_k = F^T (J_b(p) - J_a(p)),  J_x(p) = J_lin - p x J_ang   (columns of x's supporting dofs)
+// from the WORLD joint Jacobians of data.J (the velocity of p is v_o + w x p). A is block sparse:
+// A_kl = J_k M^-1 J_l^T is zero unless contacts k and l touch the same kinematic tree, and J_k
+// is nonzero only on k's supporting dofs, so each block costs 9 |dofs(k)| products.
+#include "sinew/contact/problem.hpp"
+
+#include "sinew/dynamics/cholesky.hpp"
+
+namespace sinew::contact {
+
+const char* solve_status_name(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::Converged: return "converged";
+    case SolveStatus::MaxIterations: return "max iterations";
+    case SolveStatus::Infeasible: return "infeasible";
+    case SolveStatus::NumericalFailure: return "numerical failure";
+    case SolveStatus::TooManyContacts: return "too many contacts";
+  }
+  return "unknown";
+}
+
+const char* solver_type_name(SolverType t) {
+  switch (t) {
+    case SolverType::Convex: return "convex";
+    case SolverType::PGS: return "pgs";
+    case SolverType::Lemke: return "lemke";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr int kLemkeMaxContacts = 16;  // Lemke's dense tableau is sized for this many
+constexpr int kLemkeMaxVarsPerContact = 18;  // normal, 16 facet directions, slack
+
+int tree_of(const Model& model, int body) {
+  return body == 0 || model.supports[body].empty() ? 0 : model.supports[body].front();
+}
+
+// Adds sign * F^T J_x(p) to the 3 rows of J at `row`, and appends x's dofs to the list.
+void add_body_rows(const Model& model, const Data& data, int body, const Vector3& p, const Matrix3& F,
+                   double sign, int row, ContactWorkspace& ws, int& n) {
+  if (body == 0) return;
+  int* dofs = ws.dofs.data() + 2 * ws.nv * (row / 3);
+  for (int j : model.supports[body]) {
+    const JointModel& jm = model.joints[j];
+    for (int d = jm.idx_v; d < jm.idx_v + jm.nv; ++d) {
+      const auto col = data.J.col(d);
+      const Vector3 lin = col.head<3>() - p.cross(col.tail<3>());
+      ws.J.block<3, 1>(row, d) += sign * (F.transpose() * lin);
+      bool seen = false;  // a dof shared by both bodies (same tree) is listed once
+      for (int i = 0; i < n && !seen; ++i) seen = dofs[i] == d;
+      if (!seen) dofs[n++] = d;
+    }
+  }
+}
+
+// The last step's impulse of the nearest contact with the same geom pair (zero if none).
+Vector3 warm_start(const ContactWorkspace& ws, const ContactPoint& c) {
+  Vector3 best = Vector3::Zero();
+  double best_d2 = 1e300;
+  for (int k = 0; k < ws.nc_prev; ++k) {
+    const ContactPoint& o = ws.contacts_prev[k];
+    if (o.geom_a != c.geom_a || o.geom_b != c.geom_b) continue;
+    const double d2 = (o.position - c.position).squaredNorm();
+    if (d2 < best_d2) best_d2 = d2, best = ws.lambda_prev.segment<3>(3 * k);
+  }
+  return best;
+}
+
+}  // namespace
+
+ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
+    : nv(model.nv),
+      max_contacts(max_contacts_),
+      J(MatrixX::Zero(3 * max_contacts_, model.nv)),
+      MinvJt(MatrixX::Zero(model.nv, 3 * max_contacts_)),
+      A(MatrixX::Zero(3 * max_contacts_, 3 * max_contacts_)),
+      c(VectorX::Zero(3 * max_contacts_)),
+      c_free(VectorX::Zero(3 * max_contacts_)),
+      lambda(VectorX::Zero(3 * max_contacts_)),
+      dv(VectorX::Zero(model.nv)),
+      contacts(max_contacts_),
+      dofs(2 * model.nv * max_contacts_, 0),
+      ndofs(max_contacts_, 0),
+      tree_a(max_contacts_, 0),
+      tree_b(max_contacts_, 0),
+      v_free(VectorX::Zero(model.nv)),
+      contacts_prev(max_contacts_),
+      lambda_prev(VectorX::Zero(3 * max_contacts_)) {
+  const int m = 3 * max_contacts_, n = model.nv;
+  convex.H = MatrixX::Zero(n, n);
+  convex.v = convex.g = convex.dir = convex.Mdir = convex.tmp = VectorX::Zero(n);
+  convex.y = convex.dy = convex.lambda = VectorX::Zero(m);
+  pgs.target = pgs.lambda_prev = VectorX::Zero(m);
+  const int nl = std::min(max_contacts_, kLemkeMaxContacts) * kLemkeMaxVarsPerContact;
+  lemke.max_vars = nl;
+  lemke.M = MatrixX::Zero(nl, nl);
+  lemke.q = lemke.z = VectorX::Zero(nl);
+  lemke.tableau = MatrixX::Zero(nl, 2 * nl + 2);
+  lemke.basis.assign(nl, 0);
+}
+
+SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
+                     ConstVectorRef v, ConstVectorRef v_free, double dt, ContactWorkspace& ws) noexcept {
+  // keep the last step's impulses for the warm start
+  for (int k = 0; k < ws.nc; ++k) ws.contacts_prev[k] = ws.contacts[k];
+  ws.lambda_prev.head(3 * ws.nc) = ws.lambda.head(3 * ws.nc);
+  ws.nc_prev = ws.nc;
+  ws.nc = 0;
+  ws.dt = dt;
+  ws.data = &data;
+  ws.v_free = v_free;
+  if (static_cast<int>(contacts.size()) > ws.max_contacts) return SolveStatus::TooManyContacts;
+  const int nc = static_cast<int>(contacts.size()), m = 3 * nc;
+  ws.J.topRows(m).setZero();
+  for (int k = 0; k < nc; ++k) {
+    const ContactPoint& cp = contacts[k];
+    ws.contacts[k] = cp;
+    int n = 0;
+    add_body_rows(model, data, cp.body_b, cp.position, cp.frame, 1.0, 3 * k, ws, n);
+    add_body_rows(model, data, cp.body_a, cp.position, cp.frame, -1.0, 3 * k, ws, n);
+    ws.ndofs[k] = n;
+    ws.tree_a[k] = tree_of(model, cp.body_a);
+    ws.tree_b[k] = tree_of(model, cp.body_b);
+    ws.lambda.segment<3>(3 * k) = warm_start(ws, cp);
+  }
+  ws.nc = nc;
+  auto Y = ws.MinvJt.leftCols(m);
+  Y = ws.J.topRows(m).transpose();
+  solve_mass_matrix_columns(data, Y);
+  ws.A.topLeftCorner(m, m).setZero();
+  for (int k = 0; k < nc; ++k) {
+    const int* dk = ws.dofs.data() + 2 * ws.nv * k;
+    for (int l = k; l < nc; ++l) {
+      const int ta = ws.tree_a[l], tb = ws.tree_b[l];
+      const bool shared = (ws.tree_a[k] != 0 && (ws.tree_a[k] == ta || ws.tree_a[k] == tb)) ||
+                          (ws.tree_b[k] != 0 && (ws.tree_b[k] == ta || ws.tree_b[k] == tb));
+      if (!shared) continue;
+      Matrix3 Akl = Matrix3::Zero();
+      for (int i = 0; i < ws.ndofs[k]; ++i) {
+        const int d = dk[i];
+        Akl.noalias() += ws.J.block<3, 1>(3 * k, d) * ws.MinvJt.block<1, 3>(d, 3 * l);
+      }
+      ws.A.block<3, 3>(3 * k, 3 * l) = Akl;
+      if (l != k) ws.A.block<3, 3>(3 * l, 3 * k) = Akl.transpose();
+    }
+  }
+  for (int k = 0; k < nc; ++k) {
+    const int* dk = ws.dofs.data() + 2 * ws.nv * k;
+    Vector3 cf = Vector3::Zero(), c0 = Vector3::Zero();
+    for (int i = 0; i < ws.ndofs[k]; ++i) {
+      cf += ws.J.block<3, 1>(3 * k, dk[i]) * v_free[dk[i]];
+      c0 += ws.J.block<3, 1>(3 * k, dk[i]) * v[dk[i]];
+    }
+    ws.c_free.segment<3>(3 * k) = cf;
+    ws.c.segment<3>(3 * k) = c0;
+  }
+  return SolveStatus::Converged;
+}
+
+SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
+                     ConstVectorRef v_free, double dt, ContactWorkspace& ws) noexcept {
+  return assemble(model, data, contacts, v_free, v_free, dt, ws);
+}
+
+SolveStatus solve(const SolverOptions& options, ContactWorkspace& ws) noexcept {
+  if (ws.nc == 0) {
+    ws.dv.setZero();
+    ws.iterations = 0;
+    ws.residual = 0.0;
+    return SolveStatus::Converged;
+  }
+  switch (options.type) {
+    case SolverType::Convex: return solve_convex(options, ws);
+    case SolverType::PGS: return solve_pgs(options, ws);
+    case SolverType::Lemke: return solve_lemke(options, ws);
+  }
+  return SolveStatus::NumericalFailure;
+}
+
+}  // namespace sinew::contact
