@@ -11,6 +11,8 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   # references for tests and benchmarks only
   liborocos-kdl-dev libkdl-parser-dev libmujoco-dev
+  # the humanoid scene of the simulator benchmark (/usr/share/mujoco/model/humanoid)
+  libmujoco-samples
   # rt-check's reference (cyclictest) and the veth EtherCAT bus (ip netns)
   rt-tests iproute2
   # fuzzing (libFuzzer with ASan/UBSan)

@@ -1,0 +1,19 @@
+# sinew_sim: scenes (MJCF through MuJoCo's compiler, URDF on a plane), the time-stepping simulator,
+# trajectory logs. MuJoCo is a private dependency (the MJCF loader only).
+find_library(SINEW_MUJOCO_LIBRARY mujoco)
+find_path(SINEW_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+if(NOT SINEW_MUJOCO_LIBRARY OR NOT SINEW_MUJOCO_INCLUDE_DIR)
+  message(FATAL_ERROR "sinew_sim needs MuJoCo 2.2 (Debian libmujoco-dev) for MJCF scenes")
+endif()
+add_library(sinew_sim SHARED scene.cpp mjcf.cpp mujoco_state.cpp)
+add_library(sinew::sinew_sim ALIAS sinew_sim)
+target_include_directories(sinew_sim PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(sinew_sim SYSTEM PRIVATE ${SINEW_MUJOCO_INCLUDE_DIR})
+target_link_libraries(sinew_sim PUBLIC sinew sinew_contact Eigen3::Eigen PRIVATE ${SINEW_MUJOCO_LIBRARY}
+                      $<BUILD_INTERFACE:sinew_flags>)
+target_compile_options(sinew_sim PRIVATE -fno-semantic-interposition)
+set_target_properties(sinew_sim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+install(TARGETS sinew_sim EXPORT sinewTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,82 @@
+// Scene helpers (include/sinew/sim/scene.hpp).
+#include "sinew/sim/scene.hpp"
+
+#include <cmath>
+
+#include "sinew/error.hpp"
+
+namespace sinew::sim {
+
+const char* integrator_name(Integrator i) {
+  switch (i) {
+    case Integrator::Euler: return "euler";
+    case Integrator::RK4: return "rk4";
+    case Integrator::Implicit: return "implicit";
+  }
+  return "?";
+}
+
+const char* actuator_type_name(Actuator::Type t) {
+  switch (t) {
+    case Actuator::Type::Torque: return "torque";
+    case Actuator::Type::Position: return "position";
+    case Actuator::Type::Velocity: return "velocity";
+  }
+  return "?";
+}
+
+int Scene::find_geom(const std::string& n) const {
+  for (std::size_t i = 0; i < geoms.size(); ++i)
+    if (geoms[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+int Scene::find_body(const std::string& n) const {
+  for (std::size_t i = 0; i < body_names.size(); ++i)
+    if (body_names[i] == n) return static_cast<int>(i);
+  return -1;
+}
+
+VectorX Scene::apply_keyframe(const std::string& n) {
+  for (const Keyframe& k : keyframes)
+    if (k.name == n) {
+      q0 = k.q, v0 = k.v;
+      return k.ctrl;
+    }
+  std::string names;
+  for (const Keyframe& k : keyframes) names += (names.empty() ? "" : ", ") + k.name;
+  throw ArgumentError("scene '" + name + "' has no keyframe '" + n + "' (keyframes: " + (names.empty() ? "none" : names) + ")");
+}
+
+void Scene::set_body_velocity(const std::string& body, const Vector3& lin, const Vector3& ang) {
+  const int b = find_body(body);
+  if (b < 0) throw ArgumentError("scene '" + name + "' has no body '" + body + "'");
+  const Frame& f = model.frames[static_cast<std::size_t>(body_frames[static_cast<std::size_t>(b)])];
+  const JointModel& j = model.joints[static_cast<std::size_t>(f.parent_joint)];
+  if (j.type != JointType::FreeFlyer || j.parent != 0)
+    throw ArgumentError("body '" + body + "' is not a free body (its velocity is set through its joints)");
+  const Matrix3 R = Quaternion(q0[j.idx_q + 6], q0[j.idx_q + 3], q0[j.idx_q + 4], q0[j.idx_q + 5]).normalized().toRotationMatrix();
+  // velocity of the joint origin, from the body frame origin's: v_j = v_b + w x (p_j - p_b)
+  const Vector3 v_joint = lin + ang.cross(-(R * f.placement.translation));
+  v0.segment<3>(j.idx_v) = R.transpose() * v_joint;
+  v0.segment<3>(j.idx_v + 3) = R.transpose() * ang;
+}
+
+void Scene::validate() const {
+  const std::string src = source.empty() ? name : source;
+  if (q0.size() != model.nq) throw ModelError(src, "initial state", "q0 has " + std::to_string(q0.size()) + " entries, nq is " + std::to_string(model.nq));
+  if (v0.size() != model.nv) throw ModelError(src, "initial state", "v0 has " + std::to_string(v0.size()) + " entries, nv is " + std::to_string(model.nv));
+  if (!q0.allFinite() || !v0.allFinite()) throw ModelError(src, "initial state", "q0 or v0 is not finite");
+  if (stiffness.size() != model.nv || q_spring.size() != model.nq) throw ModelError(src, "joint springs", "sizes differ from nv / nq");
+  if (!(options.dt > 0) || !std::isfinite(options.dt)) throw ModelError(src, "options", "the time step must be positive");
+  if (options.max_contacts < 1) throw ModelError(src, "options", "the contact capacity must be at least 1");
+  for (const Actuator& a : actuators) {
+    if (a.dof < 0 || a.dof >= model.nv) throw ModelError(src, "actuator '" + a.name + "'", "dof out of range");
+    if (a.ctrl_min > a.ctrl_max || a.force_min > a.force_max) throw ModelError(src, "actuator '" + a.name + "'", "empty range");
+  }
+  for (const contact::Geom& g : geoms)
+    if (g.body < 0 || g.body >= model.njoints()) throw ModelError(src, "geom '" + g.name + "'", "body out of range");
+  if (body_names.size() != body_frames.size()) throw ModelError(src, "bodies", "names and frames differ in number");
+}
+
+}  // namespace sinew::sim

@@ -1,0 +1,14 @@
+# Tests of the simulator (scenes, MJCF conversion, stepping, scenarios of SCENARIOS.md).
+# ctest names start with sim_ (TEST_PREFIX), so `ctest -R sim_` runs them all.
+function(sim_add_test name)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE sinew sinew_sim sinew_flags GTest::gtest_main ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
+  target_compile_definitions(${name} PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX sim_)
+endfunction()
+
+if(TARGET sinew_mujoco)
+  sim_add_test(test_sim_mjcf test_mjcf.cpp LIBS sinew_mujoco)
+endif()
