@@ -1,12 +1,60 @@
 // Python bindings of the ik layer: IkSolver with its options and results.
 #include "bindings.hpp"
 #include "sinew/error.hpp"
+#include "sinew/ik/analytic6r.hpp"
 #include "sinew/ik/numerical.hpp"
 #include "sinew/ik/planar_analytic.hpp"
 #include "sinew/ik/redundancy.hpp"
 #include "sinew/ik/workspace.hpp"
 
 namespace sinew::python {
+
+namespace {
+
+void bind_analytic_6r(py::module_& m) {
+  py::enum_<Analytic6RKind>(m, "Analytic6RKind")
+      .value("SPHERICAL_WRIST", Analytic6RKind::SphericalWrist)
+      .value("UNIVERSAL_ROBOTS", Analytic6RKind::UniversalRobots);
+  py::enum_<Analytic6RStatus>(m, "Analytic6RStatus")
+      .value("SOLVED", Analytic6RStatus::Solved)
+      .value("SINGULAR", Analytic6RStatus::Singular)
+      .value("OUT_OF_LIMITS", Analytic6RStatus::OutOfLimits)
+      .value("UNREACHABLE", Analytic6RStatus::Unreachable)
+      .value("INVALID_TARGET", Analytic6RStatus::InvalidTarget);
+  py::class_<Analytic6RArm>(m, "Analytic6RArm", "geometry of a 6R arm with a closed-form IK (read at q = 0)")
+      .def_readonly("kind", &Analytic6RArm::kind)
+      .def_readonly("tip_frame", &Analytic6RArm::tip_frame)
+      .def_property_readonly("idx_q", [](const Analytic6RArm& a) { return std::vector<int>(a.idx_q.begin(), a.idx_q.end()); })
+      .def_property_readonly("axes", [](const Analytic6RArm& a) { return std::vector<Vector3>(a.axis.begin(), a.axis.end()); })
+      .def_property_readonly("points", [](const Analytic6RArm& a) { return std::vector<Vector3>(a.point.begin(), a.point.end()); })
+      .def_readonly("centre", &Analytic6RArm::centre, "wrist centre (spherical wrist) or the meeting point of axes 5 and 6 (UR), at q = 0");
+  m.def("detect_analytic_6r", [](const Model& mm, const FrameArg& frame) {
+    return detect_analytic_6r(mm, frame_index(mm, frame));
+  }, py::arg("model"), py::arg("frame"), "the closed-form 6R geometry of the chain to frame, or None");
+  m.def("analytic_6r_ik", [](const Model& mm, const Analytic6RArm& arm, const SE3& target, const VectorX& seed) {
+    mm.check_q(seed.size(), "seed");
+    if (arm.nq != mm.nq) throw ArgumentError("analytic_6r_ik: the arm was detected on another model");
+    Analytic6RSolutions sol;
+    analytic_6r_ik(arm, target, seed, sol);
+    if (sol.status == Analytic6RStatus::InvalidTarget) throw ArgumentError("analytic_6r_ik: the target or the seed is not finite");
+    std::vector<VectorX> qs;
+    std::vector<double> dist;
+    for (int k = 0; k < sol.count; ++k) {
+      VectorX q = seed;
+      set_chain_configuration(arm, sol.q[k], q);
+      qs.push_back(q);
+      dist.push_back(sol.distance[k]);
+    }
+    py::dict out;
+    out["status"] = sol.status;
+    out["solutions"] = qs;
+    out["distance"] = dist;
+    return out;
+  }, py::arg("model"), py::arg("arm"), py::arg("target"), py::arg("seed"),
+     "every closed-form solution within limits, closest to the seed first: dict with status, solutions (full q), distance");
+}
+
+}  // namespace
 
 void bind_ik(py::module_& m) {
   py::enum_<IkMethod>(m, "IkMethod")
@@ -120,6 +168,7 @@ void bind_ik(py::module_& m) {
     return out;
   }, py::arg("model"), py::arg("frame"), py::arg("target"), py::arg("seed"),
      "every closed-form solution of a planar 2R / 3R arm within limits, closest to the seed first");
+  bind_analytic_6r(m);
 }
 
 }  // namespace sinew::python

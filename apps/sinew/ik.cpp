@@ -1,10 +1,13 @@
-// `sinew ik ROBOT --tip FRAME --target x y z qx qy qz qw [--seed ...]`: numerical IK of one frame.
+// `sinew ik ROBOT --tip FRAME --target x y z qx qy qz qw [--seed ...] [--all]`: numerical IK of one
+// frame, or with --all every closed-form solution (6R spherical wrist / UR family, planar 2R / 3R).
 #include <cstdio>
 #include <iostream>
 
 #include "cli.hpp"
 #include "sinew/error.hpp"
+#include "sinew/ik/analytic6r.hpp"
 #include "sinew/ik/numerical.hpp"
+#include "sinew/ik/planar_analytic.hpp"
 #include "sinew/spatial/so3.hpp"
 
 namespace sinew::cli {
@@ -15,7 +18,53 @@ struct IkArgs : RobotArgs {
   std::vector<double> target, seed;
   std::string mode = "pose", method = "lm";
   double tolerance = 1e-5, budget_ms = 20.0;
+  bool all = false;
 };
+
+// --all: every closed-form solution, closest to the seed first.
+void run_all(const IkArgs& a, const Model& m, const SE3& target, const VectorX& seed) {
+  std::vector<VectorX> sols;
+  std::vector<double> dist;
+  std::string solver, status;
+  const int tip = m.frame_id(a.tip);
+  if (const auto arm = detect_analytic_6r(m, tip)) {
+    Analytic6RSolutions s;
+    analytic_6r_ik(*arm, target, seed, s);
+    solver = std::string("analytic 6R (") + analytic_6r_kind_name(arm->kind) + ")";
+    status = analytic_6r_status_name(s.status);
+    for (int k = 0; k < s.count; ++k) {
+      VectorX q = seed;
+      set_chain_configuration(*arm, s.q[k], q);
+      sols.push_back(q);
+      dist.push_back(s.distance[k]);
+    }
+  } else if (const auto planar = detect_planar_arm(m, tip)) {
+    const PlanarSolutions s = planar_ik(m, *planar, target, seed);
+    solver = "analytic planar " + std::to_string(planar->dof) + "R";
+    status = s.count > 0 ? "solved" : "no solution";
+    for (int k = 0; k < s.count; ++k) {
+      sols.push_back(s.q[k]);
+      dist.push_back((s.q[k] - seed).norm());
+    }
+  } else {
+    throw ArgumentError("--all: the chain to '" + a.tip + "' is not one of the closed-form families (6R with a spherical wrist, "
+                        "UR-type 6R, planar 2R / 3R)");
+  }
+  if (a.json) {
+    nlohmann::json out = {{"solver", solver}, {"status", status}, {"count", sols.size()}, {"solutions", nlohmann::json::array()}};
+    for (std::size_t k = 0; k < sols.size(); ++k) out["solutions"].push_back({{"q", vector_json(sols[k])}, {"distance", dist[k]}});
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::printf("IK of '%s' on '%s', %s: %s, %zu solution(s), closest to the seed first\n", a.tip.c_str(), m.name.c_str(),
+                solver.c_str(), status.c_str(), sols.size());
+    for (std::size_t k = 0; k < sols.size(); ++k) {
+      std::printf("  %zu  distance %-9s q = [", k + 1, fmt(dist[k], 4).c_str());
+      for (Eigen::Index i = 0; i < sols[k].size(); ++i) std::printf("%s%s", i ? " " : "", fmt(sols[k][i], 6).c_str());
+      std::printf("]\n");
+    }
+  }
+  if (sols.empty()) throw Error("ik --all: " + status);
+}
 
 void run(const IkArgs& a) {
   const Model m = load_robot(a);
@@ -36,17 +85,22 @@ void run(const IkArgs& a) {
   if (a.mode == "position") t.mode = IkTarget::Mode::Position;
   else if (a.mode == "orientation") t.mode = IkTarget::Mode::Orientation;
   else if (a.mode != "pose") throw ArgumentError("--mode must be pose, position or orientation");
+  VectorX seed = configuration_arg(m, a.seed);
+  if (a.seed.empty())  // midpoint of the limits, as in the TRAC-IK benchmark
+    for (int k = 0; k < m.nq; ++k)
+      if (std::isfinite(m.lower_position_limit[k]) && std::isfinite(m.upper_position_limit[k]))
+        seed[k] = 0.5 * (m.lower_position_limit[k] + m.upper_position_limit[k]);
+  if (a.all) {
+    if (t.mode != IkTarget::Mode::Pose) throw ArgumentError("--all solves full poses only (--mode pose)");
+    run_all(a, m, t.pose, seed);
+    return;
+  }
   IkOptions opt;
   opt.method = a.method == "dls" ? IkMethod::DampedLeastSquares : IkMethod::LevenbergMarquardt;
   if (a.method != "dls" && a.method != "lm") throw ArgumentError("--method must be lm or dls");
   opt.tolerance = a.tolerance;
   opt.time_budget = a.budget_ms * 1e-3;
   IkSolver solver(m, opt);
-  VectorX seed = configuration_arg(m, a.seed);
-  if (a.seed.empty())  // midpoint of the limits, as in the TRAC-IK benchmark
-    for (int k = 0; k < m.nq; ++k)
-      if (std::isfinite(m.lower_position_limit[k]) && std::isfinite(m.upper_position_limit[k]))
-        seed[k] = 0.5 * (m.lower_position_limit[k] + m.upper_position_limit[k]);
   const IkResult& r = solver.solve(t, seed);
   if (a.json) {
     const nlohmann::json out = {{"status", ik_status_name(r.status)}, {"converged", r.status == IkStatus::Converged},
@@ -77,6 +131,7 @@ void setup_ik(CLI::App& app) {
   cmd->add_option("--method", args->method, "lm or dls")->capture_default_str();
   cmd->add_option("--tolerance", args->tolerance, "per error component (m, rad)")->capture_default_str();
   cmd->add_option("--budget-ms", args->budget_ms, "time budget in milliseconds")->capture_default_str();
+  cmd->add_flag("--all", args->all, "every closed-form solution (6R spherical wrist / UR family, planar 2R / 3R)");
   cmd->callback([args] { run(*args); });
 }
 

@@ -1,0 +1,35 @@
+"""sinew ik --all: every closed-form solution of the UR5, each reproducing the target by FK."""
+import json
+import os
+import subprocess
+
+import numpy as np
+
+CLI = os.environ["SINEW_CLI"]
+
+
+def run(*args, check=True):
+    p = subprocess.run([CLI, *args], capture_output=True, text=True)
+    if check:
+        assert p.returncode == 0, p.stderr
+    return p
+
+
+def test_ik_all_ur5():
+    q = [0.3, -1.2, 1.4, -0.5, 1.2, 0.2]
+    f = json.loads(run("fk", "ur5", "--frame", "tool0", "--json", "--q", *map(str, q)).stdout)["frames"][0]
+    target = [repr(x) for x in f["translation"] + f["quaternion"]]
+    out = json.loads(run("ik", "ur5", "--tip", "tool0", "--all", "--json", "--seed", *map(str, q), "--target", *target).stdout)
+    assert out["solver"].startswith("analytic 6R") and out["status"] == "solved"
+    assert out["count"] == len(out["solutions"]) >= 2
+    np.testing.assert_allclose(out["solutions"][0]["q"], q, atol=1e-9)  # the seed itself comes first
+    dist = [s["distance"] for s in out["solutions"]]
+    assert dist == sorted(dist)
+    for s in out["solutions"]:
+        back = json.loads(run("fk", "ur5", "--frame", "tool0", "--json", "--q", *map(repr, s["q"])).stdout)["frames"][0]
+        np.testing.assert_allclose(back["translation"], f["translation"], atol=1e-9)
+        assert abs(abs(np.dot(back["quaternion"], f["quaternion"])) - 1) < 1e-9
+    text = run("ik", "ur5", "--tip", "tool0", "--all", "--target", *target).stdout
+    assert "solution(s)" in text
+    p = run("ik", "panda", "--tip", "panda_link8", "--all", "--target", "0.4", "0", "0.5", "0", "0", "0", "1", check=False)
+    assert p.returncode != 0 and "closed-form" in p.stderr
