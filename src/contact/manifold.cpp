@@ -2,6 +2,7 @@
 // face (Sutherland and Hodgman 1974, "Reentrant polygon clipping"), as in the box-box routine of
 // ODE and Box2D, and the reduction of a manifold to kMaxPairContacts points that keeps the
 // deepest point and maximises the area of the support polygon (as Bullet's contact cache does).
+#include <algorithm>
 #include <cmath>
 
 #include "sinew/contact/collision.hpp"
@@ -47,7 +48,8 @@ int clip_incident(const Vector3* ref, int nref, const Vector3& n, const Vector3*
     cnt = nout;
     cur = 1 - cur;
   }
-  const double href = n.dot(ref[0]);
+  double href = n.dot(ref[0]);
+  for (int k = 1; k < nref; ++k) href = std::max(href, n.dot(ref[k]));
   int added = 0;
   for (int i = 0; i < cnt; ++i) {
     const Vector3 ps = buf[cur][i] - r_inc * n;  // incident surface point

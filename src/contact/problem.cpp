@@ -8,6 +8,7 @@
 // is nonzero only on k's supporting dofs, so each block costs 9 |dofs(k)| products.
 #include "sinew/contact/problem.hpp"
 
+#include "rows.hpp"
 #include "sinew/dynamics/cholesky.hpp"
 
 namespace sinew::contact {
@@ -34,8 +35,8 @@ const char* solver_type_name(SolverType t) {
 
 namespace {
 
-constexpr int kLemkeMaxContacts = 16;  // Lemke's dense tableau is sized for this many
-constexpr int kLemkeMaxVarsPerContact = 18;  // normal, 16 facet directions, slack
+constexpr int kLemkeMaxContacts = 32;  // Lemke's dense tableau is sized for this many contacts
+constexpr int kLemkeVarsPerContact = 6;  // with Pyramid4: normal, 4 facet directions, slack
 
 int tree_of(const Model& model, int body) {
   return body == 0 || model.supports[body].empty() ? 0 : model.supports[body].front();
@@ -95,14 +96,16 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
   const int m = 3 * max_contacts_, n = model.nv;
   convex.H = MatrixX::Zero(n, n);
   convex.v = convex.g = convex.dir = convex.Mdir = convex.tmp = VectorX::Zero(n);
-  convex.y = convex.dy = convex.lambda = VectorX::Zero(m);
-  pgs.target = pgs.lambda_prev = VectorX::Zero(m);
-  const int nl = std::min(max_contacts_, kLemkeMaxContacts) * kLemkeMaxVarsPerContact;
+  convex.y = convex.dy = convex.lambda = convex.R = convex.c_ref = VectorX::Zero(m);
+  convex.mu = VectorX::Zero(max_contacts_);
+  convex.Hy.assign(max_contacts_, Matrix3::Zero());
+  pgs.target = pgs.c = VectorX::Zero(m);
+  pgs.mu_s = pgs.mu_k = VectorX::Zero(max_contacts_);
+  const int nl = std::min(max_contacts_, kLemkeMaxContacts) * kLemkeVarsPerContact;
   lemke.max_vars = nl;
   lemke.M = MatrixX::Zero(nl, nl);
   lemke.q = lemke.z = VectorX::Zero(nl);
-  lemke.tableau = MatrixX::Zero(nl, 2 * nl + 2);
-  lemke.basis.assign(nl, 0);
+  lemke.lcp = LemkeWorkspace(nl);
 }
 
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
@@ -150,16 +153,12 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
       if (l != k) ws.A.block<3, 3>(3 * l, 3 * k) = Akl.transpose();
     }
   }
+  ws.dv = v;  // scratch: the pre-step velocity as a VectorX
   for (int k = 0; k < nc; ++k) {
-    const int* dk = ws.dofs.data() + 2 * ws.nv * k;
-    Vector3 cf = Vector3::Zero(), c0 = Vector3::Zero();
-    for (int i = 0; i < ws.ndofs[k]; ++i) {
-      cf += ws.J.block<3, 1>(3 * k, dk[i]) * v_free[dk[i]];
-      c0 += ws.J.block<3, 1>(3 * k, dk[i]) * v[dk[i]];
-    }
-    ws.c_free.segment<3>(3 * k) = cf;
-    ws.c.segment<3>(3 * k) = c0;
+    ws.c_free.segment<3>(3 * k) = detail::rows_times(ws, k, ws.v_free);
+    ws.c.segment<3>(3 * k) = detail::rows_times(ws, k, ws.dv);
   }
+  ws.dv.setZero();
   return SolveStatus::Converged;
 }
 

@@ -1,0 +1,84 @@
+// Lemke's complementary pivoting; equations in include/sinew/contact/lcp.hpp (Cottle, Pang and
+// Stone 1992, section 4.4). Tableau rows: w - M z - e z0 = q, i.e. columns [w | z | z0 | rhs].
+// Ratio test with ties broken for z0 (it leaves as soon as it can) and then for the largest pivot.
+#include "sinew/contact/lcp.hpp"
+
+#include <cmath>
+
+namespace sinew::contact {
+
+LemkeWorkspace::LemkeWorkspace(int n) : max_n(n), T(MatrixX::Zero(n, 2 * n + 2)), basis(n, 0) {}
+
+namespace {
+
+void pivot(MatrixX& T, int n, int row, int col) {
+  const int cols = 2 * n + 2;
+  const double p = T(row, col);
+  for (int j = 0; j < cols; ++j) T(row, j) /= p;
+  for (int i = 0; i < n; ++i) {
+    if (i == row) continue;
+    const double f = T(i, col);
+    if (f == 0.0) continue;
+    for (int j = 0; j < cols; ++j) T(i, j) -= f * T(row, j);
+  }
+}
+
+}  // namespace
+
+SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
+                  LemkeWorkspace& ws, int max_pivots) noexcept {
+  const int n = static_cast<int>(q.size());
+  ws.pivots = 0;
+  if (n > ws.max_n || M.rows() != n || M.cols() != n || z.size() != n) return SolveStatus::NumericalFailure;
+  z.setZero();
+  if (n == 0) return SolveStatus::Converged;
+  if (!M.allFinite() || !q.allFinite()) return SolveStatus::NumericalFailure;
+  int r = 0;
+  for (int i = 1; i < n; ++i)
+    if (q[i] < q[r]) r = i;
+  if (q[r] >= 0.0) return SolveStatus::Converged;  // z = 0 solves it
+  // T = [I  -M  -e  q]; only the first n rows and 2 n + 2 columns are used
+  const int z0 = 2 * n, rhs = 2 * n + 1;
+  MatrixX& T = ws.T;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) T(i, j) = i == j ? 1.0 : 0.0;
+    for (int j = 0; j < n; ++j) T(i, n + j) = -M(i, j);
+    T(i, z0) = -1.0;
+    T(i, rhs) = q[i];
+    ws.basis[i] = i;
+  }
+  double scale = 0.0;
+  for (int i = 0; i < n; ++i) scale = std::max(scale, M.row(i).cwiseAbs().maxCoeff());
+  const double tol = 1e-12 * std::max(1.0, scale);
+  pivot(T, n, r, z0);
+  int leaving = ws.basis[r];
+  ws.basis[r] = z0;
+  ws.pivots = 1;
+  while (true) {
+    const int entering = leaving < n ? n + leaving : leaving - n;  // complement of the leaver
+    int row = -1;
+    double best = INFINITY;
+    for (int i = 0; i < n; ++i) {
+      const double a = T(i, entering);
+      if (a <= tol) continue;
+      const double ratio = T(i, rhs) / a;
+      const bool tie = row >= 0 && std::abs(ratio - best) <= 1e-12 * (1.0 + std::abs(best));
+      if (row < 0 || (!tie && ratio < best) ||
+          (tie && ws.basis[row] != z0 && (ws.basis[i] == z0 || a > T(row, entering)))) {
+        row = i;
+        best = ratio;
+      }
+    }
+    if (row < 0) return SolveStatus::Infeasible;  // secondary ray
+    if (++ws.pivots > max_pivots) return SolveStatus::MaxIterations;
+    pivot(T, n, row, entering);
+    leaving = ws.basis[row];
+    ws.basis[row] = entering;
+    if (leaving == z0) break;
+  }
+  for (int i = 0; i < n; ++i)
+    if (ws.basis[i] >= n && ws.basis[i] < 2 * n) z[ws.basis[i] - n] = std::max(0.0, T(i, rhs));
+  return z.allFinite() ? SolveStatus::Converged : SolveStatus::NumericalFailure;
+}
+
+}  // namespace sinew::contact

@@ -1,0 +1,49 @@
+#pragma once
+// Sparse products with the contact Jacobian of a ContactWorkspace: contact k's three rows are
+// nonzero only on its supporting dofs ws.dofs[2 nv k ...] (filled by assemble).
+#include <algorithm>
+
+#include "sinew/contact/problem.hpp"
+
+namespace sinew::contact::detail {
+
+/// J_k x (3 rows of contact k).
+inline Vector3 rows_times(const ContactWorkspace& ws, int k, const VectorX& x) {
+  const int* d = ws.dofs.data() + 2 * ws.nv * k;
+  Vector3 r = Vector3::Zero();
+  for (int i = 0; i < ws.ndofs[k]; ++i) r += ws.J.block<3, 1>(3 * k, d[i]) * x[d[i]];
+  return r;
+}
+
+/// out += J_k^T f.
+inline void add_rows_transpose(const ContactWorkspace& ws, int k, const Vector3& f, VectorX& out) {
+  const int* d = ws.dofs.data() + 2 * ws.nv * k;
+  for (int i = 0; i < ws.ndofs[k]; ++i) out[d[i]] += ws.J.block<3, 1>(3 * k, d[i]).dot(f);
+}
+
+/// ws.dv = M^-1 J^T lambda for the nc contacts.
+inline void impulse_to_velocity(ContactWorkspace& ws) {
+  const int m = 3 * ws.nc;
+  ws.dv.noalias() = ws.MinvJt.leftCols(m) * ws.lambda.head(m);
+}
+
+/// Friction coefficient of contact k this step: kinetic if it was sliding (|c_t| > 1 mm/s at
+/// the start of the step), static otherwise.
+inline double friction_coefficient(const ContactWorkspace& ws, int k) {
+  const ContactPoint& cp = ws.contacts[k];
+  return ws.c.segment<2>(3 * k + 1).norm() > 1e-3 ? cp.mu_kinetic : cp.mu_static;
+}
+
+/// Normal velocity target of the hard-contact LCP solvers, c_n+ >= target:
+///   erp (depth - slop) / dt  (Baumgarte on velocity; a gap, depth < 0, allows approach up to
+///   closing it in one step), and Newton restitution -e c_n- when the approach speed -c_n- (at
+///   the start of the step) exceeds restitution_threshold.
+inline double normal_target(const SolverOptions& o, const ContactWorkspace& ws, int k) {
+  const ContactPoint& cp = ws.contacts[k];
+  double t = cp.depth > o.slop ? o.erp * (cp.depth - o.slop) / ws.dt : (cp.depth < 0.0 ? cp.depth / ws.dt : 0.0);
+  const double cn = ws.c[3 * k];
+  if (cp.restitution > 0.0 && -cn > o.restitution_threshold) t = std::max(t, -cp.restitution * cn);
+  return t;
+}
+
+}  // namespace sinew::contact::detail

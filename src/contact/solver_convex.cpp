@@ -1,0 +1,188 @@
+// Convex soft contact in the manner of MuJoCo (Todorov 2014, "Convex and analytically-invertible
+// dynamics with contacts and constraints", ICRA; MuJoCo documentation, "Computation"), at the
+// velocity level of problem.hpp. The dual problem
+//   min_{lambda in K}  1/2 lambda^T (A + R) lambda + lambda^T (c_free - c_ref)
+// (K the friction cones, R > 0 diagonal) is strictly convex: its solution is unique. We solve
+// its primal, as MuJoCo's Newton solver does:
+//   min_v  f(v) = 1/2 (v - v_free)^T M (v - v_free) + sum_k l_k(J_k v - c_ref_k)
+//   l(y) = max_{lambda in K} (-lambda^T y - 1/2 lambda^T R lambda) = 1/2 |Pi(z)|^2,
+// z = -R^-1/2 y, Pi the projection onto the scaled cone R^1/2 K (a second-order cone with
+// mu~ = mu sqrt(R_t / R_n)); lambda = R^-1/2 Pi(z) and grad l = -lambda. Each contact is in
+// one of three zones: inside the cone (l quadratic), in its polar (separating, l = 0) or
+// between (l = (z_n + mu~ |z_t|)^2 / (2 (1 + mu~^2))). f is C1 and piecewise smooth; Newton's
+// method with the generalised Hessian M + J^T D J (dense Cholesky, nv x nv) and an exact line
+// search (1-D Newton on f' along the direction, bracketed) converges in a few iterations to
+// round-off, whatever the conditioning of R (large impratio).
+//
+// Per contact (MuJoCo's parameters, contact/softness.hpp):
+//   c_ref = c + dt a_ref,  a_ref_n = -B c_n - K d(r) r (r = -depth),  a_ref_t = -B c_t
+//   R_n = (1 - d) / d A_nn,  R_t = R_n / impratio
+// plus the rest stabilisation of SolverOptions::rest_velocity: c_ref += R lambda_prev.
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "rows.hpp"
+#include "sinew/contact/softness.hpp"
+
+namespace sinew::contact {
+
+namespace {
+
+// lambda, cost l and (optionally) the Hessian d^2 l / dy^2 of one contact at y = J_k v - c_ref.
+double cone_eval(const Vector3& y, const Vector3& R, double mu, Vector3& lambda, Matrix3* Hy) {
+  const double sn = 1.0 / std::sqrt(R[0]), st = 1.0 / std::sqrt(R[1]);
+  const double mut = mu * std::sqrt(R[1] / R[0]);
+  const double zn = -sn * y[0];
+  const Eigen::Vector2d zt(-st * y[1], -st * y[2]);
+  const double t = zt.norm();
+  Vector3 ls;  // lambda in scaled coordinates
+  Matrix3 Hz;
+  if (t <= mut * zn) {  // inside the cone: every row active
+    ls << zn, zt;
+    Hz.setIdentity();
+  } else if (mut * t <= -zn) {  // polar cone: separating
+    lambda.setZero();
+    if (Hy) Hy->setZero();
+    return 0.0;
+  } else {  // on the cone's surface
+    const double w = zn + mut * t, s = 1.0 / (1.0 + mut * mut);
+    const Eigen::Vector2d u = zt / t;
+    ls << w * s, mut * w * s * u;
+    if (Hy) {
+      Vector3 gs(1.0, mut * u[0], mut * u[1]);
+      Hz.noalias() = s * gs * gs.transpose();
+      Hz.bottomRightCorner<2, 2>() += s * w * mut / t * (Eigen::Matrix2d::Identity() - u * u.transpose());
+    }
+  }
+  const Vector3 S(sn, st, st);
+  lambda = S.cwiseProduct(ls);
+  if (Hy) *Hy = S.asDiagonal() * Hz * S.asDiagonal();
+  return 0.5 * ls.squaredNorm();
+}
+
+// Per-contact parameters of this step: mu, R, c_ref.
+void prepare(const SolverOptions& o, ContactWorkspace& ws) {
+  ConvexScratch& s = ws.convex;
+  for (int k = 0; k < ws.nc; ++k) {
+    const ContactPoint& cp = ws.contacts[k];
+    const Vector3 c = ws.c.segment<3>(3 * k);
+    const double r = -cp.depth;
+    const double d = impedance(cp.softness, r);
+    const ReferenceGains g = reference_gains(cp.softness, ws.dt);
+    const double Ann = std::max(ws.A(3 * k, 3 * k), 1e-12);
+    const double Rn = (1.0 - d) / d * Ann, Rt = Rn / std::max(o.impratio, 1e-12);
+    s.R.segment<3>(3 * k) << Rn, Rt, Rt;
+    // kinetic friction for a contact that was sliding, static otherwise
+    s.mu[k] = c.tail<2>().norm() > 1e-3 ? cp.mu_kinetic : cp.mu_static;
+    Vector3 ref = c - ws.dt * g.damping * c;
+    ref[0] -= ws.dt * g.stiffness * d * r;
+    if (c.norm() < o.rest_velocity) {  // rest stabilisation (problem.hpp)
+      const Vector3 lp = ws.lambda.segment<3>(3 * k);
+      ref.tail<2>() += Rt * lp.tail<2>();
+      if (cp.softness.time_constant > 0.0) ref[0] += Rn * lp[0];
+    }
+    s.c_ref.segment<3>(3 * k) = ref;
+  }
+}
+
+// y = J v - c_ref, lambda(v) and the primal cost f(v) (Hessians into s.Hy when asked).
+double evaluate(ContactWorkspace& ws, const VectorX& v, bool hessian) {
+  ConvexScratch& s = ws.convex;
+  const MatrixX& M = ws.data->M;
+  s.tmp = v - ws.v_free;
+  s.g.noalias() = M * s.tmp;  // g is scratch here: the Newton loop recomputes it
+  double f = 0.5 * s.tmp.dot(s.g);
+  for (int k = 0; k < ws.nc; ++k) {
+    const Vector3 y = detail::rows_times(ws, k, v) - s.c_ref.segment<3>(3 * k);
+    s.y.segment<3>(3 * k) = y;
+    Vector3 lam;
+    f += cone_eval(y, s.R.segment<3>(3 * k), s.mu[k], lam, hessian ? &s.Hy[k] : nullptr);
+    s.lambda.segment<3>(3 * k) = lam;
+  }
+  return f;
+}
+
+// Exact line search: the root of f'(alpha) along dir, from f'(alpha) = a + alpha b - sum lambda_k . dy_k.
+double line_search(ContactWorkspace& ws, double a, double b) {
+  ConvexScratch& s = ws.convex;
+  double lo = 0.0, hi = INFINITY, alpha = 1.0;
+  const double d0 = std::abs(a);
+  for (int it = 0; it < 60; ++it) {
+    double d1 = a + alpha * b, d2 = b;
+    for (int k = 0; k < ws.nc; ++k) {
+      const Vector3 dy = s.dy.segment<3>(3 * k);
+      const Vector3 y = s.y.segment<3>(3 * k) + alpha * dy;
+      Vector3 lam;
+      Matrix3 H;
+      cone_eval(y, s.R.segment<3>(3 * k), s.mu[k], lam, &H);
+      d1 -= lam.dot(dy);
+      d2 += dy.dot(H * dy);
+    }
+    if (std::abs(d1) <= 1e-14 * d0) break;
+    (d1 < 0.0 ? lo : hi) = alpha;
+    double next = d2 > 0.0 ? alpha - d1 / d2 : INFINITY;
+    if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2.0 * alpha;
+    if (std::abs(next - alpha) <= 1e-15 * alpha) break;
+    alpha = next;
+  }
+  return alpha;
+}
+
+}  // namespace
+
+SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noexcept {
+  ConvexScratch& s = ws.convex;
+  const MatrixX& M = ws.data->M;
+  const int nv = ws.nv;
+  prepare(options, ws);
+  // start from the better of v_free and the warm start v_free + M^-1 J^T lambda_prev
+  s.v = ws.v_free;
+  double f = evaluate(ws, s.v, true);
+  detail::impulse_to_velocity(ws);
+  s.dir = ws.v_free + ws.dv;
+  const double fw = evaluate(ws, s.dir, true);
+  if (fw < f) s.v = s.dir, f = fw;
+  else evaluate(ws, s.v, true);
+  s.tmp.noalias() = M * ws.v_free;
+  const double scale = 1.0 + s.tmp.lpNorm<Eigen::Infinity>();
+  SolveStatus status = SolveStatus::MaxIterations;
+  int it = 0;
+  for (; it < options.max_iterations; ++it) {
+    // gradient M (v - v_free) - J^T lambda and Hessian M + J^T Hy J
+    s.tmp = s.v - ws.v_free;
+    s.g.noalias() = M * s.tmp;
+    s.H = M;
+    for (int k = 0; k < ws.nc; ++k) {
+      detail::add_rows_transpose(ws, k, -s.lambda.segment<3>(3 * k), s.g);
+      const int* d = ws.dofs.data() + 2 * nv * k;
+      const Matrix3& Hk = s.Hy[k];
+      if (Hk.isZero(0.0)) continue;
+      for (int j = 0; j < ws.ndofs[k]; ++j) {
+        const Vector3 HJ = Hk * ws.J.block<3, 1>(3 * k, d[j]);
+        for (int i = 0; i < ws.ndofs[k]; ++i) s.H(d[i], d[j]) += ws.J.block<3, 1>(3 * k, d[i]).dot(HJ);
+      }
+    }
+    ws.residual = s.g.lpNorm<Eigen::Infinity>() / scale;
+    if (ws.residual <= options.tolerance) {
+      status = SolveStatus::Converged;
+      break;
+    }
+    Eigen::LLT<Eigen::Ref<MatrixX>> llt(s.H);
+    if (llt.info() != Eigen::Success) return SolveStatus::NumericalFailure;
+    s.dir = -s.g;
+    llt.solveInPlace(s.dir);
+    s.Mdir.noalias() = M * s.dir;
+    for (int k = 0; k < ws.nc; ++k) s.dy.segment<3>(3 * k) = detail::rows_times(ws, k, s.dir);
+    const double a = s.Mdir.dot(s.v - ws.v_free), b = s.Mdir.dot(s.dir);
+    const double alpha = line_search(ws, a, b);
+    s.v += alpha * s.dir;
+    f = evaluate(ws, s.v, true);
+    if (!std::isfinite(f)) return SolveStatus::NumericalFailure;
+  }
+  ws.iterations = it;
+  ws.lambda.head(3 * ws.nc) = s.lambda.head(3 * ws.nc);
+  detail::impulse_to_velocity(ws);
+  return status;
+}
+
+}  // namespace sinew::contact
