@@ -6,6 +6,7 @@
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/dynamics/rnea.hpp"
 #include "sinew/error.hpp"
+#include "task_frame.hpp"
 
 namespace sinew::control {
 
@@ -20,6 +21,12 @@ JointSpaceController::JointSpaceController(const Model& model, Law law, const Ve
 
 void JointSpaceController::tick(ConstVectorRef q, ConstVectorRef qd, ConstVectorRef q_d, ConstVectorRef qd_d,
                                 ConstVectorRef qdd_d, VectorRef tau) noexcept {
+  law_tick(q, qd, q_d, qd_d, qdd_d, tau);
+  saturated_ = limit_torque_ ? detail::clamp_to_effort_limits(model_, tau) : 0;
+}
+
+void JointSpaceController::law_tick(ConstVectorRef q, ConstVectorRef qd, ConstVectorRef q_d, ConstVectorRef qd_d,
+                                    ConstVectorRef qdd_d, VectorRef tau) noexcept {
   if (law_ == Law::GravityCompensation) {
     tau = generalized_gravity(model_, data_, q);
     return;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "alloc_counter.hpp"
+#include "sinew/control/arm_sim.hpp"
 #include "sinew/control/joint_space.hpp"
 #include "sinew/dynamics/aba.hpp"
 #include "sinew/error.hpp"
@@ -18,18 +19,16 @@ namespace {
 
 Model ur5() { return load_urdf(std::string(SINEW_MODELS_DIR) + "/ur5_robot.urdf"); }
 
-// semi-implicit Euler on ABA: v += dt qdd, q = q (+) dt v
+// semi-implicit Euler on ABA (control::ArmSimulator) with a joint-space external torque
 struct Plant {
-  const Model& m;
-  Data d;
-  VectorX q, v, tau_ext;
-  explicit Plant(const Model& model, const VectorX& q0) : m(model), d(model), q(q0), v(VectorX::Zero(model.nv)), tau_ext(VectorX::Zero(model.nv)) {}
-  void step(const VectorX& tau, double dt) {
-    v += dt * aba(m, d, q, v, tau + tau_ext);
-    VectorX qn(m.nq);
-    integrate(m, q, dt * v, qn);
-    q = qn;
+  control::ArmSimulator sim;
+  VectorX tau_ext;
+  Plant(const Model& model, const VectorX& q0, double dt = 1e-3) : sim(model, dt), tau_ext(VectorX::Zero(model.nv)) {
+    sim.reset(q0, VectorX::Zero(model.nv));
   }
+  const VectorX& q() const { return sim.q(); }
+  const VectorX& v() const { return sim.v(); }
+  void step(const VectorX& tau) { sim.step(tau + tau_ext); }
 };
 
 TEST(JointSpace, ComputedTorqueGivesTheDesignedErrorDynamics) {
@@ -39,17 +38,17 @@ TEST(JointSpace, ComputedTorqueGivesTheDesignedErrorDynamics) {
   VectorX q0(6), qd(6);
   q0 << 0.1, -1.0, 1.2, -0.4, 1.0, 0.3;
   qd << 0.4, -0.7, 0.9, 0.1, 1.3, -0.2;
-  Plant p(m, q0);
+  const double dt = 1e-4, T = 0.5;
+  Plant p(m, q0, dt);
   const VectorX zero = VectorX::Zero(m.nv);
   VectorX tau(m.nv);
-  const double dt = 1e-4, T = 0.5;
   for (int k = 0; k < static_cast<int>(T / dt); ++k) {
-    c.tick(p.q, p.v, qd, zero, zero, tau);
-    p.step(tau, dt);
+    c.tick(p.q(), p.v(), qd, zero, zero, tau);
+    p.step(tau);
   }
   // critically damped: e(t) = e0 (1 + w t) exp(-w t), every joint independently
   const double expected = (1 + w * T) * std::exp(-w * T);
-  for (int i = 0; i < m.nv; ++i) EXPECT_NEAR((qd[i] - p.q[i]) / (qd[i] - q0[i]), expected, 0.02 * expected) << i;
+  for (int i = 0; i < m.nv; ++i) EXPECT_NEAR((qd[i] - p.q()[i]) / (qd[i] - q0[i]), expected, 0.02 * expected) << i;
 }
 
 TEST(JointSpace, ImpedanceDeflectsByTheComplianceAndGravityCompensationHolds) {
@@ -63,17 +62,17 @@ TEST(JointSpace, ImpedanceDeflectsByTheComplianceAndGravityCompensationHolds) {
   const VectorX zero = VectorX::Zero(m.nv);
   VectorX tau(m.nv);
   for (int k = 0; k < 8000; ++k) {
-    c.tick(p.q, p.v, q0, zero, zero, tau);
-    p.step(tau, 1e-3);
+    c.tick(p.q(), p.v(), q0, zero, zero, tau);
+    p.step(tau);
   }
-  for (int i = 0; i < m.nv; ++i) EXPECT_NEAR(p.q[i] - q0[i], p.tau_ext[i] / K[i], 0.01 * std::abs(p.tau_ext[i] / K[i])) << i;
+  for (int i = 0; i < m.nv; ++i) EXPECT_NEAR(p.q()[i] - q0[i], p.tau_ext[i] / K[i], 0.01 * std::abs(p.tau_ext[i] / K[i])) << i;
   JointSpaceController g(m, JointSpaceController::Law::GravityCompensation, zero, zero);
   Plant still(m, q0);
   for (int k = 0; k < 1000; ++k) {
-    g.tick(still.q, still.v, q0, zero, zero, tau);
-    still.step(tau, 1e-3);
+    g.tick(still.q(), still.v(), q0, zero, zero, tau);
+    still.step(tau);
   }
-  EXPECT_LT((still.q - q0).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((still.q() - q0).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(JointSpace, TickDoesNotAllocateAndBadGainsAreRefused) {

@@ -27,6 +27,7 @@ TEST(OperationalSpace, TaskIsDecoupledAndNullSpaceTorqueIsInvisible) {
   const Model m = load_urdf(std::string(SINEW_MODELS_DIR) + "/panda.urdf");
   const int ee = m.frame_id("panda_link8");
   OperationalSpaceController osc(m, ee, Vector6::Constant(100.0), Vector6::Constant(20.0));
+  osc.set_torque_limits(false);  // exactness of the law; the random states ask beyond the panda's limits
   std::uint64_t seed = 4;
   for (int s = 0; s < 10; ++s) {
     const VectorX q = random_configuration(m, 60 + s);
