@@ -1,0 +1,125 @@
+#pragma once
+// Time-stepping simulator with contacts (DESIGN.md "Layers": sim; never calls a controller).
+//
+// One Euler step (contact/problem.hpp gives the calling sequence), from (q, v) at time t:
+//   kinematics, joint Jacobians, M = crba(q) (armature included), h = nle(q, v)
+//   f = tau_user + actuators(u, q, v) + springs + soft limits - damping v - friction(v) - h
+//   D = diag(-df/dv) of the diagonal terms (damping, actuator kd, smoothed friction, limits)
+//   M' = M + dt D, factorised                                        (implicit in damping)
+//   v_free = v + dt M'^-1 f
+//   contacts = detect(q); assemble(J, A = J M'^-1 J^T, c, c_free); lambda = solve()
+//   v+ = v_free + M'^-1 J^T lambda,   q+ = q (+) dt v+                (semi-implicit Euler)
+// RK4 and Implicit (sim/scene.hpp) are for contact-free scenes; the constructor refuses them on
+// a scene with colliding geoms.
+//
+// Deterministic: the same scene, state and inputs give bit-identical trajectories (no threads,
+// no time-dependent state, fixed summation order). No allocation inside step() or run().
+// Divergence stops the run: a non-finite q or v, a mass matrix that does not factorise, a
+// contact solver failure, more contacts than the capacity, or the energy of a passive scene
+// growing beyond SimOptions::energy_growth. The status then names the step and the reason, and
+// further steps do nothing.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/LU>
+
+#include "sinew/contact/collision.hpp"
+#include "sinew/contact/problem.hpp"
+#include "sinew/model/data.hpp"
+#include "sinew/sim/scene.hpp"
+
+namespace sinew::sim {
+
+enum class Status : std::uint8_t {
+  Running,          ///< every step so far was fine
+  NonFinite,        ///< NaN or infinity in q or v
+  MassMatrix,       ///< M + dt D is not positive definite
+  EnergyGrowth,     ///< a passive scene gained energy beyond the bound
+  SolverFailure,    ///< the contact solver returned Infeasible or NumericalFailure
+  TooManyContacts,  ///< more contacts than SimOptions::max_contacts
+};
+const char* status_name(Status s);
+
+class Simulator {
+ public:
+  /// Copies the scene; throws ModelError when it is invalid or asks RK4 / Implicit with contacts.
+  explicit Simulator(Scene scene);
+
+  const Scene& scene() const { return scene_; }
+  const Model& model() const { return scene_.model; }
+  const SimOptions& options() const { return scene_.options; }
+  /// Back to the scene's initial state, t = 0, status Running, controls and torques zero.
+  void reset();
+  /// Sets the state (throws ArgumentError on wrong sizes); the status is cleared.
+  void set_state(ConstVectorRef q, ConstVectorRef v, double t = 0.0);
+  /// Contact solver choice (between steps).
+  void set_solver(const contact::SolverOptions& options) { scene_.options.solver = options; }
+
+  /// One control per actuator (clamped to its range when applied).
+  VectorX& controls() { return ctrl_; }
+  /// Extra generalised force on every dof (nv), added to the actuators', held until changed.
+  VectorX& joint_torque() { return tau_user_; }
+
+  Status step() noexcept;
+  /// Sets the controls, then steps.
+  Status step(ConstVectorRef ctrl) noexcept;
+  /// Steps until time t + duration (rounded to whole steps) or a failure.
+  Status run(double duration) noexcept;
+
+  const VectorX& q() const { return q_; }
+  const VectorX& v() const { return v_; }
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  Status status() const { return status_; }
+  /// "running" or e.g. "non-finite state at step 1234 (t = 1.234 s)".
+  std::string status_message() const;
+
+  /// Contacts of the last step, and their impulses (normal, t1, t2 in each contact's frame).
+  int ncontacts() const { return nc_; }
+  std::span<const contact::ContactPoint> contacts() const { return {contacts_.data(), static_cast<std::size_t>(nc_)}; }
+  /// World-frame force of contact k over the last step, frame * lambda_k / dt (on geom b).
+  Vector3 contact_force(int k) const;
+  /// Largest penetration depth seen since reset (0 without contacts).
+  double max_penetration() const { return max_penetration_; }
+  /// Sum of contacts over all steps since reset (mean = total / steps).
+  long total_contacts() const { return total_contacts_; }
+
+  /// Kinetic + potential (gravity) + joint-spring energy at the current state.
+  double energy();
+  /// World pose and world-frame velocity (linear of the body origin, angular) of scene body b.
+  void body_state(int b, SE3& pose, Vector3& linear, Vector3& angular);
+
+  Data& data() { return data_; }
+  const contact::ContactWorkspace& contact_workspace() const { return ws_; }
+
+ private:
+  void applied_forces(ConstVectorRef q, ConstVectorRef v) noexcept;  // f_ (without -h), D_
+  Status step_euler() noexcept;
+  Status step_rk4() noexcept;
+  Status step_implicit() noexcept;
+  Status fail(Status s) noexcept;
+  bool passive() const noexcept;
+
+  Scene scene_;
+  Data data_;
+  contact::CollisionWorld world_;
+  contact::ContactWorkspace ws_;
+  std::vector<contact::ContactPoint> contacts_;
+  bool collide_ = false;
+  VectorX q_, v_, ctrl_, tau_user_;
+  VectorX f_, D_, v_free_, dv_, q_next_, limit_mass_;
+  VectorX rk_q_, rk_v_, rk_kq_, rk_kv_, rk_sum_q_, rk_sum_v_;  // RK4 stages
+  MatrixX A_;                        // Implicit: M + dt (dh/dv + D)
+  Eigen::PartialPivLU<MatrixX> lu_;
+  std::vector<std::pair<int, int>> scalar_dofs_;  // (dof, q index) of 1-dof joints
+  double t_ = 0.0;
+  long steps_ = 0, failed_step_ = -1, total_contacts_ = 0;
+  int nc_ = 0;
+  double max_penetration_ = 0.0, energy0_ = 0.0, energy_bound_ = 0.0;
+  Status status_ = Status::Running;
+  contact::SolveStatus solve_status_ = contact::SolveStatus::Converged;
+};
+
+}  // namespace sinew::sim

@@ -1,0 +1,305 @@
+// The time-stepping simulator (include/sinew/sim/simulator.hpp): one step of semi-implicit Euler
+// with contacts (Stewart and Trinkle 1996; Anitescu and Potra 1997; the contact problem of
+// contact/problem.hpp), and RK4 / implicit-in-velocity steps for contact-free scenes.
+#include "sinew/sim/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "sinew/dynamics/aba.hpp"
+#include "sinew/dynamics/cholesky.hpp"
+#include "sinew/dynamics/crba.hpp"
+#include "sinew/dynamics/energy.hpp"
+#include "sinew/dynamics/rnea.hpp"
+#include "sinew/dynamics/rnea_derivatives.hpp"
+#include "sinew/error.hpp"
+#include "sinew/kinematics/forward.hpp"
+#include "sinew/kinematics/jacobian.hpp"
+
+namespace sinew::sim {
+
+const char* status_name(Status s) {
+  switch (s) {
+    case Status::Running: return "running";
+    case Status::NonFinite: return "non-finite state";
+    case Status::MassMatrix: return "mass matrix not positive definite";
+    case Status::EnergyGrowth: return "energy growth";
+    case Status::SolverFailure: return "contact solver failure";
+    case Status::TooManyContacts: return "too many contacts";
+  }
+  return "?";
+}
+
+namespace {
+int nonzero_or(int n, int fallback) { return n > 0 ? n : fallback; }
+}  // namespace
+
+Simulator::Simulator(Scene scene)
+    : scene_((scene.validate(), std::move(scene))),
+      data_(scene_.model),
+      world_(scene_.model, scene_.geoms, scene_.meshes, nonzero_or(scene_.options.max_contacts, 1), scene_.filter_parent),
+      ws_(scene_.model, scene_.options.max_contacts) {
+  const Model& m = scene_.model;
+  for (const auto& [a, b] : scene_.excluded_bodies) world_.exclude_body_pair(a, b);
+  if (scene_.options.contacts)
+    for (int i = 0; i < world_.ngeoms() && !collide_; ++i)
+      for (int j = i + 1; j < world_.ngeoms() && !collide_; ++j) collide_ = world_.may_collide(i, j);
+  if (collide_ && scene_.options.integrator != Integrator::Euler)
+    throw ModelError(scene_.source.empty() ? scene_.name : scene_.source, "options",
+                     std::string("the ") + integrator_name(scene_.options.integrator) +
+                         " integrator is for contact-free scenes; this one has colliding geoms (use euler)");
+  contacts_.resize(static_cast<std::size_t>(scene_.options.max_contacts));
+  for (int i = 1; i < m.njoints(); ++i) {
+    const JointModel& j = m.joints[static_cast<std::size_t>(i)];
+    if (j.nv == 1 && j.nq == 1) scalar_dofs_.emplace_back(j.idx_v, j.idx_q);
+  }
+  const int nv = m.nv, nq = m.nq;
+  ctrl_ = VectorX::Zero(static_cast<Eigen::Index>(scene_.actuators.size()));
+  tau_user_ = VectorX::Zero(nv);
+  f_.resize(nv), D_.resize(nv), v_free_.resize(nv), dv_.resize(nv), q_next_.resize(nq);
+  rk_q_.resize(nq), rk_v_.resize(nv), rk_kq_.resize(nv), rk_kv_.resize(nv), rk_sum_q_.resize(nv), rk_sum_v_.resize(nv);
+  A_.resize(nv, nv);
+  lu_ = Eigen::PartialPivLU<MatrixX>(nv);
+  // soft joint limits act on the joint's diagonal mass at the initial configuration
+  limit_mass_ = crba(m, data_, scene_.q0).diagonal();
+  reset();
+}
+
+void Simulator::reset() {
+  q_ = scene_.q0;
+  v_ = scene_.v0;
+  ctrl_.setZero();
+  tau_user_.setZero();
+  t_ = 0.0;
+  steps_ = 0, failed_step_ = -1, total_contacts_ = 0, nc_ = 0;
+  max_penetration_ = 0.0;
+  status_ = Status::Running;
+  ws_.nc = 0, ws_.nc_prev = 0;
+  energy0_ = energy();
+  energy_bound_ = scene_.options.energy_growth *
+                  (std::abs(energy0_) + scene_.model.total_mass() * scene_.model.gravity.linear.norm() * 1.0);
+}
+
+void Simulator::set_state(ConstVectorRef q, ConstVectorRef v, double t) {
+  scene_.model.check_q(q.size());
+  scene_.model.check_v(v.size(), "v");
+  q_ = q, v_ = v, t_ = t;
+  status_ = Status::Running, failed_step_ = -1;
+  energy0_ = energy();
+}
+
+bool Simulator::passive() const noexcept { return scene_.actuators.empty() && tau_user_.isZero(0.0); }
+
+Status Simulator::fail(Status s) noexcept {
+  status_ = s;
+  failed_step_ = steps_ + 1;
+  return s;
+}
+
+std::string Simulator::status_message() const {
+  if (status_ == Status::Running) return "running";
+  char buf[200];
+  std::snprintf(buf, sizeof(buf), "%s at step %ld (t = %.6g s)", status_name(status_), failed_step_,
+                static_cast<double>(failed_step_) * scene_.options.dt);
+  std::string s = buf;
+  if (status_ == Status::SolverFailure) s += std::string(": ") + contact::solve_status_name(solve_status_);
+  if (status_ == Status::EnergyGrowth) s += ": a passive scene gained more energy than SimOptions::energy_growth allows";
+  return s;
+}
+
+// f_ = tau_user + actuators + springs + soft limits - damping v - friction(v) (h not included);
+// D_ = the diagonal of -df/dv for the implicit treatment of those terms.
+void Simulator::applied_forces(ConstVectorRef q, ConstVectorRef v) noexcept {
+  const Model& m = scene_.model;
+  const SimOptions& o = scene_.options;
+  f_ = tau_user_;
+  f_.noalias() -= m.damping.cwiseProduct(v);
+  D_ = m.damping;
+  const double vs = o.friction_smoothing;
+  for (int i = 0; i < m.nv; ++i) {
+    const double fc = m.friction[i];
+    if (fc == 0.0) continue;
+    const double th = std::tanh(v[i] / vs);
+    f_[i] -= fc * th;
+    D_[i] += fc / vs * (1.0 - th * th);
+  }
+  const double k_lim = 1.0 / (o.limit_time_constant * o.limit_time_constant * o.limit_damping_ratio * o.limit_damping_ratio);
+  const double b_lim = 2.0 / o.limit_time_constant;
+  for (const auto& [dof, iq] : scalar_dofs_) {
+    f_[dof] -= scene_.stiffness[dof] * (q[iq] - scene_.q_spring[iq]);
+    if (!o.joint_limits) continue;
+    const double lo = m.lower_position_limit[iq], hi = m.upper_position_limit[iq];
+    double a = 0.0;  // reference acceleration pushing back into the range
+    if (q[iq] > hi) a = std::min(0.0, -k_lim * (q[iq] - hi) - b_lim * v[dof]);
+    else if (q[iq] < lo) a = std::max(0.0, k_lim * (lo - q[iq]) - b_lim * v[dof]);
+    if (a != 0.0) {
+      f_[dof] += limit_mass_[dof] * a;
+      D_[dof] += limit_mass_[dof] * b_lim;
+    }
+  }
+  for (std::size_t i = 0; i < scene_.actuators.size(); ++i) {
+    const Actuator& a = scene_.actuators[i];
+    const double u = std::clamp(ctrl_[static_cast<Eigen::Index>(i)], a.ctrl_min, a.ctrl_max);
+    const double x = a.gear * q[a.idx_q], xd = a.gear * v[a.dof];
+    double f = 0.0, df = 0.0;  // force and -df/d(xd)
+    switch (a.type) {
+      case Actuator::Type::Torque: f = u; break;
+      case Actuator::Type::Position: f = a.kp * (u - x) - a.kd * xd, df = a.kd; break;
+      case Actuator::Type::Velocity: f = a.kd * (u - xd), df = a.kd; break;
+    }
+    const double fc = std::clamp(f, a.force_min, a.force_max);
+    f_[a.dof] += a.gear * fc;
+    if (fc == f) D_[a.dof] += a.gear * a.gear * df;
+  }
+}
+
+Status Simulator::step(ConstVectorRef ctrl) noexcept {
+  ctrl_ = ctrl;
+  return step();
+}
+
+Status Simulator::step() noexcept {
+  if (status_ != Status::Running) return status_;
+  Status s = Status::Running;
+  switch (scene_.options.integrator) {
+    case Integrator::Euler: s = step_euler(); break;
+    case Integrator::RK4: s = step_rk4(); break;
+    case Integrator::Implicit: s = step_implicit(); break;
+  }
+  if (s != Status::Running) return s;
+  if (!q_next_.allFinite() || !v_.allFinite()) return fail(Status::NonFinite);
+  q_ = q_next_;
+  t_ += scene_.options.dt;
+  ++steps_;
+  if (scene_.options.energy_growth > 0 && steps_ % 10 == 0 && passive() && energy() - energy0_ > energy_bound_) {
+    failed_step_ = steps_;
+    status_ = Status::EnergyGrowth;
+    return status_;
+  }
+  return Status::Running;
+}
+
+// Semi-implicit Euler with contacts; leaves v+ in v_ and q+ in q_next_.
+Status Simulator::step_euler() noexcept {
+  const Model& m = scene_.model;
+  const double dt = scene_.options.dt;
+  compute_joint_jacobians(m, data_, q_);
+  crba(m, data_, q_);
+  nonlinear_effects(m, data_, q_, v_);
+  applied_forces(q_, v_);
+  f_ -= data_.nle;
+  data_.M.diagonal().noalias() += dt * D_;
+  if (!factorize_mass_matrix(m, data_)) return fail(Status::MassMatrix);
+  dv_ = dt * f_;
+  solve_mass_matrix(data_, dv_);
+  v_free_ = v_ + dv_;
+  nc_ = 0;
+  if (collide_) {
+    nc_ = world_.detect(m, data_, contacts_);
+    if (world_.overflowed()) return fail(Status::TooManyContacts);
+    total_contacts_ += nc_;
+    for (int k = 0; k < nc_; ++k) max_penetration_ = std::max(max_penetration_, contacts_[static_cast<std::size_t>(k)].depth);
+  }
+  if (nc_ > 0) {
+#ifdef SINEW_SIM_HAVE_SOLVERS
+    const std::span<const contact::ContactPoint> cs(contacts_.data(), static_cast<std::size_t>(nc_));
+    contact::SolveStatus st = contact::assemble(m, data_, cs, v_, v_free_, dt, ws_);
+    if (st == contact::SolveStatus::Converged) st = contact::solve(scene_.options.solver, ws_);
+    solve_status_ = st;
+    if (st == contact::SolveStatus::TooManyContacts) return fail(Status::TooManyContacts);
+    if (st != contact::SolveStatus::Converged && st != contact::SolveStatus::MaxIterations) return fail(Status::SolverFailure);
+    v_free_ += ws_.dv;
+#else
+    solve_status_ = contact::SolveStatus::NumericalFailure;
+    return fail(Status::SolverFailure);  // this build has no contact solvers
+#endif
+  }
+  v_ = v_free_;
+  dv_ = dt * v_;
+  integrate(m, q_, dv_, q_next_);
+  return Status::Running;
+}
+
+// Classical RK4 on (q, v) with ABA; configuration stages by integrate() from q with the stage
+// velocity (exact for scalar joints; first-order in the Lie-group correction otherwise, as MuJoCo).
+Status Simulator::step_rk4() noexcept {
+  const Model& m = scene_.model;
+  const double dt = scene_.options.dt;
+  static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0}, w[4] = {1.0, 2.0, 2.0, 1.0};
+  rk_sum_q_.setZero(), rk_sum_v_.setZero();
+  rk_kq_.setZero(), rk_kv_.setZero();
+  for (int s = 0; s < 4; ++s) {
+    dv_ = (c[s] * dt) * rk_kq_;
+    integrate(m, q_, dv_, rk_q_);
+    rk_v_ = v_ + (c[s] * dt) * rk_kv_;
+    applied_forces(rk_q_, rk_v_);
+    rk_kv_ = aba(m, data_, rk_q_, rk_v_, f_);
+    rk_kq_ = rk_v_;
+    rk_sum_q_ += w[s] * rk_kq_;
+    rk_sum_v_ += w[s] * rk_kv_;
+  }
+  dv_ = (dt / 6.0) * rk_sum_q_;
+  integrate(m, q_, dv_, q_next_);
+  v_ += (dt / 6.0) * rk_sum_v_;
+  nc_ = 0;
+  return Status::Running;
+}
+
+// Implicit in velocity: (M + dt (dh/dv + D)) (v+ - v) = dt f, then q+ = q (+) dt v+.
+Status Simulator::step_implicit() noexcept {
+  const Model& m = scene_.model;
+  const double dt = scene_.options.dt;
+  crba(m, data_, q_);
+  dv_.setZero();
+  rnea_derivatives(m, data_, q_, v_, dv_);  // dtau_dv = dh/dv (independent of a)
+  nonlinear_effects(m, data_, q_, v_);
+  applied_forces(q_, v_);
+  f_ -= data_.nle;
+  A_ = data_.M;
+  A_.noalias() += dt * data_.dtau_dv;
+  A_.diagonal().noalias() += dt * D_;
+  lu_.compute(A_);
+  dv_ = dt * f_;
+  v_free_ = lu_.solve(dv_);
+  if (!v_free_.allFinite()) return fail(Status::MassMatrix);
+  v_ += v_free_;
+  dv_ = dt * v_;
+  integrate(m, q_, dv_, q_next_);
+  nc_ = 0;
+  return Status::Running;
+}
+
+Status Simulator::run(double duration) noexcept {
+  const long n = std::lround(duration / scene_.options.dt);
+  for (long k = 0; k < n; ++k)
+    if (step() != Status::Running) break;
+  return status_;
+}
+
+Vector3 Simulator::contact_force(int k) const {
+  const auto& c = contacts_[static_cast<std::size_t>(k)];
+  return c.frame * ws_.lambda.segment<3>(3 * k) / scene_.options.dt;
+}
+
+double Simulator::energy() {
+  const Model& m = scene_.model;
+  double e = kinetic_energy(m, data_, q_, v_) + potential_energy(m, data_, q_);
+  for (const auto& [dof, iq] : scalar_dofs_) {
+    const double d = q_[iq] - scene_.q_spring[iq];
+    e += 0.5 * scene_.stiffness[dof] * d * d;
+  }
+  return e;
+}
+
+void Simulator::body_state(int b, SE3& pose, Vector3& linear, Vector3& angular) {
+  const Model& m = scene_.model;
+  forward_kinematics(m, data_, q_, v_);
+  const int f = scene_.body_frames[static_cast<std::size_t>(b)];
+  pose = update_frame_placement(m, data_, f);
+  const Motion vel = frame_velocity(m, data_, f, ReferenceFrame::LocalWorldAligned);
+  linear = vel.linear;
+  angular = vel.angular;
+}
+
+}  // namespace sinew::sim
