@@ -169,7 +169,7 @@ int CollisionWorld::detect(std::span<const SE3> oMi, std::span<ContactPoint> out
       if (!allowed_[static_cast<std::size_t>(ip) * ng + static_cast<std::size_t>(ig)]) continue;
       const double margin = std::max(geoms_[static_cast<std::size_t>(ip)].margin, geoms_[static_cast<std::size_t>(ig)].margin);
       if (nz.dot(pose_[static_cast<std::size_t>(ig)].translation - o) - radius_[static_cast<std::size_t>(ig)] >= margin) continue;
-      n = narrow(ip, ig, out, n, cap);
+      n = narrow(std::min(ip, ig), std::max(ip, ig), out, n, cap);
       if (overflow_) return n;
     }
   }
