@@ -11,6 +11,8 @@
 
 namespace sinew::python {
 
+void bind_interaction(pybind11::module_& c);  // python/bind_interaction.cpp: task-space impedance, admittance, ...
+
 namespace {
 using namespace sinew::control;
 py::array_t<double> array(const std::vector<double>& v) { return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data()); }
@@ -245,7 +247,14 @@ void bind_control(py::module_& m) {
          py::arg("tau0") = py::none())
       .def_property_readonly("commanded_acceleration", [](const OperationalSpaceController& ctl) {
         return Vector6(ctl.commanded_acceleration());
-      });
+      })
+      .def("set_torque_limits", &OperationalSpaceController::set_torque_limits, py::arg("on"))
+      .def_property_readonly("saturated", &OperationalSpaceController::saturated)
+      .def("reset", &OperationalSpaceController::reset);
+  js.def("set_torque_limits", &JointSpaceController::set_torque_limits, py::arg("on"))
+      .def_property_readonly("saturated", &JointSpaceController::saturated)
+      .def("reset", &JointSpaceController::reset);
+  bind_interaction(c);
 }
 
 }  // namespace sinew::python

@@ -1,5 +1,6 @@
 """sinew.control from Python: the worked single-joint example, PID, tuning, trajectories, FOC."""
 import math
+import os as _os
 
 import numpy as np
 import pytest
@@ -114,3 +115,46 @@ def test_operational_space_controller_decouples():
     sinew.forward_kinematics(m, d, q, z, qdd)
     a = sinew.frame_classical_acceleration(m, d, "tool0", sinew.ReferenceFrame.LOCAL_WORLD_ALIGNED)
     np.testing.assert_allclose(a, [0.5, 0, 0, 0, 0, 0], atol=1e-8)
+
+
+def test_task_impedance_deflects_by_force_over_stiffness_in_the_arm_simulator():
+    m = sinew.load_urdf(_os.path.join(_os.environ.get("SINEW_MODELS_DIR", "models"), "ur5_robot.urdf"))
+    q0 = np.array([0.1, -1.0, 1.2, -0.4, 1.0, 0.3])
+    d = sinew.Data(m)
+    sinew.forward_kinematics(m, d, q0)
+    goal = sinew.frame_placement(m, d, "tool0")
+    K = np.array([500.0, 800, 1000, 40, 50, 60])
+    ctl = sinew.control.TaskImpedanceController(
+        m, "tool0", sinew.control.TaskImpedanceController.Form.JACOBIAN_TRANSPOSE, sinew.control.Impedance(K, critical=True))
+    sim = sinew.control.ArmSimulator(m, 1e-3)
+    sim.reset(q0, np.zeros(6))
+    F = np.array([10.0, -5, 8, 0.5, -0.3, 0.2])
+    sim.set_external_wrench(m, "tool0", F)
+    ref = sinew.control.TaskReference(goal)
+    for _ in range(3000):
+        sim.step(ctl.tick(m, sim.q, sim.v, ref))
+    assert ctl.saturated == 0
+    # the controller's error is p_d - p (and log3(R_d R^T)): minus the deflection F / K
+    np.testing.assert_allclose(-ctl.error, F / K, rtol=0.01)
+    with pytest.raises(ValueError):
+        ctl.set_gains(sinew.control.Impedance(-K))
+
+
+def test_critical_damping_matrix_and_admittance_and_hand_guiding():
+    D = sinew.control.critical_damping(np.diag([2.0, 3.0]), np.diag([50.0, 12.0]))
+    np.testing.assert_allclose(D, np.diag([2 * np.sqrt(100.0), 2 * np.sqrt(36.0)]), rtol=1e-12)
+    adm = sinew.control.Admittance(sinew.control.AdmittanceParams(np.ones(6), np.full(6, 20.0), np.full(6, 100.0)), 1e-3)
+    for _ in range(5000):
+        adm.tick(np.full(6, 2.0))
+    np.testing.assert_allclose(adm.offset, np.full(6, 0.02), rtol=1e-6)
+    h = sinew.control.HandGuiding()
+    assert h.tick(5.0, 1e-3).K[0] == 0.0
+    assert h.state == sinew.control.HandGuiding.State.GUIDING
+    for _ in range(500):
+        h.tick(0.0, 1e-3)
+    assert h.state == sinew.control.HandGuiding.State.RETURNING
+    s = sinew.control.ImpedanceSchedule.peg_in_hole()
+    s.set_phase(sinew.control.TaskPhase.STEADY_CONTACT)
+    for _ in range(300):
+        g = s.tick(1e-3)
+    np.testing.assert_array_equal(g.K, [1500, 1500, 30, 5, 5, 5])
