@@ -1,0 +1,374 @@
+// Scenario tests of SCENARIOS.md sections 1-4 on the whole simulator (MJCF file -> Scene ->
+// Simulator: collision, assembly, solver, Euler), one test per contact solver where the scenario
+// applies, with the suggested pass thresholds and the measured quantities defined as there.
+// MuJoCo runs the same file with the same protocol in the same test: its figure must be the
+// table's to 1 % (so the protocol and the measurement are the table's), then sinew's is judged
+// against the threshold.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <functional>
+
+#include "sinew/sim/mjcf.hpp"
+#include "sinew/sim/simulator.hpp"
+
+namespace sinew::sim {
+namespace {
+
+const std::string kScenes = std::string(SINEW_MODELS_DIR) + "/scenes/";
+using contact::SolverType;
+
+// Least-squares slope of y(x).
+double slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) sx += x[i], sy += y[i], sxx += x[i] * x[i], sxy += x[i] * y[i];
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+// State of one free body, from sinew or MuJoCo.
+struct BodySample {
+  Vector3 p, v;
+  Matrix3 R;
+};
+
+// A scenario run: `sample(body)` after every step.
+struct Runner {
+  virtual ~Runner() = default;
+  virtual bool step() = 0;  // false: the run stopped
+  virtual BodySample body(int b) = 0;
+  virtual void set_linear_velocity(int b, const Vector3& v) = 0;
+  virtual double dt() const = 0;
+};
+
+struct SinewRunner : Runner {
+  Simulator sim;
+  explicit SinewRunner(Scene s) : sim(std::move(s)) {}
+  bool step() override {
+    const Status st = sim.step();
+    EXPECT_EQ(st, Status::Running) << sim.status_message();
+    return st == Status::Running;
+  }
+  BodySample body(int b) override {
+    BodySample s;
+    SE3 X;
+    Vector3 w;
+    sim.body_state(b, X, s.v, w);
+    s.p = X.translation, s.R = X.rotation;
+    return s;
+  }
+  void set_linear_velocity(int b, const Vector3& v) override {
+    // keep the angular velocity, replace the linear one (world frame)
+    SE3 X;
+    Vector3 lin, ang;
+    sim.body_state(b, X, lin, ang);
+    Scene s = sim.scene();
+    s.q0 = sim.q(), s.v0 = sim.v();
+    s.set_body_velocity(s.body_names[static_cast<std::size_t>(b)], v, ang);
+    sim.set_state(sim.q(), s.v0, sim.time());
+  }
+  double dt() const override { return sim.options().dt; }
+};
+
+struct MujocoRunner : Runner {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  explicit MujocoRunner(const std::string& path, const std::function<void(mjModel*)>& edit = {}) {
+    char err[1000] = "";
+    m = mj_loadXML(path.c_str(), nullptr, err, sizeof(err));
+    EXPECT_TRUE(m) << err;
+    if (edit) edit(m);
+    d = mj_makeData(m);
+  }
+  ~MujocoRunner() override {
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  }
+  bool step() override {
+    mj_step(m, d);
+    return true;
+  }
+  BodySample body(int b) override {
+    BodySample s;
+    const int mb = b + 1, dof = m->body_dofadr[mb];
+    mj_kinematics(m, d);
+    s.p = Vector3(d->xpos[3 * mb], d->xpos[3 * mb + 1], d->xpos[3 * mb + 2]);
+    s.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * mb);
+    s.v = Vector3(d->qvel[dof], d->qvel[dof + 1], d->qvel[dof + 2]);  // free joint: world linear velocity
+    return s;
+  }
+  void set_linear_velocity(int b, const Vector3& v) override {
+    const int dof = m->body_dofadr[b + 1];
+    for (int c = 0; c < 3; ++c) d->qvel[dof + c] = v[c];
+  }
+  double dt() const override { return m->opt.timestep; }
+};
+
+Scene scene_for(const std::string& file, SolverType type) {
+  Scene s = load_mjcf(kScenes + file);
+  s.options.solver.type = type;
+  if (type == SolverType::Lemke) s.options.solver.cone = contact::ConeType::Pyramid4;
+  return s;
+}
+
+std::string solver_name(const testing::TestParamInfo<SolverType>& info) { return contact::solver_type_name(info.param); }
+const auto kAllSolvers = testing::Values(SolverType::Convex, SolverType::PGS, SolverType::Lemke);
+
+double tilt(const Matrix3& R) { return std::acos(std::clamp(R(2, 2), -1.0, 1.0)); }
+
+// ---- 1. sliding box --------------------------------------------------------------------------
+
+struct Slide {
+  double decel = 0, t_stop01 = -1, t_stop001 = -1, d_stop = -1, d_end = 0, drift = 0, pitch = 0, settle_pen = 0;
+};
+
+Slide slide(Runner& r) {
+  Slide s;
+  for (int k = 0; k < 500; ++k) r.step();  // settle 0.5 s
+  const BodySample b0 = r.body(0);
+  s.settle_pen = 0.05 - b0.p.z();
+  r.set_linear_velocity(0, Vector3(2.0, b0.v.y(), b0.v.z()));
+  std::vector<double> ts, vs;
+  double v_prev = 2.0, x_prev = 0.0;
+  const double dt = r.dt();
+  for (int k = 1; k <= 2000; ++k) {
+    if (!r.step()) break;
+    const BodySample b = r.body(0);
+    const double t = k * dt, vx = b.v.x(), x = b.p.x() - b0.p.x();
+    if (vx >= 0.2 && vx <= 1.8) ts.push_back(t), vs.push_back(vx);
+    if (s.t_stop01 < 0 && vx < 0.01) s.t_stop01 = t - dt * (0.01 - vx) / (v_prev - vx);
+    if (s.t_stop001 < 0 && vx < 1e-3) {
+      const double u = (v_prev - 1e-3) / (v_prev - vx);  // fraction of the step at which v = 1e-3
+      s.t_stop001 = t - dt + u * dt;
+      s.d_stop = x_prev + u * (x - x_prev);
+    }
+    s.drift = std::max(s.drift, std::abs(b.p.y() - b0.p.y()));
+    s.pitch = std::max(s.pitch, tilt(b.R));
+    v_prev = vx, x_prev = x, s.d_end = x;
+  }
+  s.decel = -slope(ts, vs);
+  return s;
+}
+
+TEST(SlidingBoxMujoco, MatchesTheTable) {
+  MujocoRunner mj(kScenes + "sliding_box.xml");
+  const Slide s = slide(mj);
+  std::printf("[ mujoco ] decel %.4f t(0.01) %.5f t(1e-3) %.5f d_stop %.5f pitch %.2e\n", s.decel, s.t_stop01, s.t_stop001,
+              s.d_stop, s.pitch);
+  EXPECT_NEAR(s.decel, 4.8977, 0.01 * 4.8977);
+  EXPECT_NEAR(s.t_stop01, 0.41422, 0.01 * 0.41422);
+  EXPECT_NEAR(s.d_stop, 0.40710, 0.01 * 0.40710);
+}
+
+class SlidingBox : public testing::TestWithParam<SolverType> {};
+TEST_P(SlidingBox, Thresholds) {
+  SinewRunner r(scene_for("sliding_box.xml", GetParam()));
+  const Slide s = slide(r);
+  std::printf("[ %s ] decel %.5f t(0.01) %.5f t(1e-3) %.5f d_stop %.5f d(2 s) %.5f drift %.1e pitch %.2e settle pen %.2e\n",
+              contact::solver_type_name(GetParam()), s.decel, s.t_stop01, s.t_stop001, s.d_stop, s.d_end, s.drift,
+              s.pitch, s.settle_pen);
+  EXPECT_NEAR(s.decel, 4.905, 0.01 * 4.905);
+  EXPECT_NEAR(s.d_stop, 0.4077, 0.01 * 0.4077);
+  EXPECT_NEAR(s.t_stop01, 0.4057, 0.03 * 0.4057);
+  EXPECT_LT(s.drift, 1e-6);
+  EXPECT_LT(s.pitch, 0.03);
+}
+INSTANTIATE_TEST_SUITE_P(Solvers, SlidingBox, kAllSolvers, solver_name);
+
+// ---- 2. incline stick / slip -----------------------------------------------------------------
+
+struct Incline {
+  double s5 = 0, s1 = 0, v_end = 0, accel = 0;
+};
+
+Incline incline(Runner& r, double theta) {
+  const Vector3 u(std::cos(theta), 0, -std::sin(theta));
+  const Vector3 p0 = r.body(0).p;
+  Incline in;
+  std::vector<double> ts, vs;
+  for (int k = 1; k <= 5000; ++k) {
+    if (!r.step()) break;
+    const BodySample b = r.body(0);
+    const double t = k * r.dt(), s = (b.p - p0).dot(u), vs_ = b.v.dot(u);
+    if (t >= 0.5 - 1e-9 && t <= 3.0 + 1e-9) ts.push_back(t), vs.push_back(vs_);
+    if (k == 1000) in.s1 = s;
+    in.s5 = s, in.v_end = vs_;
+  }
+  in.accel = slope(ts, vs);
+  return in;
+}
+
+constexpr double kDeg = M_PI / 180.0;
+
+TEST(InclineMujoco, MatchesTheTable) {
+  MujocoRunner mj25(kScenes + "incline_25.xml"), mj30(kScenes + "incline_30.xml");
+  const Incline a = incline(mj25, 25 * kDeg), b = incline(mj30, 30 * kDeg);
+  std::printf("[ mujoco ] 25 deg drift %.3e creep %.2e m/s; 30 deg a %.5f s(5) %.4f\n", a.s5, (a.s5 - a.s1) / 4, b.accel, b.s5);
+  EXPECT_NEAR(a.s5, 2.51e-2, 0.01 * 2.51e-2);
+  EXPECT_NEAR(b.accel, 0.65794, 0.01 * 0.65794);
+  EXPECT_NEAR(b.s5, 8.2173, 0.01 * 8.2173);
+}
+
+class Incline25 : public testing::TestWithParam<SolverType> {};
+TEST_P(Incline25, Sticks) {
+  SinewRunner r(scene_for("incline_25.xml", GetParam()));
+  const Incline in = incline(r, 25 * kDeg);
+  std::printf("[ %s ] 25 deg: drift %.3e m, creep 1-5 s %.3e m/s, v(5 s) %.2e\n", contact::solver_type_name(GetParam()),
+              in.s5, (in.s5 - in.s1) / 4, in.v_end);
+  EXPECT_LE(std::abs(in.s5), 1e-3);
+  EXPECT_LE(std::abs(in.s5 - in.s1) / 4, 1e-4);
+}
+INSTANTIATE_TEST_SUITE_P(Solvers, Incline25, kAllSolvers, solver_name);
+
+class Incline30 : public testing::TestWithParam<SolverType> {};
+TEST_P(Incline30, SlipsAtTheCoulombAcceleration) {
+  SinewRunner r(scene_for("incline_30.xml", GetParam()));
+  const Incline in = incline(r, 30 * kDeg);
+  std::printf("[ %s ] 30 deg: a %.5f m/s^2, s(5 s) %.4f m\n", contact::solver_type_name(GetParam()), in.accel, in.s5);
+  EXPECT_NEAR(in.accel, 0.65715, 0.02 * 0.65715);
+  EXPECT_NEAR(in.s5, 8.2143, 0.01 * 8.2143);
+}
+INSTANTIATE_TEST_SUITE_P(Solvers, Incline30, kAllSolvers, solver_name);
+
+// ---- 3. bouncing ball ------------------------------------------------------------------------
+
+// Rebound heights h_n: the sampled apex of z - r after bounce n.
+std::vector<double> bounces(Runner& r, int n_max = 3) {
+  std::vector<double> h;
+  double z_prev = 1.0, vz_prev = 0.0;
+  bool hit = false;
+  for (int k = 1; k <= 6000 && static_cast<int>(h.size()) < n_max; ++k) {
+    if (!r.step()) break;
+    const BodySample b = r.body(0);
+    const double z = b.p.z() - 0.05, vz = b.v.z();
+    if (z < 0.01) hit = true;
+    if (hit && vz_prev > 0 && vz <= 0) {
+      h.push_back(std::max(z, z_prev));
+      hit = false;
+    }
+    z_prev = z, vz_prev = vz;
+  }
+  return h;
+}
+
+void expect_no_energy_gain(const std::vector<double>& h) {
+  double prev = 1.0;
+  for (double x : h) {
+    EXPECT_LE(x, 1.01 * prev);
+    prev = x;
+  }
+}
+
+// Convex solver: MuJoCo-style solref. e1 within 0.03 of MuJoCo's on the same file and solref.
+class BouncingBallSolref : public testing::TestWithParam<std::pair<double, double>> {};
+TEST_P(BouncingBallSolref, MatchesMujocosRestitution) {
+  const auto [tc, zeta] = GetParam();
+  MujocoRunner mj(kScenes + "bouncing_ball.xml", [&](mjModel* m) {
+    for (int g = 0; g < m->ngeom; ++g) m->geom_solref[2 * g] = tc, m->geom_solref[2 * g + 1] = zeta;
+  });
+  Scene s = scene_for("bouncing_ball.xml", SolverType::Convex);
+  for (auto& g : s.geoms) g.material.softness.time_constant = tc, g.material.softness.damping_ratio = zeta;
+  SinewRunner r(s);
+  const std::vector<double> hm = bounces(mj), hs = bounces(r);
+  ASSERT_GE(hm.size(), 1u);
+  ASSERT_GE(hs.size(), 1u);
+  const double e1m = std::sqrt(hm[0] / 1.0), e1s = std::sqrt(hs[0] / 1.0);
+  std::printf("[ solref (%g, %g) ] MuJoCo h1 %.4f e1 %.3f; sinew h1 %.4f e1 %.3f%s\n", tc, zeta, hm[0], e1m, hs[0], e1s,
+              hs.size() > 1 ? (" h2 " + std::to_string(hs[1])).c_str() : "");
+  EXPECT_NEAR(e1s, e1m, 0.03);
+  expect_no_energy_gain(hs);
+}
+INSTANTIATE_TEST_SUITE_P(Solref, BouncingBallSolref,
+                         testing::Values(std::make_pair(0.02, 0.2), std::make_pair(0.02, 0.1), std::make_pair(-1e5, -63.25)),
+                         [](const auto& info) { return "row" + std::to_string(info.index); });
+
+TEST(BouncingBallMujoco, MatchesTheTable) {
+  MujocoRunner mj(kScenes + "bouncing_ball.xml", [](mjModel* m) {
+    for (int g = 0; g < m->ngeom; ++g) m->geom_solref[2 * g] = 0.02, m->geom_solref[2 * g + 1] = 0.1;
+  });
+  const std::vector<double> h = bounces(mj);
+  ASSERT_GE(h.size(), 2u);
+  EXPECT_NEAR(h[0], 0.6365, 0.01 * 0.6365);
+  EXPECT_NEAR(h[1], 0.3395, 0.01 * 0.3395);
+}
+
+// LCP solvers: Newton restitution e on the ball.
+class BouncingBallRestitution : public testing::TestWithParam<std::tuple<SolverType, double>> {};
+TEST_P(BouncingBallRestitution, ReboundsWithE) {
+  const auto [type, e] = GetParam();
+  Scene s = scene_for("bouncing_ball.xml", type);
+  s.geoms[static_cast<std::size_t>(s.find_geom("ball"))].material.restitution = e;
+  SinewRunner r(s);
+  const std::vector<double> h = bounces(r);
+  std::printf("[ %s e = %.1f ] h:", contact::solver_type_name(type), e);
+  for (double x : h) std::printf(" %.4f", x);
+  std::printf("\n");
+  if (e == 0.0) {
+    EXPECT_TRUE(h.empty() || h[0] < 1e-3);
+    return;
+  }
+  ASSERT_GE(h.size(), 2u);
+  EXPECT_NEAR(std::sqrt(h[0] / 1.0), e, 0.02);
+  EXPECT_NEAR(std::sqrt(h[1] / h[0]), e, 0.02);
+  expect_no_energy_gain(h);
+}
+INSTANTIATE_TEST_SUITE_P(Lcp, BouncingBallRestitution,
+                         testing::Combine(testing::Values(SolverType::PGS, SolverType::Lemke), testing::Values(0.0, 0.5, 0.8)),
+                         [](const auto& info) {
+                           return std::string(contact::solver_type_name(std::get<0>(info.param))) + "_e" +
+                                  std::to_string(static_cast<int>(10 * std::get<1>(info.param)));
+                         });
+
+// ---- 4. resting box and stack ----------------------------------------------------------------
+
+class RestingBox : public testing::TestWithParam<SolverType> {};
+TEST_P(RestingBox, StaysPut) {
+  SinewRunner r(scene_for("resting_box.xml", GetParam()));
+  const Vector3 p0 = r.body(0).p;
+  double lo = 1, hi = -1, drift = 0, tilt_max = 0;
+  for (int k = 1; k <= 10000; ++k) {
+    if (!r.step()) break;
+    const BodySample b = r.body(0);
+    if (k > 9000) lo = std::min(lo, 0.05 - b.p.z()), hi = std::max(hi, 0.05 - b.p.z());
+    drift = std::max(drift, (b.p - p0).head<2>().norm());
+    tilt_max = std::max(tilt_max, tilt(b.R));
+  }
+  const double pen = 0.05 - r.body(0).p.z();
+  std::printf("[ %s ] penetration %.3e (range %.1e), drift %.1e, tilt %.1e\n", contact::solver_type_name(GetParam()), pen,
+              hi - lo, drift, tilt_max);
+  EXPECT_LE(std::abs(pen), 2e-4);
+  EXPECT_LE(hi - lo, 1e-6);
+  EXPECT_LE(drift, 1e-6);
+  EXPECT_LE(tilt_max, 1e-4);
+}
+INSTANTIATE_TEST_SUITE_P(Solvers, RestingBox, kAllSolvers, solver_name);
+
+class Stack5 : public testing::TestWithParam<SolverType> {};
+TEST_P(Stack5, Holds) {
+  SinewRunner r(scene_for("stack5.xml", GetParam()));
+  std::vector<Vector3> p0;
+  for (int b = 0; b < 5; ++b) p0.push_back(r.body(b).p);
+  double drift = 0, tilt_max = 0;
+  for (int k = 1; k <= 10000; ++k) {
+    if (!r.step()) break;
+    if (k % 10) continue;
+    for (int b = 0; b < 5; ++b) {
+      const BodySample s = r.body(b);
+      drift = std::max(drift, (s.p - p0[static_cast<std::size_t>(b)]).head<2>().norm());
+      tilt_max = std::max(tilt_max, tilt(s.R));
+    }
+  }
+  const double bottom = 0.05 - r.body(0).p.z(), drop = p0[4].z() - r.body(4).p.z();
+  std::printf("[ %s ] bottom penetration %.2e, top drop %.2e, drift %.1e, tilt %.1e, max |v| %.1e\n",
+              contact::solver_type_name(GetParam()), bottom, drop, drift, tilt_max,
+              static_cast<SinewRunner&>(r).sim.v().cwiseAbs().maxCoeff());
+  EXPECT_LE(drift, 1e-4);
+  EXPECT_LE(tilt_max, 1e-3);
+  EXPECT_LE(std::abs(drop), 1e-3);
+  for (int b = 0; b < 5; ++b) EXPECT_NEAR(r.body(b).p.z(), p0[static_cast<std::size_t>(b)].z(), 2e-3) << "box " << b;
+}
+INSTANTIATE_TEST_SUITE_P(Solvers, Stack5, kAllSolvers, solver_name);
+
+}  // namespace
+}  // namespace sinew::sim
