@@ -11,3 +11,6 @@ set_target_properties(sinew_contact PROPERTIES VERSION ${PROJECT_VERSION} SOVERS
 install(TARGETS sinew_contact EXPORT sinewTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# contact problem and solvers (assemble, convex soft contact, PGS, Lemke) and the softness mapping
+target_sources(sinew_contact PRIVATE problem.cpp solver_convex.cpp solver_pgs.cpp solver_lemke.cpp lcp.cpp
+  softness.cpp)

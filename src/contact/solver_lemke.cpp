@@ -41,13 +41,19 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
     G(1, 1 + i) = std::cos(a), G(2, 1 + i) = std::sin(a);
   }
   const auto Gk = G.leftCols(N + 1);
+  Eigen::Matrix<double, 3, 17> AG;
   auto M = s.M.topLeftCorner(n, n);
   M.setZero();
+  // a contact set with more contacts than the bodies have dofs (a box on four corners) makes
+  // the LCP degenerate; a compliance eps (1e-9 of A's diagonal, 1e-12 m/s at 1 mN s) removes it
+  const double eps = 1e-9 * ws.A.diagonal().head(3 * nc).maxCoeff();
   for (int k = 0; k < nc; ++k) {
     for (int l = 0; l < nc; ++l) {
-      const Matrix3 Akl = ws.A.block<3, 3>(3 * k, 3 * l);
+      Matrix3 Akl = ws.A.block<3, 3>(3 * k, 3 * l);
+      if (k == l) Akl.diagonal().array() += eps;
       if (Akl.isZero(0.0)) continue;
-      M.block(k * nk, l * nk, N + 1, N + 1).noalias() = Gk.transpose() * (Akl * Gk).eval();
+      AG.leftCols(N + 1).noalias() = Akl.lazyProduct(Gk);
+      M.block(k * nk, l * nk, N + 1, N + 1).noalias() = Gk.transpose().lazyProduct(AG.leftCols(N + 1));
     }
     const int g = k * nk + N + 1;
     for (int i = 0; i < N; ++i) M(k * nk + 1 + i, g) = 1.0, M(g, k * nk + 1 + i) = -1.0;
@@ -55,12 +61,12 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
     auto q = s.q.segment(k * nk, nk);
     const Vector3 cf = ws.c_free.segment<3>(3 * k);
     q[0] = cf[0] - detail::normal_target(options, ws, k);
-    q.segment(1, N).noalias() = Gk.rightCols(N).transpose() * cf.tail<2>();
+    q.segment(1, N).noalias() = G.block(1, 1, 2, N).transpose().lazyProduct(cf.tail<2>());
     q[N + 1] = 0.0;
   }
   const SolveStatus status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, std::max(10 * n, options.max_iterations));
   ws.iterations = s.lcp.pivots;
-  for (int k = 0; k < nc; ++k) ws.lambda.segment<3>(3 * k).noalias() = Gk * s.z.segment(k * nk, N + 1);
+  for (int k = 0; k < nc; ++k) ws.lambda.segment<3>(3 * k).noalias() = Gk.lazyProduct(s.z.segment(k * nk, N + 1));
   // residual: largest complementarity product of the LCP
   double res = 0.0;
   for (int i = 0; i < n; ++i) res = std::max(res, std::abs(s.z[i] * (M.row(i).dot(s.z.head(n)) + s.q[i])));

@@ -6,18 +6,28 @@
 //   M (v+ - v) = dt (tau - h(q, v)) + J^T lambda        =>  v+ = v_free + M^-1 J^T lambda
 //   c = J v+ = c_free + A lambda,  A = J M^-1 J^T (Delassus operator),  c_free = J v_free
 // with lambda (3 per contact: normal, t1, t2) an impulse over the step. Each solver adds its
-// own complementarity or convex model on (lambda, c).
+// own complementarity or convex model on (lambda, c):
+//   Convex  (contact/solver_convex.cpp)  MuJoCo's soft contact (Todorov 2014), primal Newton
+//   PGS     (contact/solver_pgs.cpp)     LCP by projected Gauss-Seidel on 3x3 contact blocks
+//   Lemke   (contact/solver_lemke.cpp)   Stewart-Trinkle pyramidal LCP by Lemke's method
 //
 // Calling sequence of the simulator, per step, after ContactWorkspace ws(model, max_contacts):
 //   forward_kinematics(q), compute_joint_jacobians, crba + factorize_mass_matrix   (into data)
 //   v_free = v + dt M^-1 (tau - h)
-//   assemble(model, data, contacts, v_free, dt, ws)       J, A, c_free, per-contact parameters
+//   assemble(model, data, contacts, v, v_free, dt, ws)    J, A, c, c_free, per-contact parameters
 //   status = solve(options, ws)                           ws.lambda, ws.dv = M^-1 J^T lambda
 //   v+ = v_free + ws.dv
+// The pre-step velocity v is needed by the convex solver: its reference acceleration
+// a_ref = -b c - k r damps the contact velocity c = J v at the start of the step (as MuJoCo).
+// The overload without v takes v = v_free; that is exact for the LCP solvers (they only use v
+// for the approach speed of restitution, one step of gravity off) but not for Convex.
 // Nothing here allocates once ws exists; more contacts than max_contacts give TooManyContacts.
 #include <span>
+#include <vector>
 
+#include "sinew/contact/lcp.hpp"
 #include "sinew/contact/types.hpp"
+#include "sinew/model/configuration.hpp"
 #include "sinew/model/data.hpp"
 
 namespace sinew::contact {
@@ -31,9 +41,54 @@ const char* solver_type_name(SolverType t);
 
 struct SolverOptions {
   SolverType type = SolverType::Convex;
-  ConeType cone = ConeType::Elliptic;
-  int max_iterations = 100;
+  ConeType cone = ConeType::Elliptic;  ///< Lemke always uses a pyramid (Pyramid4 if Elliptic)
+  int max_iterations = 100;            ///< Newton iterations (Convex); Lemke: 10 n pivots at most
   double tolerance = 1e-10;
+  // ---- Convex ----
+  /// Ratio of the normal to the friction regulariser, R_t = R_n / impratio (MuJoCo's impratio,
+  /// default 1 there). Soft friction creeps at v = R_t f_t / b when it should stick (SCENARIOS.md
+  /// section 2); 1000 brings the 25-degree creep of a box to ~1e-6 m/s (MuJoCo: 5e-3 m/s).
+  double impratio = 1000.0;
+  /// Rest stabilisation. MuJoCo's soft contact leaks a fraction (1 - d) of the unconstrained
+  /// acceleration, so a resting body sinks until the reference spring carries the leak, and the
+  /// loads of a stack add up (MuJoCo elliptic: 3.7 mm at the top of five boxes, SCENARIOS.md 4).
+  /// For a contact with a time-constant softness (solref > 0) whose velocity |c| at the start of
+  /// the step is below rest_velocity, the regulariser is centred on the last step's impulse,
+  /// R (lambda - lambda_prev) (a proximal point step): transients (impacts, the bounce table)
+  /// are MuJoCo's, the equilibrium is that of the hard constraint a = a_ref (no sinking, no
+  /// creep). Stiffness / damping softness (solref < 0, e.g. from physical units, softness.hpp)
+  /// keeps its static deflection. 0 turns it off (MuJoCo's model exactly).
+  double rest_velocity = 1e-2;  ///< m/s
+  // ---- PGS and Lemke (hard contact) ----
+  /// Penetration correction (Baumgarte on velocity): the normal velocity target is
+  /// c_n >= erp * (depth - slop) / dt, so a fraction erp of the penetration beyond `slop` is
+  /// removed per step; restitution target c_n >= -e c_n^- when the approach speed exceeds
+  /// restitution_threshold.
+  double erp = 0.2, slop = 1e-5;
+  double restitution_threshold = 0.05;  ///< m/s
+  double sor = 1.0;                     ///< PGS over-relaxation factor in (0, 2)
+  int max_sweeps = 2000;                ///< PGS: Gauss-Seidel sweeps at most
+};
+
+/// Scratch space of the solvers, sized by ContactWorkspace (one struct per solver).
+struct ConvexScratch {
+  MatrixX H;                 ///< nv x nv Newton matrix M + J^T D J, factorised in place
+  VectorX v, g, dir, Mdir, y, dy, tmp;  ///< nv or 3 max_contacts
+  VectorX lambda;            ///< 3 max_contacts
+  VectorX R, c_ref;          ///< 3 max_contacts: regulariser and reference velocity per row
+  VectorX mu;                ///< max_contacts: friction coefficient used this step
+  std::vector<Matrix3> Hy;   ///< max_contacts: cone Hessians in contact velocity space
+};
+struct PgsScratch {
+  VectorX target;            ///< 3 max_contacts: normal velocity target per contact (row 3k)
+  VectorX c;                 ///< 3 max_contacts: c_free + A lambda during the sweeps
+  VectorX mu_s, mu_k;        ///< max_contacts
+};
+struct LemkeScratch {
+  int max_vars = 0;          ///< LCP size capacity: 6 per contact (Pyramid4) for up to 32 contacts
+  MatrixX M;                 ///< the LCP matrix (w = M z + q)
+  VectorX q, z;
+  LemkeWorkspace lcp;
 };
 
 struct ContactWorkspace {
@@ -44,21 +99,45 @@ struct ContactWorkspace {
   MatrixX J;               ///< 3 max_contacts x nv; the first 3 nc rows are used
   MatrixX MinvJt;          ///< nv x 3 max_contacts: M^-1 J^T
   MatrixX A;               ///< 3 max_contacts square: Delassus operator J M^-1 J^T
+  VectorX c;               ///< J v, the contact velocity at the start of the step
   VectorX c_free;          ///< J v_free
   VectorX lambda;          ///< solution impulses (3 nc used), warm start of the next step
   VectorX dv;              ///< nv: M^-1 J^T lambda
   std::vector<ContactPoint> contacts;  ///< copy of the step's contacts (capacity max_contacts)
   int iterations = 0;      ///< of the last solve
   double residual = 0.0;   ///< of the last solve, solver-specific measure
-  // solver-private scratch space lives in the solvers' own structs, sized here too
+  // ---- filled by assemble ----
+  const Data* data = nullptr;  ///< the Data of the last assemble (Convex uses data.M)
+  std::vector<int> dofs;   ///< per contact k: its supporting dofs (of both bodies) at [2 nv k, ...)
+  std::vector<int> ndofs;  ///< per contact: how many
+  std::vector<int> tree_a, tree_b;        ///< root joint of each body's tree (0: the world)
+  VectorX v_free;                         ///< nv
+  // ---- warm start: last step's contacts by geom pair ----
+  int nc_prev = 0;
+  std::vector<ContactPoint> contacts_prev;
+  VectorX lambda_prev;
+  // ---- solvers ----
+  ConvexScratch convex;
+  PgsScratch pgs;
+  LemkeScratch lemke;
 };
 
-/// Fills J, MinvJt, A and c_free for the contacts (data must hold the joint Jacobians at q and
-/// the factor of M at q). Returns TooManyContacts (and leaves nc = 0) when they do not fit.
+/// Fills J, MinvJt, A, c and c_free for the contacts (data must hold the joint Jacobians at q,
+/// data.M and its factor at q) and the warm start lambda (the last step's impulse of the
+/// nearest contact of the same geom pair, zero for new contacts). Returns TooManyContacts (and
+/// leaves nc = 0) when they do not fit.
+SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
+                     ConstVectorRef v, ConstVectorRef v_free, double dt, ContactWorkspace& ws) noexcept;
+/// Same with v = v_free (see the top of this file: not for the convex solver).
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
                      ConstVectorRef v_free, double dt, ContactWorkspace& ws) noexcept;
 
 /// Solves the assembled problem with the chosen solver; fills ws.lambda and ws.dv.
 SolveStatus solve(const SolverOptions& options, ContactWorkspace& ws) noexcept;
+
+/// The solvers one by one (what solve() dispatches to).
+SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noexcept;
+SolveStatus solve_pgs(const SolverOptions& options, ContactWorkspace& ws) noexcept;
+SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noexcept;
 
 }  // namespace sinew::contact

@@ -1,0 +1,29 @@
+#pragma once
+// Lemke's complementary pivoting method for the linear complementarity problem LCP(M, q):
+//   find z >= 0 with w = M z + q >= 0 and z^T w = 0
+// (Lemke 1965; Cottle, Pang and Stone 1992, "The Linear Complementarity Problem", section 4.4).
+// With the covering vector e = 1 and the artificial variable z0, the almost-complementary path
+// from (z = 0, z0 = -min q) either drives z0 out of the basis (a solution) or ends on a
+// secondary ray, which for a copositive-plus M (contact LCPs are) proves the LCP infeasible.
+// The tableau is preallocated: no allocation in lemke().
+#include <vector>
+
+#include "sinew/contact/types.hpp"
+
+namespace sinew::contact {
+
+struct LemkeWorkspace {
+  explicit LemkeWorkspace(int max_n = 0);
+  int max_n = 0;
+  MatrixX T;               ///< max_n x (2 max_n + 2): [I  -M  -e  q] after pivoting
+  std::vector<int> basis;  ///< basic variable of each row: w_i = i, z_i = n + i, z0 = 2 n
+  int pivots = 0;          ///< of the last solve
+};
+
+/// Solves LCP(M, q) (n = q.size() <= ws.max_n) into z. Returns Converged, Infeasible (ray
+/// termination), MaxIterations (more than max_pivots pivots) or NumericalFailure (sizes,
+/// non-finite data); z is zero unless Converged.
+SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
+                  LemkeWorkspace& ws, int max_pivots) noexcept;
+
+}  // namespace sinew::contact
