@@ -48,6 +48,7 @@ if(SINEW_SANITIZE)
   target_link_options(sinew_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+add_subdirectory(web)  # sinew_web (page bundles); before src/ so src/report knows where they go
 add_subdirectory(src)
 add_subdirectory(bench/qp)
 if(SINEW_BUILD_TESTS OR SINEW_BUILD_BENCH)

@@ -17,12 +17,20 @@ PACKAGES=(
   rt-tests iproute2
   # fuzzing (libFuzzer with ASan/UBSan)
   clang libclang-rt-14-dev
+  # the browser test of the report and replay pages (headless, driven by playwright-core from npm)
+  chromium chromium-driver
 )
 
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+
+# node and npm bundle the report and replay pages (web/); a machine may have its own Node.js (whose
+# package conflicts with Debian's npm), so Debian's are installed only when there is no node or npm.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  missing+=(nodejs npm)
+fi
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "bootstrap: all ${#PACKAGES[@]} packages present"

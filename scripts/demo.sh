@@ -5,6 +5,7 @@ cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/sinew-ccache}
 bash scripts/build.sh sinew_cli
+bash scripts/web.sh  # npm ci in web/ (when the lock changed) and the report / replay page bundles
 SINEW=${SINEW_BUILD_DIR:-build}/apps/sinew
 say() { printf '\n\033[1m== %s\033[0m\n$ %s\n' "$1" "$2"; }
 
@@ -22,5 +23,8 @@ say "Torques that hold the UR5 there against gravity, and its mass matrix" "sine
 say "Back from the tool pose to joint angles (inverse kinematics, joint limits respected)" \
     "sinew ik ur5 --tip tool0 --target 0.47489 0.10922 0.41951 0.4998 0.5002 0.5002 0.4998"
 "$SINEW" ik ur5 --tip tool0 --target 0.47489 0.10922 0.41951 0.4998 0.5002 0.5002 0.4998 --tolerance 1e-4
+say "A sample run written as an HTML report and a 3-D replay (open them in a browser)" \
+    "sinew report-example --out sinew-out"
+"$SINEW" report-example --out sinew-out || echo "(the pages need the bundles of scripts/web.sh: node and npm)"
 echo
 echo "Next: scripts/test.sh runs every test; 'build/apps/sinew bench kin panda' times sinew against KDL and MuJoCo."

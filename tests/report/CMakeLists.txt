@@ -1,0 +1,2 @@
+find_package(nlohmann_json REQUIRED)
+sinew_add_test(test_report test_report.cpp test_replay.cpp LIBS sinew_report nlohmann_json::nlohmann_json)

@@ -1,0 +1,154 @@
+// Browser test of the report and replay pages (issue 8): runs `sinew report-example` into the build
+// tree, opens both pages from file:// URLs in Debian's headless Chromium (playwright-core), and fails
+// on any console error, page error or network request that is not a file (all are blocked), on blank
+// plots or a blank 3-D view, when play does not advance the time read-out, or when moving the slider
+// changes neither the time nor the picture. Screenshots go to --screenshots. Exit 77 (ctest skip)
+// only when /usr/bin/chromium is absent.
+//   node browser_test.mjs --sinew PATH --web WEB_DIR --out DIR --screenshots DIR
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { join, resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
+
+const CHROMIUM = '/usr/bin/chromium';
+const args = Object.fromEntries(process.argv.slice(2).reduce((acc, a, i, all) => {
+  if (a.startsWith('--')) acc.push([a.slice(2), all[i + 1]]);
+  return acc;
+}, []));
+for (const k of ['sinew', 'web', 'out', 'screenshots'])
+  if (!args[k]) { console.error(`browser_test: missing --${k}`); process.exit(2); }
+if (!existsSync(CHROMIUM)) {
+  console.log(`browser_test: SKIPPED, ${CHROMIUM} is absent (Debian packages chromium and chromium-driver)`);
+  process.exit(77);
+}
+
+let failures = 0;
+const check = (ok, what) => {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures++;
+};
+
+// Fills the output directory with report.html and replay.html.
+execFileSync(args.sinew, ['report-example', '--out', args.out], { stdio: 'inherit' });
+mkdirSync(args.screenshots, { recursive: true });
+
+const require = createRequire(join(resolve(args.web), 'package.json'));
+const { chromium } = require('playwright-core');
+const browser = await chromium.launch({
+  executablePath: CHROMIUM,
+  headless: true,
+  // WebGL without a GPU: SwiftShader through ANGLE (Debian's chromium needs it asked for explicitly)
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+    '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+});
+const context = await browser.newContext({ viewport: { width: 1200, height: 900 } });
+const errors = [], offline = [];
+const local = (url) => /^(file|data|blob|about):/.test(url);
+await context.route('**/*', (route) => {
+  const url = route.request().url();
+  if (local(url)) return route.continue();
+  offline.push(url);
+  return route.abort();
+});
+
+async function open(name) {
+  const page = await context.newPage();
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(`${name}: console: ${m.text()}`); });
+  page.on('pageerror', (e) => errors.push(`${name}: page error: ${e.message}`));
+  page.on('request', (r) => { if (!local(r.url())) offline.push(r.url()); });
+  await page.goto(pathToFileURL(join(resolve(args.out), name)).href);
+  return page;
+}
+
+// Pixels of a canvas (drawn over white) that differ from the background (its top-left pixel) by more
+// than 24 in a channel, or with `match` (a list of [r, g, b]), that are within 40 of one of them.
+// cells: a coarse signature (sums over 16 x 16 cells) to compare two renderings.
+const pixelsJs = ({ sel, match }) => {
+  const src = document.querySelector(sel);
+  const c = document.createElement('canvas');
+  c.width = src.width, c.height = src.height;
+  const ctx = c.getContext('2d');
+  ctx.fillStyle = '#fff';
+  ctx.fillRect(0, 0, c.width, c.height);
+  ctx.drawImage(src, 0, 0);
+  const d = ctx.getImageData(0, 0, c.width, c.height).data;
+  const refs = match ?? [[d[0], d[1], d[2]]];
+  let count = 0;
+  const cells = new Array(256).fill(0);
+  for (let y = 0; y < c.height; y++) for (let x = 0; x < c.width; x++) {
+    const i = 4 * (y * c.width + x);
+    const dist = Math.min(...refs.map((r) => Math.max(Math.abs(d[i] - r[0]), Math.abs(d[i + 1] - r[1]), Math.abs(d[i + 2] - r[2]))));
+    if (match ? dist <= 40 : dist > 24) count++;
+    cells[16 * Math.floor((16 * y) / c.height) + Math.floor((16 * x) / c.width)] += d[i] + d[i + 1] + d[i + 2];
+  }
+  return { count, total: c.width * c.height, cells };
+};
+
+// the guard itself: a request to the network is blocked and recorded
+{
+  const page = await context.newPage();
+  await page.evaluate(() => fetch('http://sinew.invalid/x').catch(() => {}));
+  check(offline.length > 0, 'a network request from a page is caught by the guard');
+  offline.length = 0;
+  await page.close();
+}
+
+// report
+{
+  const page = await open('report.html');
+  await page.waitForFunction(() => window.sinewReport && window.sinewReport.ready, null, { timeout: 30000 });
+  const n = await page.evaluate(() => document.querySelectorAll('.sinew-plot canvas').length);
+  check(n === 3, `report: 3 plot canvases (found ${n})`);
+  // series are drawn in the palette colours of web/src/common.js, the first six here
+  const colours = ['#4e79a7', '#f28e2b', '#e15759', '#76b7b2', '#59a14f', '#edc948']
+    .map((h) => [1, 3, 5].map((k) => parseInt(h.slice(k, k + 2), 16)));
+  await page.evaluate(() => document.querySelectorAll('.sinew-plot canvas').forEach((c, k) => { c.id = `sinew-test-${k}`; }));
+  for (let i = 0; i < n; i++) {
+    const p = await page.evaluate(pixelsJs, { sel: `#sinew-test-${i}`, match: colours });
+    check(p.count > 1500, `report: plot ${i + 1} has its series drawn (${p.count} pixels of their colours)`);
+  }
+  const rows = await page.evaluate(() => document.querySelectorAll('.sinew-summary tr').length);
+  check(rows > 0, `report: summary table (${rows} rows)`);
+  await page.screenshot({ path: join(args.screenshots, 'report.png'), fullPage: true });
+  await page.close();
+}
+
+// replay
+{
+  const page = await open('replay.html');
+  await page.waitForFunction(() => window.sinewReplay && window.sinewReplay.ready, null, { timeout: 30000 });
+  await page.waitForTimeout(500);  // a few animation frames rendered
+  const view = '#sinew-view canvas';
+  const readout = () => page.evaluate(() => Number(/t = ([\d.]+)/.exec(document.querySelector('#sinew-time').textContent)[1]));
+  const p0 = await page.evaluate(pixelsJs, { sel: view });
+  check(p0.count > 0.01 * p0.total, `replay: 3-D view drawn (${p0.count} of ${p0.total} pixels not background)`);
+  await page.screenshot({ path: join(args.screenshots, 'replay-start.png') });
+  const t0 = await readout();
+  await page.click('#sinew-play');
+  const advanced = await page.waitForFunction((t) => window.sinewReplay.time() > t + 0.05, t0, { timeout: 20000 })
+    .then(() => true, () => false);
+  const t1 = await readout();
+  check(advanced && t1 > t0, `replay: play advances the time read-out (${t0} s -> ${t1} s)`);
+  await page.click('#sinew-play');  // pause
+  // move the slider: a click at 80 % of its width
+  const box = await page.locator('#sinew-slider').boundingBox();
+  const before = await page.evaluate(pixelsJs, { sel: view });
+  const tb = await readout();
+  await page.mouse.click(box.x + 0.8 * box.width, box.y + box.height / 2);
+  await page.waitForTimeout(300);
+  const ta = await readout();
+  const after = await page.evaluate(pixelsJs, { sel: view });
+  const changed = after.cells.filter((v, i) => Math.abs(v - before.cells[i]) > 0.002 * v).length;
+  check(Math.abs(ta - tb) > 0.1, `replay: the slider moves the time (${tb} s -> ${ta} s)`);
+  check(changed > 0, `replay: the slider changes the picture (${changed} of 256 cells)`);
+  await page.screenshot({ path: join(args.screenshots, 'replay-slider.png') });
+  await page.close();
+}
+
+await browser.close();
+for (const e of errors) check(false, e);
+for (const u of offline) check(false, `network request attempted: ${u}`);
+check(errors.length === 0 && offline.length === 0, 'no console errors, page errors or network requests');
+console.log(failures ? `browser_test: ${failures} failed` : 'browser_test: all passed');
+process.exit(failures ? 1 : 0);

@@ -1,0 +1,127 @@
+// The report page: a summary table, then one uPlot chart per plot of the data block, every chart
+// with the phases drawn as shaded bands (and named along the top). Data format: the C++ writer,
+// src/report/report.cpp. Offline by construction: uPlot and its CSS are bundled into this file.
+import uPlot from 'uplot';
+import uplotCss from 'uplot/dist/uPlot.min.css';
+import { readData, f32, f64, palette, addStyle, el, pageCss } from './common.js';
+
+const css = `
+.sinew-summary { border-collapse: collapse; margin: 0 16px 12px; }
+.sinew-summary td { border-bottom: 1px solid #ddd; padding: 3px 12px 3px 0; }
+.sinew-summary td:first-child { color: #555; }
+.sinew-phases { margin: 0 16px 8px; }
+.sinew-phase { display: inline-block; margin-right: 14px; }
+.sinew-swatch { display: inline-block; width: 12px; height: 12px; margin-right: 4px; vertical-align: -1px; }
+.sinew-plot { margin: 8px 16px 18px; }
+`;
+
+const phaseColour = (i) => palette[(i + 4) % palette.length];
+
+function hexAlpha(hex, a) {
+  const n = parseInt(hex.slice(1), 16);
+  return `rgba(${n >> 16}, ${(n >> 8) & 255}, ${n & 255}, ${a})`;
+}
+
+// uPlot hook: shaded bands (behind the series) and their names (on top) for every phase.
+function phaseBands(phases) {
+  const xs = (u, p) => {
+    const x0 = Math.max(u.bbox.left, u.valToPos(p.t_start, 'x', true));
+    const x1 = Math.min(u.bbox.left + u.bbox.width, u.valToPos(p.t_end, 'x', true));
+    return [x0, x1];
+  };
+  return {
+    hooks: {
+      drawClear: [(u) => {
+        phases.forEach((p, i) => {
+          const [x0, x1] = xs(u, p);
+          if (x1 <= x0) return;
+          u.ctx.fillStyle = hexAlpha(phaseColour(i), 0.16);
+          u.ctx.fillRect(x0, u.bbox.top, x1 - x0, u.bbox.height);
+        });
+      }],
+      draw: [(u) => {
+        const ctx = u.ctx;
+        ctx.save();
+        ctx.font = `${Math.round(11 * devicePixelRatio)}px system-ui, sans-serif`;
+        ctx.textBaseline = 'top';
+        phases.forEach((p, i) => {
+          const [x0, x1] = xs(u, p);
+          if (x1 <= x0) return;
+          ctx.fillStyle = phaseColour(i);
+          ctx.fillText(p.name, x0 + 3 * devicePixelRatio, u.bbox.top + 3 * devicePixelRatio, x1 - x0);
+        });
+        ctx.restore();
+      }],
+    },
+  };
+}
+
+function plotWidth() {
+  return Math.max(320, Math.min(1100, document.documentElement.clientWidth - 40));
+}
+
+function drawPlot(parent, plot, phases) {
+  const t = Array.from(f64(plot.t));
+  const data = [t];
+  const series = [{ label: 't [s]' }];
+  // "NAME ref" is drawn dashed in the colour of "NAME"; every other series takes the next colour
+  const colours = new Map();
+  plot.series.forEach((s) => {
+    const v = f32(s.values);
+    if (v.length !== t.length) throw new Error(`plot '${plot.title}': series '${s.name}' has ${v.length} values for ${t.length} times`);
+    data.push(Array.from(v, (x) => (Number.isFinite(x) ? x : null)));
+    const base = s.name.endsWith(' ref') ? s.name.slice(0, -4) : null;
+    if (base !== null && colours.has(base)) {
+      series.push({ label: s.name, stroke: colours.get(base), width: 1.5, dash: [6, 4] });
+    } else {
+      const c = palette[colours.size % palette.length];
+      colours.set(s.name, c);
+      series.push({ label: s.name, stroke: c, width: 1.5 });
+    }
+  });
+  const box = el(parent, 'div', 'sinew-plot');
+  const opts = {
+    title: plot.title,
+    width: plotWidth(),
+    height: 260,
+    scales: { x: { time: false } },
+    axes: [{ label: 'time [s]' }, { label: plot.y_unit }],
+    series,
+    plugins: [phaseBands(phases)],
+  };
+  return new uPlot(opts, data, box);
+}
+
+function main() {
+  addStyle(pageCss + uplotCss + css);
+  const root = document.getElementById('app') || document.body;
+  try {
+    const d = readData();
+    document.title = d.title;
+    el(root, 'h1', '', d.title);
+    if (d.summary.length) {
+      const table = el(root, 'table', 'sinew-summary');
+      for (const [k, v] of d.summary) {
+        const tr = el(table, 'tr');
+        el(tr, 'td', '', k);
+        el(tr, 'td', '', v);
+      }
+    }
+    if (d.phases.length) {
+      const legend = el(root, 'div', 'sinew-phases');
+      d.phases.forEach((p, i) => {
+        const item = el(legend, 'span', 'sinew-phase');
+        el(item, 'span', 'sinew-swatch').style.background = hexAlpha(phaseColour(i), 0.5);
+        item.append(`${p.name} (${p.t_start.toFixed(3)} to ${p.t_end.toFixed(3)} s)`);
+      });
+    }
+    const charts = d.plots.map((p) => drawPlot(root, p, d.phases));
+    window.addEventListener('resize', () => charts.forEach((u) => u.setSize({ width: plotWidth(), height: 260 })));
+    window.sinewReport = { ready: true, plots: charts.length };
+  } catch (e) {
+    el(root, 'pre', 'sinew-error', `sinew report: ${e.message}`);
+    throw e;
+  }
+}
+
+main();
