@@ -5,3 +5,6 @@ sinew_add_test(test_collision_world test_collision_world.cpp ../common/alloc_cou
 target_include_directories(test_collision_world PRIVATE ../common)
 # contact solvers (problem assembly, convex, PGS, Lemke)
 sinew_add_test(test_contact_scenarios test_contact_scenarios.cpp LIBS sinew_contact)
+if(TARGET sinew_mujoco)
+  sinew_add_test(test_collision_mujoco test_collision_mujoco.cpp LIBS sinew_contact sinew_mujoco)
+endif()

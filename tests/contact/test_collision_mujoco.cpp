@@ -1,0 +1,122 @@
+// Cross-check against MuJoCo 2.2's collision on tiny MJCF scenes: the geoms' world poses are taken
+// from mj_forward and given to a CollisionWorld; count, depth and normal must agree. MuJoCo's
+// signs: mjContact.dist < 0 is penetration, frame[0..2] the normal from geom1 to geom2.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "sinew/contact/collision.hpp"
+
+using namespace sinew;
+using namespace sinew::contact;
+
+namespace {
+
+struct MjScene {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  explicit MjScene(const std::string& xml) {
+    char name[] = "/tmp/sinew_collision_XXXXXX.xml";
+    const int fd = mkstemps(name, 4);
+    EXPECT_GE(fd, 0);
+    close(fd);
+    std::ofstream(name) << xml;
+    char err[1000] = "";
+    m = mj_loadXML(name, nullptr, err, sizeof err);
+    std::remove(name);
+    EXPECT_NE(m, nullptr) << err;
+    if (m) d = mj_makeData(m), mj_forward(m, d);
+  }
+  ~MjScene() {
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+};
+
+// The same geoms in sinew, each on its own body placed at MuJoCo's geom pose (the world's geoms
+// stay static); returns the contacts.
+std::vector<ContactPoint> sinew_contacts(const MjScene& s) {
+  std::vector<Geom> geoms;
+  std::vector<SE3> oMi = {SE3()};
+  for (int i = 0; i < s.m->ngeom; ++i) {
+    Geom g;
+    switch (s.m->geom_type[i]) {
+      case mjGEOM_PLANE: g.shape = Shape::Plane; break;
+      case mjGEOM_SPHERE: g.shape = Shape::Sphere; break;
+      case mjGEOM_CAPSULE: g.shape = Shape::Capsule; break;
+      case mjGEOM_CYLINDER: g.shape = Shape::Cylinder; break;
+      default: g.shape = Shape::Box; break;
+    }
+    for (int k = 0; k < 3; ++k) g.size[k] = s.m->geom_size[3 * i + k];
+    Matrix3 R;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R(r, c) = s.d->geom_xmat[9 * i + 3 * r + c];
+    const SE3 X(R, Vector3(s.d->geom_xpos[3 * i], s.d->geom_xpos[3 * i + 1], s.d->geom_xpos[3 * i + 2]));
+    if (s.m->geom_bodyid[i] == 0) {
+      g.body = 0, g.placement = X;
+    } else {
+      g.body = static_cast<int>(oMi.size());
+      oMi.push_back(X);
+    }
+    geoms.push_back(g);
+  }
+  CollisionWorld w(geoms, {}, 64);
+  std::vector<ContactPoint> out(64);
+  out.resize(static_cast<std::size_t>(w.detect(oMi, out)));
+  return out;
+}
+
+// mj_depth_scale: MuJoCo 2.2's box-box routine reports dist as half the penetration (its contact
+// point is midway between surfaces 1 mm apart while dist = -0.5 mm); the others report it whole.
+void compare(const std::string& body_xml, int expected_count, double tol_depth, double mj_depth_scale = 1.0) {
+  const MjScene s("<mujoco><compiler angle='radian'/><worldbody><geom name='floor' type='plane' size='0 0 1'/>" + body_xml + "</worldbody></mujoco>");
+  ASSERT_NE(s.d, nullptr);
+  const auto ours = sinew_contacts(s);
+  ASSERT_EQ(s.d->ncon, expected_count);
+  ASSERT_EQ(static_cast<int>(ours.size()), expected_count);
+  double mj_max = -1e300, our_max = -1e300;
+  for (int k = 0; k < s.d->ncon; ++k) {
+    const mjContact& c = s.d->contact[k];
+    mj_max = std::max(mj_max, -mj_depth_scale * c.dist);
+    const Vector3 n(c.frame[0], c.frame[1], c.frame[2]), p(c.pos[0], c.pos[1], c.pos[2]);
+    // a sinew contact between the same geoms with the same normal, depth and point
+    const auto it = std::find_if(ours.begin(), ours.end(), [&](const ContactPoint& q) {
+      const bool same = q.geom_a == c.geom1 && q.geom_b == c.geom2;
+      const bool swapped = q.geom_a == c.geom2 && q.geom_b == c.geom1;
+      const Vector3 qn = swapped ? Vector3(-q.normal) : q.normal;
+      return (same || swapped) && (qn - n).norm() < 1e-6 && std::abs(q.depth + mj_depth_scale * c.dist) < tol_depth && (q.position - p).norm() < 1e-6;
+    });
+    EXPECT_TRUE(it != ours.end()) << "MuJoCo contact " << k << " at " << p.transpose() << " dist " << c.dist << " n " << n.transpose();
+  }
+  for (const auto& q : ours) our_max = std::max(our_max, q.depth);
+  EXPECT_NEAR(mj_max, our_max, tol_depth);
+}
+
+}  // namespace
+
+TEST(CollisionMujoco, SphereOnPlane) {
+  compare("<body pos='0.3 -0.2 0.098'><freejoint/><geom type='sphere' size='0.1'/></body>", 1, 1e-12);
+}
+
+TEST(CollisionMujoco, TiltedBoxOnPlane) {
+  // resting on an edge (2 corners) and flat (4 corners)
+  compare("<body pos='0 0 0.069' euler='0.7853981633974483 0 0'><freejoint/><geom type='box' size='0.05 0.05 0.05'/></body>", 2, 1e-12);
+  compare("<body pos='0.1 0.2 0.049' euler='0 0 0.4'><freejoint/><geom type='box' size='0.05 0.08 0.05'/></body>", 4, 1e-12);
+}
+
+TEST(CollisionMujoco, CapsuleOnPlane) {
+  compare("<body pos='0 0 0.049' euler='0 1.5707963267948966 0'><freejoint/><geom type='capsule' size='0.05 0.2'/></body>", 2, 1e-12);
+}
+
+TEST(CollisionMujoco, BoxOnBoxOffset) {
+  // a static box and a box on it, offset and slightly sunk: the 4 corners of the overlap
+  compare("<geom type='box' size='0.1 0.1 0.05' pos='0 0 0.5'/>"
+          "<body pos='0.04 -0.03 0.599'><freejoint/><geom type='box' size='0.05 0.05 0.05'/></body>", 4, 1e-9, 2.0);
+  compare("<geom type='box' size='0.1 0.1 0.05' pos='0 0 0.5'/>"
+          "<body pos='-0.03 0.02 0.596' euler='0 0 0.3'><freejoint/><geom type='box' size='0.05 0.05 0.05'/></body>", 4, 1e-9, 2.0);
+}
