@@ -117,111 +117,146 @@ double IkSolver::evaluate(const IkTarget& t, ConstVectorRef q, bool with_jacobia
   return 0.5 * ew_.squaredNorm();
 }
 
-const IkResult& IkSolver::solve(const IkTarget& t, ConstVectorRef q_seed) noexcept {
-  using clock = std::chrono::steady_clock;
-  const auto start = clock::now();
+void IkSolver::start(const IkTarget& t, ConstVectorRef q_seed) noexcept {
+  start_time_ = std::chrono::steady_clock::now();
+  target_ = t;
   IkResult& r = result_;
   r.iterations = 0;
   r.restarts = 0;
   r.status = IkStatus::NotConverged;
   r.error = std::numeric_limits<double>::infinity();
+  r.seconds = 0.0;
+  done_ = false;
   const bool target_ok = t.frame >= 0 && t.frame < model_.nframes() && t.pose.rotation.allFinite() &&
                          t.pose.translation.allFinite() && t.weights.allFinite() && (t.weights.array() > 0).all() &&
                          q_seed.size() == model_.nq && q_seed.allFinite();
   if (!target_ok) {
     r.status = IkStatus::InvalidTarget;
     r.q.setZero();
-    return r;
+    done_ = true;
+    return;
   }
   q_ = q_seed;
   project(q_);
   q_seed_ = q_;
   r.q = q_;
+  begin_attempt();
+}
+
+void IkSolver::begin_attempt() noexcept {
+  mu_ = options_.mu0;
+  cost_ = evaluate(target_, q_, true);
+  last_check_ = cost_;
+  it_ = 0;
+}
+
+double IkSolver::elapsed() const noexcept {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time_).count();
+}
+
+bool IkSolver::finish(IkStatus status) noexcept {
+  result_.status = status;
+  result_.seconds = elapsed();
+  done_ = true;
+  return true;
+}
+
+void IkSolver::keep_if_best() noexcept {
+  const double err = e_.cwiseAbs().maxCoeff();
+  if (err < result_.error) {
+    result_.error = err;
+    result_.q = q_;
+  }
+}
+
+bool IkSolver::restart() noexcept {
+  if (result_.status == IkStatus::InvalidTarget) return false;
+  if (done_) {  // a new search after a finished one (the racing solver's Distance mode)
+    done_ = false;
+    result_.status = IkStatus::NotConverged;
+    result_.error = std::numeric_limits<double>::infinity();
+  }
+  ++result_.restarts;
+  random_configuration(model_, rng_, q_);
+  // joints outside the chain keep their seed values (1-dof joints: q index = their only coordinate)
+  for (int i = 1; i < model_.njoints(); ++i) {
+    const JointModel& j = model_.joints[i];
+    if (!active_[j.idx_v]) q_.segment(j.idx_q, j.nq) = q_seed_.segment(j.idx_q, j.nq);
+  }
+  begin_attempt();
+  return true;
+}
+
+bool IkSolver::step() noexcept {
+  if (done_) return true;
+  IkResult& r = result_;
   const double tol = options_.tolerance;
-  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
-  for (;;) {
-    double mu = options_.mu0;
-    double cost = evaluate(t, q_, true);
-    double last_check = cost;
-    for (int it = 0; it < options_.max_iterations; ++it) {
-      ++r.iterations;
-      const double err = e_.cwiseAbs().maxCoeff();
-      if (err < r.error) {
-        r.error = err;
-        r.q = q_;
-      }
-      if (err < tol) {
-        r.status = IkStatus::Converged;
-        r.seconds = elapsed();
-        return r;
-      }
-      // Joints resting on a limit that the Gauss-Newton direction pushes further out are frozen for
-      // this step (their columns removed), so the others make progress instead of zig-zagging
-      // against the projection: a one-pass active set on the bounds.
-      if (options_.method == IkMethod::LevenbergMarquardt) {
-        dq_.noalias() = -Je_.transpose() * ew_;  // steepest-descent direction decides which bounds bind
-        freeze_blocked_joints();
-      }
-      Matrix6 A;
-      A.noalias() = Je_ * Je_.transpose();
-      for (int k = m_; k < 6; ++k) A(k, k) = 1.0;  // unused rows: identity
-      double damping = mu;
-      if (options_.method == IkMethod::DampedLeastSquares) {
-        // w = sqrt(det(J J^T)) = product of the Cholesky diagonal (the unused rows of A are identity)
-        const Eigen::LLT<Matrix6> chol(A);
-        const double w = chol.info() == Eigen::Success ? chol.matrixLLT().diagonal().prod() : 0.0;
-        const double lambda = w >= options_.w0 ? 0.0 : options_.lambda_max * (1.0 - w / options_.w0) * (1.0 - w / options_.w0);
-        damping = std::max(lambda * lambda, 1e-12);
-      }
-      for (int k = 0; k < m_; ++k) A(k, k) += damping;
-      const Eigen::LLT<Matrix6> llt(A);
-      const Vector6 y = llt.solve(ew_);
-      dq_.noalias() = -Je_.transpose() * y;
-      const double biggest = dq_.cwiseAbs().maxCoeff();
-      if (biggest > options_.max_step) dq_ *= options_.max_step / biggest;  // trust region
-      integrate(model_, q_, dq_, q_try_);
-      project(q_try_);
-      if (options_.method == IkMethod::DampedLeastSquares) {
-        q_ = q_try_;
-        cost = evaluate(t, q_, true);
-      } else {
-        const double c_try = evaluate(t, q_try_, false);
-        if (c_try < cost) {
-          q_ = q_try_;
-          mu = std::max(mu / 3.0, 1e-12);
-          cost = evaluate(t, q_, true);
-        } else {
-          mu = std::min(mu * 4.0, 1e6);
-          evaluate(t, q_, true);  // restore e and J at q
-        }
-      }
-      if ((it + 1) % 10 == 0) {
-        if (cost > (1.0 - 1e-3) * last_check) break;  // stalled
-        last_check = cost;
-      }
-      if ((it & 7) == 7 && elapsed() > options_.time_budget) break;
-    }
-    const double err = e_.cwiseAbs().maxCoeff();
-    if (err < r.error) {
-      r.error = err;
-      r.q = q_;
-    }
-    if (r.error < tol) {
-      r.status = IkStatus::Converged;
-      break;
-    }
-    if (!options_.random_restarts || elapsed() > options_.time_budget) break;
-    if (options_.max_restarts >= 0 && r.restarts >= options_.max_restarts) break;
-    ++r.restarts;
-    random_configuration(model_, rng_, q_);
-    // joints outside the chain keep their seed values (1-dof joints: q index = their only coordinate)
-    for (int i = 1; i < model_.njoints(); ++i) {
-      const JointModel& j = model_.joints[i];
-      if (!active_[j.idx_v]) q_.segment(j.idx_q, j.nq) = q_seed_.segment(j.idx_q, j.nq);
+  ++r.iterations;
+  keep_if_best();
+  if (e_.cwiseAbs().maxCoeff() < tol) return finish(IkStatus::Converged);
+  // Joints resting on a limit that the Gauss-Newton direction pushes further out are frozen for
+  // this step (their columns removed), so the others make progress instead of zig-zagging
+  // against the projection: a one-pass active set on the bounds.
+  if (options_.method == IkMethod::LevenbergMarquardt) {
+    dq_.noalias() = -Je_.transpose() * ew_;  // steepest-descent direction decides which bounds bind
+    freeze_blocked_joints();
+  }
+  Matrix6 A;
+  A.noalias() = Je_ * Je_.transpose();
+  for (int k = m_; k < 6; ++k) A(k, k) = 1.0;  // unused rows: identity
+  double damping = mu_;
+  if (options_.method == IkMethod::DampedLeastSquares) {
+    // w = sqrt(det(J J^T)) = product of the Cholesky diagonal (the unused rows of A are identity)
+    const Eigen::LLT<Matrix6> chol(A);
+    const double w = chol.info() == Eigen::Success ? chol.matrixLLT().diagonal().prod() : 0.0;
+    const double lambda = w >= options_.w0 ? 0.0 : options_.lambda_max * (1.0 - w / options_.w0) * (1.0 - w / options_.w0);
+    damping = std::max(lambda * lambda, 1e-12);
+  }
+  for (int k = 0; k < m_; ++k) A(k, k) += damping;
+  const Eigen::LLT<Matrix6> llt(A);
+  const Vector6 y = llt.solve(ew_);
+  dq_.noalias() = -Je_.transpose() * y;
+  const double biggest = dq_.cwiseAbs().maxCoeff();
+  if (biggest > options_.max_step) dq_ *= options_.max_step / biggest;  // trust region
+  integrate(model_, q_, dq_, q_try_);
+  project(q_try_);
+  if (options_.method == IkMethod::DampedLeastSquares) {
+    q_ = q_try_;
+    cost_ = evaluate(target_, q_, true);
+  } else {
+    const double c_try = evaluate(target_, q_try_, false);
+    if (c_try < cost_) {
+      q_ = q_try_;
+      mu_ = std::max(mu_ / 3.0, 1e-12);
+      cost_ = evaluate(target_, q_, true);
+    } else {
+      mu_ = std::min(mu_ * 4.0, 1e6);
+      evaluate(target_, q_, true);  // restore e and J at q
     }
   }
-  r.seconds = elapsed();
-  return r;
+  ++it_;
+  bool end_attempt = it_ >= options_.max_iterations;
+  if (it_ % 10 == 0) {
+    if (cost_ > (1.0 - 1e-3) * last_check_) end_attempt = true;  // stalled
+    last_check_ = cost_;
+  }
+  const bool stop = (stop_ && stop_->load(std::memory_order_relaxed));
+  const bool out_of_time = (it_ & 7) == 0 && elapsed() > options_.time_budget;
+  if (!end_attempt && !out_of_time && !stop) return false;
+  keep_if_best();
+  if (r.error < tol) return finish(IkStatus::Converged);
+  if (stop || !options_.random_restarts || out_of_time || elapsed() > options_.time_budget ||
+      (options_.max_restarts >= 0 && r.restarts >= options_.max_restarts))
+    return finish(IkStatus::NotConverged);
+  restart();
+  return false;
+}
+
+const IkResult& IkSolver::solve(const IkTarget& t, ConstVectorRef q_seed) noexcept {
+  start(t, q_seed);
+  while (!step()) {
+  }
+  return result_;
 }
 
 }  // namespace sinew

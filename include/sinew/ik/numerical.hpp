@@ -21,6 +21,7 @@
 // iteration limit), the solver restarts from a random configuration within limits while the time
 // budget lasts, and returns the best configuration seen if none converges. set_chain() restricts
 // the solve to the joints between two frames (the others keep their seed values).
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <vector>
@@ -71,6 +72,16 @@ class IkSolver {
  public:
   explicit IkSolver(const Model& model, const IkOptions& options = {});
   const IkResult& solve(const IkTarget& target, ConstVectorRef q_seed) noexcept;
+  /// The same solve one iteration at a time (for the racing solver): start(), then step() until it
+  /// returns true (converged, or the attempts / time budget / stop flag ended it); result() then.
+  void start(const IkTarget& target, ConstVectorRef q_seed) noexcept;
+  bool step() noexcept;
+  const IkResult& result() const { return result_; }
+  /// A new attempt from a random configuration within limits; after a finished solve it starts a
+  /// new search (result() forgets the previous answer). False after an invalid target.
+  bool restart() noexcept;
+  /// Checked every iteration: when it reads true the solve ends (NotConverged unless it converged).
+  void set_stop_flag(const std::atomic<bool>* stop) { stop_ = stop; }
   /// Solve with only the joints between the frames `base` and `tip` (the chain of a KDL / TRAC-IK
   /// solver); the other joints keep their seed values. Throws ArgumentError on unknown frames.
   void set_chain(int base_frame, int tip_frame);
@@ -83,6 +94,10 @@ class IkSolver {
   double evaluate(const IkTarget& target, ConstVectorRef q, bool with_jacobian) noexcept;  // returns the weighted cost
   void project(VectorRef q) const noexcept;
   void freeze_blocked_joints() noexcept;
+  void begin_attempt() noexcept;
+  void keep_if_best() noexcept;
+  bool finish(IkStatus status) noexcept;
+  double elapsed() const noexcept;
 
   const Model& model_;
   IkOptions options_;
@@ -95,6 +110,13 @@ class IkSolver {
   std::vector<char> active_;  // per dof
   IkResult result_;
   std::uint64_t rng_;
+  // state of the solve in progress (start / step)
+  IkTarget target_;
+  std::chrono::steady_clock::time_point start_time_;
+  double mu_ = 0, cost_ = 0, last_check_ = 0;
+  int it_ = 0;
+  bool done_ = true;
+  const std::atomic<bool>* stop_ = nullptr;
 };
 
 }  // namespace sinew
