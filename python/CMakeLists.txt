@@ -17,3 +17,5 @@ set(SINEW_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "")
 execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
                 OUTPUT_VARIABLE SINEW_PY_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
 install(TARGETS sinew_py LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+target_sources(sinew_py PRIVATE bind_report.cpp)
+target_link_libraries(sinew_py PRIVATE sinew_report)
