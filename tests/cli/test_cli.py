@@ -243,7 +243,7 @@ def test_bench_ik_json():
     assert p.returncode == 0, p.stderr
     out = json.loads(p.stdout)
     names = [s["name"] for s in out["solvers"]]
-    assert names == ["sinew_lm", "sinew_dls", "kdl_nr_jl", "kdl_lma"]
+    assert names == ["sinew_lm", "sinew_dls", "sinew_sqp", "sinew_race", "sinew_race_1t", "sinew_analytic", "kdl_nr_jl", "kdl_lma"]
     for s in out["solvers"]:
         assert set(s) >= {"name", "success_rate", "mean_us", "median_us", "p99_us", "max_error"}
         assert 0.0 <= s["success_rate"] <= 1.0
@@ -268,3 +268,16 @@ def test_singularity_path_json():
     pts = out["points"]
     assert len(pts) == 11 and pts[0]["type"] == "regular" and pts[-1]["type"] == "boundary"
     assert pts[-1]["manipulability"] < 1e-6 and len(pts[0]["lost_direction"]) == 6
+
+
+def test_impedance_deflection_matches_force_over_stiffness(tmp_path):
+    csv = tmp_path / "x.csv"
+    out = json.loads(run("impedance", "ur5", "--tip", "tool0", "--form", "os", "--K", "400,600,800,40,40,40",
+                         "--force", "8,-6,4,0.4,0,-0.2", "--csv", str(csv), "--json").stdout)
+    expect = [8 / 400, -6 / 600, 4 / 800, 0.4 / 40, 0, -0.2 / 40]
+    for got, want in zip(out["deflection"], expect):
+        assert abs(got - want) <= 0.01 * abs(want) + 1e-6
+    assert out["saturated_ticks"] == 0 and out["settling_time"] > 0
+    assert len(csv.read_text().splitlines()) == 3001
+    bad = run("impedance", "ur5", "--tip", "tool0", "--form", "nope", check=False)
+    assert bad.returncode == 1 and "--form must be jt, jinv or os" in bad.stderr
