@@ -8,7 +8,7 @@ target_include_directories(sinew_report PUBLIC
 target_link_libraries(sinew_report PUBLIC sinew Eigen3::Eigen PRIVATE sinew_control nlohmann_json::nlohmann_json
                                           $<BUILD_INTERFACE:sinew_flags>)
 target_compile_definitions(sinew_report PRIVATE
-  $<BUILD_INTERFACE:SINEW_BUILD_WEB_DIR="${SINEW_WEB_BUNDLE_DIR}">
+  SINEW_BUILD_WEB_DIR="${SINEW_WEB_BUNDLE_DIR}"
   SINEW_INSTALL_WEB_DIR="${CMAKE_INSTALL_FULL_DATADIR}/sinew/web")
 target_compile_options(sinew_report PRIVATE -fno-semantic-interposition)
 set_target_properties(sinew_report PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

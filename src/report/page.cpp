@@ -14,17 +14,14 @@
 
 namespace sinew::report {
 
+// $SINEW_WEB_DIR, else the first of the build tree's and the installed directory that has the
+// bundles, else the build tree's (so that the error names the target that makes them).
 std::string web_dir() {
   if (const char* env = std::getenv("SINEW_WEB_DIR"); env && *env) return env;
-#ifdef SINEW_BUILD_WEB_DIR
-  if (std::filesystem::exists(std::filesystem::path(SINEW_BUILD_WEB_DIR) / "report.bundle.js"))
-    return SINEW_BUILD_WEB_DIR;
-#endif
-#ifdef SINEW_INSTALL_WEB_DIR
-  return SINEW_INSTALL_WEB_DIR;
-#else
-  return "web";
-#endif
+  const std::vector<std::string> dirs = {SINEW_BUILD_WEB_DIR, SINEW_INSTALL_WEB_DIR};
+  for (const std::string& d : dirs)
+    if (std::filesystem::exists(std::filesystem::path(d) / "report.bundle.js")) return d;
+  return dirs.front();
 }
 
 namespace detail {
