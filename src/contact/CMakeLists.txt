@@ -1,7 +1,7 @@
 # sinew_contact: collision geometry and detection, friction cones (collision part), and the
 # contact problem and its solvers (added by their own target_sources line below).
 add_library(sinew_contact SHARED geometry.cpp collision_world.cpp primitives.cpp box_box.cpp manifold.cpp
-  convex_pairs.cpp gjk_epa.cpp)
+  convex_pairs.cpp gjk_epa.cpp friction_cone.cpp)
 add_library(sinew::sinew_contact ALIAS sinew_contact)
 target_include_directories(sinew_contact PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -8,3 +8,4 @@ sinew_add_test(test_contact_scenarios test_contact_scenarios.cpp LIBS sinew_cont
 if(TARGET sinew_mujoco)
   sinew_add_test(test_collision_mujoco test_collision_mujoco.cpp LIBS sinew_contact sinew_mujoco)
 endif()
+sinew_add_test(test_friction_cone test_friction_cone.cpp LIBS sinew_contact)
