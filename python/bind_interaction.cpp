@@ -82,16 +82,22 @@ void bind_interaction(py::module_& c) {
         py::arg("M"), py::arg("K"), py::arg("zeta") = 1.0, "D giving every mode of M x'' + D x' + K x = 0 the damping ratio zeta");
 
   py::class_<AdmittanceParams>(c, "AdmittanceParams", "virtual mass M, damping D, stiffness K per axis")
-      .def(py::init([](const Vector6& M, const Vector6& D, const Vector6& K) { return AdmittanceParams{M, D, K}; }),
+      .def(py::init([](const Vector6& M, const Vector6& D, const Vector6& K) {
+             AdmittanceParams p;
+             p.M = M, p.D = D, p.K = K;
+             return p;
+           }),
            py::arg("M"), py::arg("D"), py::arg("K"))
       .def_readwrite("M", &AdmittanceParams::M)
       .def_readwrite("D", &AdmittanceParams::D)
-      .def_readwrite("K", &AdmittanceParams::K);
+      .def_readwrite("K", &AdmittanceParams::K)
+      .def_readwrite("max_offset", &AdmittanceParams::max_offset);
   py::class_<Admittance>(c, "Admittance", "measured wrench -> virtual mass-damper-spring -> reference offset (admittance.hpp)")
       .def(py::init<const AdmittanceParams&, double>(), py::arg("params"), py::arg("Ts"))
       .def("tick", &Admittance::tick, py::arg("F_ext"))
       .def("reset", &Admittance::reset)
       .def("reference", &Admittance::reference, py::arg("nominal"))
+      .def_property_readonly("saturated", &Admittance::saturated)
       .def_property_readonly("offset", [](const Admittance& a) { return Vector6(a.offset()); })
       .def_property_readonly("velocity", [](const Admittance& a) { return Vector6(a.velocity()); })
       .def_property_readonly("acceleration", [](const Admittance& a) { return Vector6(a.acceleration()); });

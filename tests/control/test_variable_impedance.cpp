@@ -55,8 +55,19 @@ TEST(Admittance, FilterIsTheContinuousSystemAtTheSamples) {
   }
   for (int k = 0; k < 5000; ++k) a.tick(F);
   EXPECT_NEAR(a.offset()[0], 3.0 / 200.0, 1e-9);  // rests at F / K
+  EXPECT_EQ(a.saturated(), 0);
   a.reset();
   EXPECT_EQ(a.offset().norm(), 0.0);
+  // a workspace bound on the offset holds it there and says so
+  AdmittanceParams bounded = p;
+  bounded.max_offset = Vector6::Constant(0.01);
+  Admittance b(bounded, Ts);
+  for (int k = 0; k < 2000; ++k) b.tick(F);
+  EXPECT_DOUBLE_EQ(b.offset()[0], 0.01);
+  EXPECT_EQ(b.velocity()[0], 0.0);
+  EXPECT_EQ(b.saturated(), 6);
+  b.tick(-F);
+  EXPECT_LT(b.offset()[0], 0.01);  // it leaves the bound when pushed back
   p.M[0] = 0;
   EXPECT_THROW(Admittance(p, Ts), ArgumentError);
 }

@@ -12,6 +12,7 @@
 // rotational offset is a rotation vector composed on the left (world axes), exact for a fixed
 // axis and the usual small-angle reading otherwise. tick() is noexcept and allocation-free.
 #include <array>
+#include <limits>
 
 #include "sinew/control/task_impedance.hpp"
 
@@ -21,6 +22,9 @@ struct AdmittanceParams {
   Vector6 M = Vector6::Ones();         ///< virtual mass / inertia (> 0)
   Vector6 D = Vector6::Constant(50.0); ///< damping (>= 0)
   Vector6 K = Vector6::Constant(200.0);///< stiffness (>= 0)
+  /// Largest |x_c| per axis (a workspace bound for the reference): the offset stops there, its
+  /// velocity into the bound is dropped, and saturated() reports it.
+  Vector6 max_offset = Vector6::Constant(std::numeric_limits<double>::infinity());
 };
 
 class Admittance {
@@ -38,6 +42,8 @@ class Admittance {
   const Vector6& velocity() const { return xd_; }     ///< x_c'
   const Vector6& acceleration() const { return xdd_; }///< x_c''
   const AdmittanceParams& params() const { return p_; }
+  /// Axes held at max_offset by the last tick.
+  int saturated() const noexcept { return saturated_; }
   double Ts() const { return Ts_; }
 
  private:
@@ -45,6 +51,7 @@ class Admittance {
   double Ts_;
   std::array<Eigen::Matrix<double, 2, 3>, 6> discrete_;  // per axis [Phi Gamma]
   Vector6 x_ = Vector6::Zero(), xd_ = Vector6::Zero(), xdd_ = Vector6::Zero();
+  int saturated_ = 0;
 };
 
 }  // namespace sinew::control
