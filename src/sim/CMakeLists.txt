@@ -5,7 +5,7 @@ find_path(SINEW_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 if(NOT SINEW_MUJOCO_LIBRARY OR NOT SINEW_MUJOCO_INCLUDE_DIR)
   message(FATAL_ERROR "sinew_sim needs MuJoCo 2.2 (Debian libmujoco-dev) for MJCF scenes")
 endif()
-add_library(sinew_sim SHARED scene.cpp mjcf.cpp mujoco_state.cpp simulator.cpp urdf_scene.cpp)
+add_library(sinew_sim SHARED scene.cpp mjcf.cpp mujoco_state.cpp simulator.cpp urdf_scene.cpp log.cpp)
 # The contact solvers land in src/contact separately; until all three are there the simulator
 # stops a run at its first contact with SolverFailure (never a silent contact-free step).
 file(STRINGS ${PROJECT_SOURCE_DIR}/include/sinew/contact/problem.hpp _sinew_assemble_v REGEX "ConstVectorRef v, ConstVectorRef v_free")
