@@ -85,19 +85,31 @@ const pixelsJs = ({ sel, match }) => {
   return { count, total: c.width * c.height, cells };
 };
 
+// two animation frames: what the last input changed has been rendered
+const rendered = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+// Runs one part of the test; an exception (a timeout, a missing element) is a failure, not a crash.
+async function section(name, fn) {
+  try {
+    await fn();
+  } catch (e) {
+    check(false, `${name}: ${e.message.split('\n')[0]}`);
+  }
+}
+
 // the guard itself: a request to the network is blocked and recorded
-{
+await section('network guard', async () => {
   const page = await context.newPage();
   await page.evaluate(() => fetch('http://sinew.invalid/x').catch(() => {}));
   check(offline.length > 0, 'a network request from a page is caught by the guard');
   offline.length = 0;
   await page.close();
-}
+});
 
 // report
-{
+await section('report', async () => {
   const page = await open('report.html');
-  await page.waitForFunction(() => window.sinewReport && window.sinewReport.ready, null, { timeout: 30000 });
+  await page.waitForFunction(() => window.sinewReport && window.sinewReport.ready, null, { timeout: 20000 });
   const n = await page.evaluate(() => document.querySelectorAll('.sinew-plot canvas').length);
   check(n === 3, `report: 3 plot canvases (found ${n})`);
   // series are drawn in the palette colours of web/src/common.js, the first six here
@@ -112,13 +124,13 @@ const pixelsJs = ({ sel, match }) => {
   check(rows > 0, `report: summary table (${rows} rows)`);
   await page.screenshot({ path: join(args.screenshots, 'report.png'), fullPage: true });
   await page.close();
-}
+});
 
 // replay
-{
+await section('replay', async () => {
   const page = await open('replay.html');
-  await page.waitForFunction(() => window.sinewReplay && window.sinewReplay.ready, null, { timeout: 30000 });
-  await page.waitForTimeout(500);  // a few animation frames rendered
+  await page.waitForFunction(() => window.sinewReplay && window.sinewReplay.ready, null, { timeout: 20000 });
+  await rendered(page);
   const view = '#sinew-view canvas';
   const readout = () => page.evaluate(() => Number(/t = ([\d.]+)/.exec(document.querySelector('#sinew-time').textContent)[1]));
   const p0 = await page.evaluate(pixelsJs, { sel: view });
@@ -136,7 +148,7 @@ const pixelsJs = ({ sel, match }) => {
   const before = await page.evaluate(pixelsJs, { sel: view });
   const tb = await readout();
   await page.mouse.click(box.x + 0.8 * box.width, box.y + box.height / 2);
-  await page.waitForTimeout(300);
+  await rendered(page);
   const ta = await readout();
   const after = await page.evaluate(pixelsJs, { sel: view });
   const changed = after.cells.filter((v, i) => Math.abs(v - before.cells[i]) > 0.002 * v).length;
@@ -144,7 +156,7 @@ const pixelsJs = ({ sel, match }) => {
   check(changed > 0, `replay: the slider changes the picture (${changed} of 256 cells)`);
   await page.screenshot({ path: join(args.screenshots, 'replay-slider.png') });
   await page.close();
-}
+});
 
 await browser.close();
 for (const e of errors) check(false, e);
