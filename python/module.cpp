@@ -6,6 +6,7 @@ namespace sinew::python {
 
 void bind_rt(pybind11::module_& m);  // python/bind_rt.cpp: sinew.rt and sinew.fieldbus
 void bind_control(pybind11::module_& m);  // python/bind_control.cpp: sinew.control
+void bind_contact(pybind11::module_& m);  // python/bind_contact.cpp: sinew.contact (collision, friction cones)
 void bind_report(pybind11::module_& m);  // python/bind_report.cpp: sinew.report
 
 int frame_index(const Model& m, const FrameArg& f) {
@@ -54,5 +55,6 @@ PYBIND11_MODULE(sinew, m) {
   sinew::python::bind_qp(m);
   sinew::python::bind_rt(m);
   sinew::python::bind_control(m);
+  sinew::python::bind_contact(m);
   sinew::python::bind_report(m);
 }
