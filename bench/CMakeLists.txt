@@ -53,3 +53,11 @@ if(benchmark_FOUND)
   target_link_libraries(bench_ik_analytic PRIVATE sinew sinew_flags benchmark::benchmark)
   target_compile_definitions(bench_ik_analytic PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 endif()
+
+# Collision benchmark (bench_collision.cpp): CollisionWorld::detect against MuJoCo's mj_collision on
+# the 10-box pile, same poses, same run.
+if(benchmark_FOUND AND TARGET sinew_sim)
+  add_executable(bench_collision bench_collision.cpp)
+  target_link_libraries(bench_collision PRIVATE sinew_sim sinew_contact sinew_mujoco sinew_flags benchmark::benchmark)
+  target_compile_definitions(bench_collision PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+endif()
