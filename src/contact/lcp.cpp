@@ -1,13 +1,14 @@
 // Lemke's complementary pivoting; equations in include/sinew/contact/lcp.hpp (Cottle, Pang and
 // Stone 1992, section 4.4). Tableau rows: w - M z - e z0 = q, i.e. columns [w | z | z0 | rhs].
-// Ratio test with ties broken for z0 (it leaves as soon as it can) and then for the largest pivot.
+// Ratio test: the smallest ratio, the first row among ties unless z0 can leave (then it does).
 #include "sinew/contact/lcp.hpp"
 
 #include <cmath>
 
 namespace sinew::contact {
 
-LemkeWorkspace::LemkeWorkspace(int n) : max_n(n), T(MatrixX::Zero(n, 2 * n + 2)), basis(n, 0) {}
+LemkeWorkspace::LemkeWorkspace(int n)
+    : max_n(n), T(MatrixX::Zero(n, 2 * n + 2)), basis(n, 0), cover(VectorX::Ones(n)) {}
 
 namespace {
 
@@ -27,15 +28,22 @@ void pivot(MatrixX& T, int n, int row, int col) {
 
 SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
                   LemkeWorkspace& ws, int max_pivots) noexcept {
+  return lemke(M, q, z, ws, max_pivots, ws.cover.head(0));
+}
+
+SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
+                  LemkeWorkspace& ws, int max_pivots, const Eigen::Ref<const VectorX>& d) noexcept {
   const int n = static_cast<int>(q.size());
   ws.pivots = 0;
   if (n > ws.max_n || M.rows() != n || M.cols() != n || z.size() != n) return SolveStatus::NumericalFailure;
+  if (d.size() != 0 && (d.size() != n || !(d.minCoeff() > 0.0))) return SolveStatus::NumericalFailure;
+  const auto cover = [&](int i) { return d.size() == 0 ? 1.0 : d[i]; };
   z.setZero();
   if (n == 0) return SolveStatus::Converged;
   if (!M.allFinite() || !q.allFinite()) return SolveStatus::NumericalFailure;
   int r = 0;
   for (int i = 1; i < n; ++i)
-    if (q[i] < q[r]) r = i;
+    if (q[i] / cover(i) < q[r] / cover(r)) r = i;
   if (q[r] >= 0.0) return SolveStatus::Converged;  // z = 0 solves it
   // T = [I  -M  -e  q]; only the first n rows and 2 n + 2 columns are used
   const int z0 = 2 * n, rhs = 2 * n + 1;
@@ -43,7 +51,7 @@ SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const Vec
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) T(i, j) = i == j ? 1.0 : 0.0;
     for (int j = 0; j < n; ++j) T(i, n + j) = -M(i, j);
-    T(i, z0) = -1.0;
+    T(i, z0) = -cover(i);
     T(i, rhs) = q[i];
     ws.basis[i] = i;
   }
@@ -63,8 +71,7 @@ SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const Vec
       if (a <= tol) continue;
       const double ratio = T(i, rhs) / a;
       const bool tie = row >= 0 && std::abs(ratio - best) <= 1e-12 * (1.0 + std::abs(best));
-      if (row < 0 || (!tie && ratio < best) ||
-          (tie && ws.basis[row] != z0 && (ws.basis[i] == z0 || a > T(row, entering)))) {
+      if (row < 0 || (!tie && ratio < best) || (tie && ws.basis[i] == z0)) {
         row = i;
         best = ratio;
       }

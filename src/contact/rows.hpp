@@ -35,12 +35,14 @@ inline double friction_coefficient(const ContactWorkspace& ws, int k) {
 }
 
 /// Normal velocity target of the hard-contact LCP solvers, c_n+ >= target:
-///   erp (depth - slop) / dt  (Baumgarte on velocity; a gap, depth < 0, allows approach up to
-///   closing it in one step), and Newton restitution -e c_n- when the approach speed -c_n- (at
-///   the start of the step) exceeds restitution_threshold.
+///   min(erp (depth - slop) / dt, max_correction_velocity)  (Baumgarte on velocity, capped so that
+///   the push-out of an impact's penetration does not launch the body; a gap, depth < 0, allows
+///   approach up to closing it in one step), and Newton restitution -e c_n- when the approach
+///   speed -c_n- (at the start of the step) exceeds restitution_threshold.
 inline double normal_target(const SolverOptions& o, const ContactWorkspace& ws, int k) {
   const ContactPoint& cp = ws.contacts[k];
-  double t = cp.depth > o.slop ? o.erp * (cp.depth - o.slop) / ws.dt : (cp.depth < 0.0 ? cp.depth / ws.dt : 0.0);
+  double t = cp.depth > o.slop ? std::min(o.erp * (cp.depth - o.slop) / ws.dt, o.max_correction_velocity)
+                               : (cp.depth < 0.0 ? cp.depth / ws.dt : 0.0);
   const double cn = ws.c[3 * k];
   if (cp.restitution > 0.0 && -cn > o.restitution_threshold) t = std::max(t, -cp.restitution * cn);
   return t;

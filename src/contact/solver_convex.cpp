@@ -17,7 +17,8 @@
 // Per contact (MuJoCo's parameters, contact/softness.hpp):
 //   c_ref = c + dt a_ref,  a_ref_n = -B c_n - K d(r) r (r = -depth),  a_ref_t = -B c_t
 //   R_n = (1 - d) / d A_nn,  R_t = R_n / impratio
-// plus the rest stabilisation of SolverOptions::rest_velocity: c_ref += R lambda_prev.
+// plus the rest stabilisation of SolverOptions::rest_velocity: c_ref += R lambda_prev (and the
+// spring on r + rest_penetration for a time-constant softness).
 #include <Eigen/Cholesky>
 #include <cmath>
 
@@ -75,11 +76,13 @@ void prepare(const SolverOptions& o, ContactWorkspace& ws) {
     // kinetic friction for a contact that was sliding, static otherwise
     s.mu[k] = c.tail<2>().norm() > 1e-3 ? cp.mu_kinetic : cp.mu_static;
     Vector3 ref = c - ws.dt * g.damping * c;
-    ref[0] -= ws.dt * g.stiffness * d * r;
-    if (c.norm() < o.rest_velocity) {  // rest stabilisation (problem.hpp)
+    const bool rest = c.norm() < o.rest_velocity;
+    const bool rest_normal = rest && cp.softness.time_constant > 0.0;
+    ref[0] -= ws.dt * g.stiffness * d * (rest_normal ? r + o.rest_penetration : r);
+    if (rest) {  // rest stabilisation (problem.hpp): the regulariser centred on lambda_prev
       const Vector3 lp = ws.lambda.segment<3>(3 * k);
       ref.tail<2>() += Rt * lp.tail<2>();
-      if (cp.softness.time_constant > 0.0) ref[0] += Rn * lp[0];
+      if (rest_normal) ref[0] += Rn * lp[0];
     }
     s.c_ref.segment<3>(3 * k) = ref;
   }

@@ -14,6 +14,7 @@
 #include <numbers>
 
 #include "rows.hpp"
+#include "sinew/model/configuration.hpp"
 
 namespace sinew::contact {
 
@@ -44,13 +45,14 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
   Eigen::Matrix<double, 3, 17> AG;
   auto M = s.M.topLeftCorner(n, n);
   M.setZero();
-  // a contact set with more contacts than the bodies have dofs (a box on four corners) makes
-  // the LCP degenerate; a compliance eps (1e-9 of A's diagonal, 1e-12 m/s at 1 mN s) removes it
-  const double eps = 1e-9 * ws.A.diagonal().head(3 * nc).maxCoeff();
+  // A contact set with more contacts than the bodies have dofs (a box on four corners) makes
+  // A singular and the LCP degenerate. A compliance eps on the (lambda_n, beta) rows, 1e-7 of
+  // A's largest diagonal entry (1e-9 m/s at 5 mN s), makes that block positive definite; the
+  // gamma rows stay exact, so the friction cone is not exceeded.
+  const double eps = 1e-7 * ws.A.diagonal().head(3 * nc).maxCoeff();
   for (int k = 0; k < nc; ++k) {
     for (int l = 0; l < nc; ++l) {
-      Matrix3 Akl = ws.A.block<3, 3>(3 * k, 3 * l);
-      if (k == l) Akl.diagonal().array() += eps;
+      const Matrix3 Akl = ws.A.block<3, 3>(3 * k, 3 * l);
       if (Akl.isZero(0.0)) continue;
       AG.leftCols(N + 1).noalias() = Akl.lazyProduct(Gk);
       M.block(k * nk, l * nk, N + 1, N + 1).noalias() = Gk.transpose().lazyProduct(AG.leftCols(N + 1));
@@ -58,13 +60,23 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
     const int g = k * nk + N + 1;
     for (int i = 0; i < N; ++i) M(k * nk + 1 + i, g) = 1.0, M(g, k * nk + 1 + i) = -1.0;
     M(g, k * nk) = detail::friction_coefficient(ws, k);
+    M.diagonal().segment(k * nk, N + 1).array() += eps;
     auto q = s.q.segment(k * nk, nk);
     const Vector3 cf = ws.c_free.segment<3>(3 * k);
     q[0] = cf[0] - detail::normal_target(options, ws, k);
     q.segment(1, N).noalias() = G.block(1, 1, 2, N).transpose().lazyProduct(cf.tail<2>());
     q[N + 1] = 0.0;
   }
-  const SolveStatus status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, std::max(10 * n, options.max_iterations));
+  // e = 1 first; a false ray or a cycle of a degenerate path (M is only copositive, and
+  // degenerate) is retried with other covering vectors, pseudo-random in [1, 2) from a fixed
+  // seed (deterministic)
+  const int max_pivots = std::max(10 * n, options.max_iterations);
+  SolveStatus status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots);
+  std::uint64_t seed = 0x5eed;
+  for (int attempt = 0; attempt < 4 && (status == SolveStatus::Infeasible || status == SolveStatus::MaxIterations); ++attempt) {
+    for (int i = 0; i < n; ++i) s.lcp.cover[i] = 1.0 + uniform01(seed);
+    status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots, s.lcp.cover.head(n));
+  }
   ws.iterations = s.lcp.pivots;
   for (int k = 0; k < nc; ++k) ws.lambda.segment<3>(3 * k).noalias() = Gk.lazyProduct(s.z.segment(k * nk, N + 1));
   // residual: largest complementarity product of the LCP

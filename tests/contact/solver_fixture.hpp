@@ -18,6 +18,7 @@
 namespace sinew::contact::test {
 
 constexpr double kG = 9.81;
+constexpr double kTouch = 1e-9;  // touching within round-off counts as a contact
 
 struct Scene {
   enum class Kind { Box, Sphere };
@@ -82,7 +83,7 @@ struct Sim {
       const Vector3 c = position(i);
       if (scene.kind == Scene::Kind::Sphere) {
         const double depth = scene.half - n.dot(c);
-        if (depth >= 0.0) add(nc, 0, i + 1, c - scene.half * n, n, t, depth);
+        if (depth >= -kTouch) add(nc, 0, i + 1, c - scene.half * n, n, t, depth);
         continue;
       }
       const Matrix3 R = rotation(i);
@@ -92,12 +93,12 @@ struct Sim {
         const Vector3 p = c + R * corner;
         if (i == 0) {  // against the plane
           const double depth = -n.dot(p);
-          if (depth >= 0.0) add(nc, 0, 1, p, n, t, depth);
+          if (depth >= -kTouch) add(nc, 0, 1, p, n, t, depth);
         } else {  // bottom corners of cube i against the top face of cube i - 1
           const Matrix3 Rb = rotation(i - 1);
           const Vector3 nb = Rb.col(2), local = Rb.transpose() * (p - position(i - 1));
           const double depth = scene.half - local.z();
-          if (depth >= 0.0 && std::abs(local.x()) <= scene.half + 1e-9 && std::abs(local.y()) <= scene.half + 1e-9)
+          if (depth >= -kTouch && std::abs(local.x()) <= scene.half + 1e-9 && std::abs(local.y()) <= scene.half + 1e-9)
             add(nc, i, i + 1, p, nb, Rb.col(0), depth);
         }
       }

@@ -17,6 +17,7 @@ struct LemkeWorkspace {
   int max_n = 0;
   MatrixX T;               ///< max_n x (2 max_n + 2): [I  -M  -e  q] after pivoting
   std::vector<int> basis;  ///< basic variable of each row: w_i = i, z_i = n + i, z0 = 2 n
+  VectorX cover;           ///< max_n: scratch for a covering vector
   int pivots = 0;          ///< of the last solve
 };
 
@@ -25,5 +26,9 @@ struct LemkeWorkspace {
 /// non-finite data); z is zero unless Converged.
 SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
                   LemkeWorkspace& ws, int max_pivots) noexcept;
+/// Same with the covering vector d > 0 instead of e = 1 (a different almost-complementary path:
+/// the way out of a degenerate path that ends on a false ray in floating point).
+SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
+                  LemkeWorkspace& ws, int max_pivots, const Eigen::Ref<const VectorX>& d) noexcept;
 
 }  // namespace sinew::contact

@@ -59,12 +59,18 @@ struct SolverOptions {
   /// creep). Stiffness / damping softness (solref < 0, e.g. from physical units, softness.hpp)
   /// keeps its static deflection. 0 turns it off (MuJoCo's model exactly).
   double rest_velocity = 1e-2;  ///< m/s
+  /// The penetration a rest-stabilised contact settles at (its spring acts on depth minus
+  /// this): kept above zero so that a resting contact does not flicker out of detection.
+  double rest_penetration = 1e-5;  ///< m
   // ---- PGS and Lemke (hard contact) ----
   /// Penetration correction (Baumgarte on velocity): the normal velocity target is
-  /// c_n >= erp * (depth - slop) / dt, so a fraction erp of the penetration beyond `slop` is
-  /// removed per step; restitution target c_n >= -e c_n^- when the approach speed exceeds
+  /// c_n >= min(erp * (depth - slop) / dt, max_correction_velocity), so a fraction erp of the
+  /// penetration beyond `slop` is removed per step, at a speed that cannot launch a body (an
+  /// impact at 4.4 m/s penetrates 4.4 mm in one step: uncapped, e = 0 would rebound 38 mm; capped
+  /// at 0.05 m/s, 0.13 mm); restitution target c_n >= -e c_n^- when the approach speed exceeds
   /// restitution_threshold.
   double erp = 0.2, slop = 1e-5;
+  double max_correction_velocity = 0.05;  ///< m/s
   double restitution_threshold = 0.05;  ///< m/s
   double sor = 1.0;                     ///< PGS over-relaxation factor in (0, 2)
   int max_sweeps = 2000;                ///< PGS: Gauss-Seidel sweeps at most
