@@ -42,6 +42,7 @@ void add_bench_ik(CLI::App& bench);  ///< `sinew bench ik` (apps/sinew/bench_ik.
 void setup_rt_check(CLI::App& app);
 void setup_bus(CLI::App& app);
 void setup_joint(CLI::App& app);  ///< `sinew joint` (apps/sinew/joint.cpp)
+void setup_sim(CLI::App& app);    ///< `sinew sim` (apps/sinew/sim.cpp)
 void setup_impedance(CLI::App& app);  ///< `sinew impedance` (apps/sinew/impedance.cpp)
 void setup_report_example(CLI::App& app);  ///< `sinew report-example` (apps/sinew/report_example.cpp)
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   sinew::cli::setup_rt_check(app);
   sinew::cli::setup_bus(app);
   sinew::cli::setup_joint(app);
+  sinew::cli::setup_sim(app);
   sinew::cli::setup_impedance(app);
   sinew::cli::setup_report_example(app);
   try {

@@ -48,14 +48,34 @@ VectorX Scene::apply_keyframe(const std::string& n) {
   throw ArgumentError("scene '" + name + "' has no keyframe '" + n + "' (keyframes: " + (names.empty() ? "none" : names) + ")");
 }
 
-void Scene::set_body_velocity(const std::string& body, const Vector3& lin, const Vector3& ang) {
-  const int b = find_body(body);
-  if (b < 0) throw ArgumentError("scene '" + name + "' has no body '" + body + "'");
-  const Frame& f = model.frames[static_cast<std::size_t>(body_frames[static_cast<std::size_t>(b)])];
-  const JointModel& j = model.joints[static_cast<std::size_t>(f.parent_joint)];
+namespace {
+// The free joint carrying a scene body, its rotation at q0 and the body frame's placement in it.
+const JointModel& free_joint(const Scene& s, const std::string& body, Matrix3& R, const Frame*& f) {
+  const int b = s.find_body(body);
+  if (b < 0) throw ArgumentError("scene '" + s.name + "' has no body '" + body + "'");
+  f = &s.model.frames[static_cast<std::size_t>(s.body_frames[static_cast<std::size_t>(b)])];
+  const JointModel& j = s.model.joints[static_cast<std::size_t>(f->parent_joint)];
   if (j.type != JointType::FreeFlyer || j.parent != 0)
     throw ArgumentError("body '" + body + "' is not a free body (its velocity is set through its joints)");
-  const Matrix3 R = Quaternion(q0[j.idx_q + 6], q0[j.idx_q + 3], q0[j.idx_q + 4], q0[j.idx_q + 5]).normalized().toRotationMatrix();
+  const VectorX& q0 = s.q0;
+  R = Quaternion(q0[j.idx_q + 6], q0[j.idx_q + 3], q0[j.idx_q + 4], q0[j.idx_q + 5]).normalized().toRotationMatrix();
+  return j;
+}
+}  // namespace
+
+void Scene::body_velocity(const std::string& body, Vector3& lin, Vector3& ang) const {
+  Matrix3 R;
+  const Frame* f = nullptr;
+  const JointModel& j = free_joint(*this, body, R, f);
+  ang = R * v0.segment<3>(j.idx_v + 3);
+  lin = R * v0.segment<3>(j.idx_v) + ang.cross(R * f->placement.translation);
+}
+
+void Scene::set_body_velocity(const std::string& body, const Vector3& lin, const Vector3& ang) {
+  Matrix3 R;
+  const Frame* pf = nullptr;
+  const JointModel& j = free_joint(*this, body, R, pf);
+  const Frame& f = *pf;
   // velocity of the joint origin, from the body frame origin's: v_j = v_b + w x (p_j - p_b)
   const Vector3 v_joint = lin + ang.cross(-(R * f.placement.translation));
   v0.segment<3>(j.idx_v) = R.transpose() * v_joint;

@@ -103,6 +103,8 @@ struct Scene {
   /// Sets the initial velocity of a body that owns a free-flyer (world-frame linear and angular
   /// velocity of the body frame); throws ArgumentError naming the body otherwise.
   void set_body_velocity(const std::string& body, const Vector3& linear_world, const Vector3& angular_world);
+  /// The initial velocity of that body (world frame), the inverse of set_body_velocity.
+  void body_velocity(const std::string& body, Vector3& linear_world, Vector3& angular_world) const;
   /// Checks sizes and values (throws ModelError naming the element).
   void validate() const;
 };
