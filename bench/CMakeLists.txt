@@ -61,3 +61,11 @@ if(benchmark_FOUND AND TARGET sinew_sim)
   target_link_libraries(bench_collision PRIVATE sinew_sim sinew_contact sinew_mujoco sinew_flags benchmark::benchmark)
   target_compile_definitions(bench_collision PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 endif()
+
+# Simulator throughput (bench_sim.cpp, SCENARIOS.md 5): sinew's three contact solvers against
+# MuJoCo's mj_step on the humanoid, the 10-box pile and the Go2, same files, same run.
+if(benchmark_FOUND AND TARGET sinew_sim)
+  add_executable(bench_sim bench_sim.cpp)
+  target_link_libraries(bench_sim PRIVATE sinew_sim sinew_contact sinew_mujoco sinew_flags benchmark::benchmark)
+  target_compile_definitions(bench_sim PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+endif()
