@@ -32,8 +32,8 @@ const Moment kMoments[] = {{"tumbling_0.3s", 300}, {"resting_5s", 5000}};
 struct Reporter : benchmark::ConsoleReporter {
   std::map<std::string, double> ns;
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs)
-      if (r.run_type == Run::RT_Iteration || r.aggregate_name == "median") ns[r.benchmark_name()] = r.GetAdjustedRealTime();
+    for (const Run& r : runs)  // the median of repetitions when there are some, else the one run
+      if (r.run_type == Run::RT_Iteration || r.aggregate_name == "median") ns[r.run_name.str()] = r.GetAdjustedRealTime();
     ConsoleReporter::ReportRuns(runs);
   }
 };
