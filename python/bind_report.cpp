@@ -68,6 +68,7 @@ void bind_report(py::module_& m) {
       .def(py::init<std::string, double>(), py::arg("title"), py::arg("max_rate") = 60.0)
       .def("add_body", &Replay::add_body, py::arg("name"))
       .def("add_shape", &Replay::add_shape, py::arg("shape"))
+      .def("add_phase", &Replay::add_phase, py::arg("name"), py::arg("t_start"), py::arg("t_end"))
       .def(
           "add_frame", [](Replay& self, double t, const std::vector<SE3>& poses) { self.add_frame(t, poses); },
           py::arg("t"), py::arg("poses"), "poses: one SE3 per body (data.oMi for the bodies of add_robot)")

@@ -5,6 +5,7 @@
 #include "sinew/report/example.hpp"
 
 #include <filesystem>
+#include <tuple>
 
 #include "sinew/control/joint_space.hpp"
 #include "sinew/dynamics/aba.hpp"
@@ -46,7 +47,7 @@ ExampleResult write_example(const std::string& urdf_path, const std::string& out
   Shape marker = Shape::sphere(0.03, target, SE3(), "#59a14f");
   marker.opacity = 0.5;
   rp.add_shape(marker);
-  rp.add_shape(Shape::box({0.12, 0.12, 0.01}, -1, SE3(Matrix3::Identity(), {0, 0, -0.01}), "#7f7f7f"));  // base plate
+  rp.add_shape(Shape::box({0.12, 0.12, 0.01}, -1, SE3(Matrix3::Identity(), {0, 0, -0.012}), "#7f7f7f"));  // base plate
 
   ExampleResult res;
   std::vector<SE3> poses(static_cast<std::size_t>(rp.nbodies()));
@@ -73,8 +74,10 @@ ExampleResult write_example(const std::string& urdf_path, const std::string& out
     v += dt * data.ddq;
     q = integrate(m, q, dt * v);
   }
-  rep.add_phase("hold", 0.0, t_step);
-  rep.add_phase("step response", t_step, duration);
+  for (const auto& [name, t0, t1] : {std::tuple{"hold", 0.0, t_step}, std::tuple{"step response", t_step, duration}}) {
+    rep.add_phase(name, t0, t1);
+    rp.add_phase(name, t0, t1);
+  }
   rep.add_summary("robot", m.name + " (" + std::filesystem::path(urdf_path).filename().string() + ")");
   rep.add_summary("controller", "joint impedance, K = [400 400 200 40 40 20] Nm/rad, critically damped");
   rep.add_summary("simulation", "ABA, semi-implicit Euler, 1 kHz, " + std::to_string(steps) + " steps");

@@ -114,5 +114,17 @@ void check_finite(double x, const std::string& what) {
   if (!std::isfinite(x)) throw ArgumentError(what + " must be finite");
 }
 
+void check_phase(const Phase& p) {
+  check_finite(p.t_start, "phase '" + p.name + "': t_start");
+  check_finite(p.t_end, "phase '" + p.name + "': t_end");
+  if (p.t_end < p.t_start) throw ArgumentError("phase '" + p.name + "': t_end is before t_start");
+}
+
+nlohmann::json phases_json(const std::vector<Phase>& phases) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Phase& p : phases) out.push_back({{"name", p.name}, {"t_start", p.t_start}, {"t_end", p.t_end}});
+  return out;
+}
+
 }  // namespace detail
 }  // namespace sinew::report

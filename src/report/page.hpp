@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sinew/report/report.hpp"
+
 namespace sinew::report::detail {
 
 /// Base64 of the values as little-endian float32 (float64), the layout web/src/common.js decodes.
@@ -20,5 +22,10 @@ void write_file(const std::string& path, const std::string& text);
 
 /// ArgumentError unless x is finite; what names the value in the message.
 void check_finite(double x, const std::string& what);
+
+/// ArgumentError unless the phase's times are finite and in order.
+void check_phase(const Phase& p);
+/// [{name, t_start, t_end}] for the data block.
+nlohmann::json phases_json(const std::vector<Phase>& phases);
 
 }  // namespace sinew::report::detail

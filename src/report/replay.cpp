@@ -1,7 +1,7 @@
 // Replay: bodies, shapes and recorded poses as one self-contained page (include/sinew/report/replay.hpp).
 // The data block read by web/src/replay.js:
 //   {kind: "replay", title, bodies: [name], shapes: [{type, size: [3], body, position: [3],
-//    quaternion: [x, y, z, w], color, opacity}], t: base64 float64 (frames),
+//    quaternion: [x, y, z, w], color, opacity}], phases: [{name, t_start, t_end}], t: base64 float64 (frames),
 //    poses: base64 float32 (frames x bodies x [x, y, z, qx, qy, qz, qw])}
 #include "sinew/report/replay.hpp"
 
@@ -101,6 +101,12 @@ void Replay::add_shape(const Shape& s) {
   shapes_.push_back(s);
 }
 
+void Replay::add_phase(std::string name, double t_start, double t_end) {
+  Phase p{std::move(name), t_start, t_end};
+  detail::check_phase(p);
+  phases_.push_back(std::move(p));
+}
+
 void Replay::push(double t, const float* pose, bool keep) {
   const std::size_t n = 7 * bodies_.size();
   if (keep) {
@@ -156,6 +162,7 @@ std::string Replay::html() const {
     poses.insert(poses.end(), pending_.begin(), pending_.end());
   }
   const nlohmann::json data = {{"kind", "replay"}, {"title", title_}, {"bodies", bodies_}, {"shapes", shapes},
+                               {"phases", detail::phases_json(phases_)},
                                {"t", detail::base64_f64(t)}, {"poses", detail::base64_f32(poses)}};
   return detail::page(title_, data, "replay.bundle.js");
 }

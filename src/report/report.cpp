@@ -50,10 +50,9 @@ Plot& Report::add_plot(std::string title, std::string y_unit, std::vector<std::s
 }
 
 void Report::add_phase(std::string name, double t_start, double t_end) {
-  detail::check_finite(t_start, "phase '" + name + "': t_start");
-  detail::check_finite(t_end, "phase '" + name + "': t_end");
-  if (t_end < t_start) throw ArgumentError("phase '" + name + "': t_end is before t_start");
-  phases_.push_back({std::move(name), t_start, t_end});
+  Phase p{std::move(name), t_start, t_end};
+  detail::check_phase(p);
+  phases_.push_back(std::move(p));
 }
 
 void Report::add_summary(std::string key, std::string value) { summary_.emplace_back(std::move(key), std::move(value)); }
@@ -84,12 +83,12 @@ nlohmann::json plot_json(const Plot& p) {
 }  // namespace
 
 std::string Report::html() const {
-  nlohmann::json plots = nlohmann::json::array(), phases = nlohmann::json::array(), summary = nlohmann::json::array();
+  nlohmann::json plots = nlohmann::json::array(), summary = nlohmann::json::array();
   for (const Plot& p : plots_) plots.push_back(plot_json(p));
-  for (const Phase& p : phases_) phases.push_back({{"name", p.name}, {"t_start", p.t_start}, {"t_end", p.t_end}});
   for (const auto& [k, v] : summary_) summary.push_back({k, v});
-  const nlohmann::json data = {
-      {"kind", "report"}, {"title", title_}, {"summary", summary}, {"phases", phases}, {"plots", plots}};
+  const nlohmann::json data = {{"kind", "report"},   {"title", title_},
+                               {"summary", summary}, {"phases", detail::phases_json(phases_)},
+                               {"plots", plots}};
   return detail::page(title_, data, "report.bundle.js");
 }
 

@@ -120,7 +120,9 @@ def test_replay_add_frames_in_bulk_and_se3_frames(web_dir):
     poses[:, 0, 6] = 1.0
     r.add_frames(t, poses)
     r.add_frame(0.6, [sinew.SE3()])
+    r.add_phase("move", 0.0, 0.6)
     data = page_data(r.html())
+    assert data["phases"] == [{"name": "move", "t_start": 0.0, "t_end": 0.6}]
     p = decode(data["poses"], "<f4").reshape(-1, 7)
     assert r.nframes == len(p) and p[-1, 6] == 1.0
     with pytest.raises(ValueError):

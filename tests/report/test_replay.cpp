@@ -53,7 +53,10 @@ TEST_F(ReplayPage, ShapesAndPosesInThePage) {
   r.add_shape(Shape::plane(1.0, 2.0));  // static
   const std::vector<SE3> poses = {X, SE3::Identity()};
   r.add_frame(0.0, poses);
+  r.add_phase("contact", 0.5, 1.5);
+  EXPECT_THROW(r.add_phase("backwards", 1.0, 0.5), ArgumentError);
   const nlohmann::json d = page_data(r.html());
+  EXPECT_EQ(d["phases"], nlohmann::json::parse(R"([{"name": "contact", "t_start": 0.5, "t_end": 1.5}])"));
   EXPECT_EQ(d["bodies"], nlohmann::json::array({"a", "b"}));
   ASSERT_EQ(d["shapes"].size(), 4u);
   const auto& box = d["shapes"][0];

@@ -1,5 +1,6 @@
 // The replay page: a three.js scene of primitive shapes, each fixed to a body or to the world, and
-// the recorded poses of every body over time, with play / pause, a time slider and a read-out.
+// the recorded poses of every body over time, with play / pause, a time slider, a read-out of the
+// time and of the phases it is in, and a playback speed.
 // World frame z up (REP-103), a ground grid in the x-y plane, an orbit camera. Data format: the
 // C++ writer, src/report/replay.cpp (poses: per frame, per body x y z qx qy qz qw as float32).
 import {
@@ -19,6 +20,7 @@ body { overflow: hidden; }
 #sinew-slider { flex: 1; }
 #sinew-time { font-variant-numeric: tabular-nums; min-width: 150px; }
 #sinew-play { min-width: 64px; }
+#sinew-phase { color: #555; min-width: 110px; }
 `;
 
 // Geometries of three.js are y-up (cylinders along y); sinew's cylinders and capsules are along z.
@@ -107,13 +109,18 @@ function buildScene(d) {
   return { scene, groups };
 }
 
-// Camera looking at the bounding box of every shape but the planes, from the front right, z up.
-function frame(camera, controls, scene) {
+// Camera looking at the bounding box of every shape but the planes over the recording (sampled at
+// nine times), from the front right, z up.
+function frame(camera, controls, scene, traj, groups) {
   const box = new Box3();
-  scene.traverse((o) => { if (o.isMesh && o.geometry.type !== 'PlaneGeometry') box.expandByObject(o); });
+  for (let k = 0; k <= 8; k++) {
+    traj.apply(traj.start + (k / 8) * (traj.end - traj.start), groups);
+    scene.updateMatrixWorld(true);
+    scene.traverse((o) => { if (o.isMesh && o.geometry.type !== 'PlaneGeometry') box.expandByObject(o); });
+  }
   const centre = box.isEmpty() ? new Vector3() : box.getCenter(new Vector3());
   const r = box.isEmpty() ? 1 : Math.max(0.3, box.getSize(new Vector3()).length() / 2);
-  camera.position.copy(centre).add(new Vector3(1.6, -1.9, 1.1).multiplyScalar(r * 1.3));
+  camera.position.copy(centre).add(new Vector3(1.6, -1.9, 1.1).multiplyScalar(r));  // 2.7 r away: the box fills the view
   controls.target.copy(centre);
   controls.update();
 }
@@ -133,6 +140,16 @@ function main() {
     slider.type = 'range';
     const readout = el(bar, 'span', '');
     readout.id = 'sinew-time';
+    const phaseLabel = el(bar, 'span', '');
+    phaseLabel.id = 'sinew-phase';
+    const speed = el(bar, 'select');
+    speed.id = 'sinew-speed';
+    speed.title = 'playback speed';
+    for (const s of [0.1, 0.25, 0.5, 1, 2]) {
+      const o = el(speed, 'option', '', `${s}x`);
+      o.value = s;
+      o.selected = s === 1;
+    }
     const view = el(root, 'div');
     view.id = 'sinew-view';
 
@@ -151,12 +168,14 @@ function main() {
     slider.step = 'any';
     slider.disabled = traj.t.length < 2;
     play.disabled = traj.t.length < 2;
+    const phases = d.phases || [];
     let time = traj.start, playing = false, last = 0;
     const show = (t) => {
       time = Math.min(traj.end, Math.max(traj.start, t));
       traj.apply(time, groups);
       slider.value = time;
       readout.textContent = `t = ${time.toFixed(3)} s / ${traj.end.toFixed(3)} s`;
+      phaseLabel.textContent = phases.filter((p) => time >= p.t_start && time <= p.t_end).map((p) => p.name).join(', ');
     };
     const setPlaying = (p) => {
       playing = p;
@@ -175,11 +194,11 @@ function main() {
     };
     window.addEventListener('resize', resize);
     resize();
+    frame(camera, controls, scene, traj, groups);
     show(traj.start);
-    frame(camera, controls, scene);
     const loop = (now) => {
       if (playing) {
-        show(time + (now - last) / 1000);  // real time: 1 s of the recording per second
+        show(time + (Number(speed.value) * (now - last)) / 1000);  // 1x: 1 s of the recording per second
         last = now;
         if (time >= traj.end) setPlaying(false);
       }

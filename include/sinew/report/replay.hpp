@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sinew/model/model.hpp"
+#include "sinew/report/report.hpp"
 
 namespace sinew::report {
 
@@ -56,6 +57,9 @@ class Replay {
   /// Same, poses flat: for each body x, y, z, qx, qy, qz, qw (7 nbodies values).
   void add_frame(double t, const Eigen::Ref<const VectorX>& poses);
 
+  /// A named interval of time, shown next to the time read-out while it lasts.
+  void add_phase(std::string name, double t_start, double t_end);
+
   int nframes() const { return static_cast<int>(t_.size()) + (has_pending_ ? 1 : 0); }
   /// The whole page. Throws Error when the bundle is missing.
   std::string html() const;
@@ -67,6 +71,7 @@ class Replay {
   double min_dt_;
   std::vector<std::string> bodies_;
   std::vector<Shape> shapes_;
+  std::vector<Phase> phases_;
   std::vector<double> t_;
   std::vector<float> poses_;  ///< per kept frame, 7 nbodies floats
   std::vector<float> pending_, scratch_;
