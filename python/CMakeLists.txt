@@ -21,3 +21,5 @@ execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconf
 install(TARGETS sinew_py LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
 target_sources(sinew_py PRIVATE bind_report.cpp)
 target_link_libraries(sinew_py PRIVATE sinew_report)
+target_sources(sinew_py PRIVATE bind_sim.cpp)
+target_link_libraries(sinew_py PRIVATE sinew_sim)

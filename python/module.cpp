@@ -8,6 +8,7 @@ void bind_rt(pybind11::module_& m);  // python/bind_rt.cpp: sinew.rt and sinew.f
 void bind_control(pybind11::module_& m);  // python/bind_control.cpp: sinew.control
 void bind_contact(pybind11::module_& m);  // python/bind_contact.cpp: sinew.contact (collision, friction cones)
 void bind_report(pybind11::module_& m);  // python/bind_report.cpp: sinew.report
+void bind_sim(pybind11::module_& m);  // python/bind_sim.cpp: sinew.sim
 
 int frame_index(const Model& m, const FrameArg& f) {
   if (const auto* s = std::get_if<std::string>(&f)) return m.frame_id(*s);
@@ -57,4 +58,5 @@ PYBIND11_MODULE(sinew, m) {
   sinew::python::bind_control(m);
   sinew::python::bind_contact(m);
   sinew::python::bind_report(m);
+  sinew::python::bind_sim(m);
 }
