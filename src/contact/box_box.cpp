@@ -8,7 +8,9 @@
 // 8 points, reduced to the 4 that keep the deepest and the largest area. An edge axis gives one
 // point, midway between the closest points of the two edges. Face axes win ties: an edge axis is
 // taken only when its separation is larger by 1e-5 of the boxes' size, so resting faces do not
-// flicker into edge contacts.
+// flicker into edge contacts. For separated boxes (a gap within the margin) the largest axis
+// separation only bounds the distance from below (two corners), so that case goes to GJK, which
+// gives the exact distance and the same face-clipped manifold (convex_pairs.cpp).
 #include <cmath>
 
 #include "narrow.hpp"
@@ -76,6 +78,7 @@ void box_box(const Posed& a, const Posed& b, double margin, Manifold& m) noexcep
       if (sep > best_edge) best_edge = sep, edge = 3 * i + j, Ledge = L / len;
     }
   }
+  if (std::max(best, best_edge) > 0.0) return gjk_epa_pair(a, b, margin, m);
   if (edge >= 0 && best_edge > best + tie) {
     // edge-edge: the supporting edges of a (along +n) and b (along -n)
     Vector3 L = T.dot(Ledge) < 0.0 ? Vector3(-Ledge) : Ledge;  // a's frame, from a to b
