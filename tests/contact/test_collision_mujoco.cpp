@@ -120,3 +120,18 @@ TEST(CollisionMujoco, BoxOnBoxOffset) {
   compare("<geom type='box' size='0.1 0.1 0.05' pos='0 0 0.5'/>"
           "<body pos='-0.03 0.02 0.596' euler='0 0 0.3'><freejoint/><geom type='box' size='0.05 0.05 0.05'/></body>", 4, 1e-9, 2.0);
 }
+
+TEST(CollisionMujoco, RoundShapesAboveTheFloor) {
+  // static geoms at z ~ 1 and a free one touching them: no floor contact
+  compare("<geom type='capsule' size='0.05 0.2' pos='0 0 1' euler='0 1.5707963267948966 0'/>"
+          "<body pos='0.1 0.03 1.09' euler='1.5707963267948966 0 0'><freejoint/><geom type='capsule' size='0.045 0.1'/></body>", 1, 1e-12);
+  compare("<geom type='capsule' size='0.05 0.2' pos='0 0 1'/>"
+          "<body pos='0.12 0.05 1.1'><freejoint/><geom type='sphere' size='0.09'/></body>", 1, 1e-12);
+  compare("<geom type='box' size='0.1 0.2 0.3' pos='0 0 1' euler='0.3 0.2 0.1'/>"
+          "<body pos='0.1 0.22 1.0'><freejoint/><geom type='sphere' size='0.1'/></body>", 1, 1e-12);
+}
+
+TEST(CollisionMujoco, CapsuleLyingOnABox) {
+  compare("<geom type='box' size='0.3 0.3 0.05' pos='0 0 1'/>"
+          "<body pos='0.05 0.02 1.079' euler='0 1.5707963267948966 0.3'><freejoint/><geom type='capsule' size='0.03 0.1'/></body>", 2, 1e-9);
+}
