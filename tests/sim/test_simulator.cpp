@@ -246,3 +246,51 @@ TEST(Simulator, StepDoesNotAllocate) {
 
 }  // namespace
 }  // namespace sinew::sim
+
+namespace sinew::sim {
+namespace {
+
+// With contacts (collision, assembly, each solver): bit-identical reruns and no allocation.
+class WithContacts : public testing::TestWithParam<contact::SolverType> {};
+
+TEST_P(WithContacts, BitIdenticalAndAllocationFree) {
+  Scene s = load_mjcf(kScenes + "pile10.xml");
+  s.options.solver.type = GetParam();
+  Simulator a(s), b(s);
+  a.run(0.3);  // boxes land and tumble
+  b.run(0.3);
+  EXPECT_GT(a.total_contacts(), 0);
+  EXPECT_EQ(a.steps(), b.steps());
+  EXPECT_EQ(std::memcmp(a.q().data(), b.q().data(), sizeof(double) * static_cast<std::size_t>(a.q().size())), 0);
+  EXPECT_EQ(std::memcmp(a.v().data(), b.v().data(), sizeof(double) * static_cast<std::size_t>(a.v().size())), 0);
+  // allocation: the Go2 standing on its feet under PD (4 contacts every step)
+  Scene g = load_mjcf(kScenes + "go2_collision.xml", MjcfOptions{"home"});
+  g.options.solver.type = GetParam();
+  for (Actuator& act : g.actuators) act.type = Actuator::Type::Position, act.kp = 100, act.kd = 1;
+  Simulator sim(g);
+  sim.controls() = Scene(g).apply_keyframe("home");
+  sim.run(0.1);
+  long count = 0;
+  {
+    test::Counter c;
+    sim.run(0.2);
+    count = c.count();
+  }
+  EXPECT_EQ(sim.status(), Status::Running) << sim.status_message();
+  EXPECT_EQ(sim.ncontacts(), 4);
+  EXPECT_EQ(count, 0);
+}
+INSTANTIATE_TEST_SUITE_P(Solvers, WithContacts,
+                         testing::Values(contact::SolverType::Convex, contact::SolverType::PGS, contact::SolverType::Lemke),
+                         [](const auto& info) { return std::string(contact::solver_type_name(info.param)); });
+
+TEST(WithContacts, TooManyContactsStopsTheRun) {
+  Scene s = load_mjcf(kScenes + "resting_box.xml");
+  s.options.max_contacts = 2;  // the box has 4 corners on the floor
+  Simulator sim(s);
+  EXPECT_EQ(sim.run(0.05), Status::TooManyContacts);
+  EXPECT_NE(sim.status_message().find("too many contacts at step"), std::string::npos) << sim.status_message();
+}
+
+}  // namespace
+}  // namespace sinew::sim
