@@ -4,6 +4,7 @@
 //   sinew dyn ROBOT --q --v --a [--tau]   tau, M, h, G (and qdd)
 //   sinew bench kin ROBOT     sinew vs KDL vs MuJoCo timings
 //   sinew joint --example     the worked single-joint control example
+//   sinew demo                a simulated Panda finds a hole by touch and inserts a peg
 // Every subcommand takes --json. Errors: one line on stderr, exit code 1 (2 for usage errors).
 #include <iostream>
 
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   sinew::cli::setup_joint(app);
   sinew::cli::setup_sim(app);
   sinew::cli::setup_impedance(app);
+  sinew::cli::setup_demo(app);
   sinew::cli::setup_report_example(app);
   try {
     app.parse(argc, argv);

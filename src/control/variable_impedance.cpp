@@ -42,14 +42,20 @@ ImpedanceSchedule::ImpedanceSchedule(const std::array<Impedance, 5>& gains, doub
 }
 
 ImpedanceSchedule ImpedanceSchedule::peg_in_hole(double blend_time) {
-  Impedance free, near, contact;
+  Impedance free, near, touch, insert;
   free.K = axes(2000.0, 100.0);
   free.critical = true;
   near.K = axes(500.0, 30.0);
   near.critical = true;
-  contact.K << 1500.0, 1500.0, 30.0, 5.0, 5.0, 5.0;
-  contact.D << 30.0, 30.0, 50.0, 1.0, 1.0, 1.0;
-  return ImpedanceSchedule({free, near, contact, contact, near}, blend_time);
+  // making contact (and searching along the surface): the insertion axis already soft, the
+  // rotations still stiff so a peg half over the hole does not tip into it and wedge
+  touch.K << 1500.0, 1500.0, 30.0, 50.0, 50.0, 50.0;
+  touch.D << 30.0, 30.0, 50.0, 2.0, 2.0, 2.0;
+  // steady contact (inserting): the peg-in-hole example's gains, compliant in rotation so the
+  // walls align the peg
+  insert.K << 1500.0, 1500.0, 30.0, 5.0, 5.0, 5.0;
+  insert.D << 30.0, 30.0, 50.0, 1.0, 1.0, 1.0;
+  return ImpedanceSchedule({free, near, touch, insert, near}, blend_time);
 }
 
 void ImpedanceSchedule::reset(TaskPhase phase) noexcept {

@@ -114,13 +114,15 @@ TEST(VariableImpedance, ScheduleBlendsWithoutSteps) {
   ImpedanceSchedule s = ImpedanceSchedule::peg_in_hole(0.2);
   const double dt = 1e-3;
   s.tick(dt);
-  const Impedance free = s.gains(TaskPhase::FreeApproach), contact = s.gains(TaskPhase::MakingContact);
+  const Impedance free = s.gains(TaskPhase::FreeApproach), contact = s.gains(TaskPhase::SteadyContact);
   EXPECT_TRUE(s.current().critical);
   EXPECT_DOUBLE_EQ(s.current().K[0], free.K[0]);
   // the example's insertion gains
   EXPECT_EQ(contact.K, (Vector6() << 1500, 1500, 30, 5, 5, 5).finished());
   EXPECT_EQ(contact.D, (Vector6() << 30, 30, 50, 1, 1, 1).finished());
-  s.set_phase(TaskPhase::MakingContact);
+  EXPECT_EQ(s.gains(TaskPhase::MakingContact).K.head<3>(), contact.K.head<3>());
+  EXPECT_GT(s.gains(TaskPhase::MakingContact).K[3], contact.K[3]);  // stiff rotations while searching
+  s.set_phase(TaskPhase::SteadyContact);
   Vector6 prev = s.current().K;
   const double max_step = (free.K - contact.K).cwiseAbs().maxCoeff() * dt / 0.2;
   for (int k = 1; k <= 300; ++k) {
@@ -133,7 +135,7 @@ TEST(VariableImpedance, ScheduleBlendsWithoutSteps) {
   }
   EXPECT_EQ(s.current().K, contact.K);
   EXPECT_FALSE(s.current().critical);
-  EXPECT_EQ(s.phase(), TaskPhase::MakingContact);
+  EXPECT_EQ(s.phase(), TaskPhase::SteadyContact);
   std::array<Impedance, 5> bad{};
   bad[2].D[0] = -1;
   EXPECT_THROW(ImpedanceSchedule(bad, 0.1), ArgumentError);

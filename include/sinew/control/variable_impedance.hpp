@@ -8,7 +8,9 @@
 // new phase applies (critical, or its explicit D blended from the old explicit D).
 // peg_in_hole() is the schedule of the peg-in-hole example: insertion along world z with
 // K = 30 N/m, D = 50 Ns/m, lateral K = 1500 N/m, D = 30 Ns/m, rotations K = 5 Nm/rad, D = 1 Nms/rad
-// in contact; stiff and critically damped in free space, softer near the surface.
+// in steady contact (inserting); the same while making contact but with stiff rotations (50 Nm/rad,
+// 2 Nms/rad: a peg searching across the hole's rim must not tip into it and wedge); stiff and
+// critically damped in free space, softer near the surface and when leaving.
 //
 // PhaseDetector: the phase from measurements: FreeApproach -> NearSurface when the distance to
 // the surface drops below near_distance; -> MakingContact when |F| exceeds contact_force; ->
