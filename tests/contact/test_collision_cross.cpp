@@ -72,3 +72,38 @@ TEST(CollisionCross, AnalyticPairsAgreeWithGjkEpaOnRandomPoses) {
     EXPECT_GT(compared, 100) << k.name;
   }
 }
+
+TEST(CollisionCross, EveryPairIsFiniteOnHardPoses) {
+  // coincident centres, aligned and deeply overlapping shapes, random poses: every reported point
+  // is finite, its normal unit, at most kMaxManifold before reduction
+  const std::vector<Vector3> hull = {{0.05, 0, 0}, {-0.05, 0, 0}, {0, 0.05, 0}, {0, -0.05, 0}, {0, 0, 0.05}, {0, 0, -0.05}};
+  const std::pair<Shape, Vector3> shapes[] = {{Shape::Sphere, {0.05, 0, 0}},  {Shape::Box, {0.05, 0.05, 0.05}},
+                                              {Shape::Capsule, {0.03, 0.05, 0}}, {Shape::Cylinder, {0.04, 0.05, 0}},
+                                              {Shape::Convex, {0, 0, 0}},        {Shape::Plane, {0, 0, 0}}};
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int reported = 0;
+  for (const auto& [sa, za] : shapes)
+    for (const auto& [sb, zb] : shapes) {
+      if (sa == Shape::Plane && sb == Shape::Plane) continue;
+      for (int t = 0; t < 60; ++t) {
+        const bool aligned = t % 3 == 0;
+        const SE3 Xa(aligned ? Matrix3(Matrix3::Identity()) : SE3::Random(rng).rotation, Vector3::Zero());
+        const SE3 Xb(aligned ? Matrix3(Matrix3::Identity()) : SE3::Random(rng).rotation, t < 6 ? Vector3(Vector3::Zero()) : Vector3(0.06 * Vector3(u(rng), u(rng), u(rng))));
+        Posed a = posed(sa, za, Xa), b = posed(sb, zb, Xb);
+        a.vertices = b.vertices = &hull;
+        Manifold m;
+        collide(a, b, 0.01, m);
+        reported += m.n > 0 ? 1 : 0;
+        EXPECT_LE(m.n, kMaxManifold);
+        if (m.n > 0) {
+          EXPECT_NEAR(m.normal.norm(), 1.0, 1e-9) << shape_name(sa) << "-" << shape_name(sb) << " " << t;
+        }
+        for (int k = 0; k < m.n; ++k) {
+          EXPECT_TRUE(m.pos[k].allFinite()) << shape_name(sa) << "-" << shape_name(sb) << " " << t;
+          EXPECT_TRUE(std::isfinite(m.depth[k])) << shape_name(sa) << "-" << shape_name(sb) << " " << t;
+        }
+      }
+    }
+  EXPECT_GT(reported, 1000);
+}
