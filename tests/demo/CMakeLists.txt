@@ -1,0 +1,1 @@
+sinew_add_test(test_peg_in_hole test_peg_in_hole.cpp LIBS sinew_demo)
