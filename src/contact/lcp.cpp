@@ -8,7 +8,8 @@
 namespace sinew::contact {
 
 LemkeWorkspace::LemkeWorkspace(int n)
-    : max_n(n), T(MatrixX::Zero(n, 2 * n + 2)), basis(n, 0), cover(VectorX::Ones(n)) {}
+    : max_n(n), T(MatrixX::Zero(n, 2 * n + 2)), basis(n, 0), cover(VectorX::Ones(n)), B(MatrixX::Zero(n, n)),
+      x(VectorX::Zero(n)) {}
 
 namespace {
 
@@ -83,9 +84,41 @@ SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const Vec
     ws.basis[row] = entering;
     if (leaving == z0) break;
   }
+  // The tableau has accumulated the round-off of every pivot: recompute the basic solution of
+  // the final basis from M and q (B x = q, B's columns e_j for a basic w_j, -M e_j for a basic
+  // z_j; Gaussian elimination with partial pivoting), then check it.
+  MatrixX& B = ws.B;
+  for (int i = 0; i < n; ++i) {
+    const int b = ws.basis[i];
+    for (int r = 0; r < n; ++r) B(r, i) = b < n ? (r == b ? 1.0 : 0.0) : -M(r, b - n);
+    ws.x[i] = q[i];
+  }
+  for (int c = 0; c < n; ++c) {
+    int p = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::abs(B(r, c)) > std::abs(B(p, c))) p = r;
+    if (!(std::abs(B(p, c)) > 0.0)) return SolveStatus::NumericalFailure;
+    if (p != c) B.row(p).head(n).swap(B.row(c).head(n)), std::swap(ws.x[p], ws.x[c]);
+    for (int r = c + 1; r < n; ++r) {
+      const double f = B(r, c) / B(c, c);
+      if (f == 0.0) continue;
+      for (int j = c; j < n; ++j) B(r, j) -= f * B(c, j);
+      ws.x[r] -= f * ws.x[c];
+    }
+  }
+  for (int c = n - 1; c >= 0; --c) {
+    double v = ws.x[c];
+    for (int j = c + 1; j < n; ++j) v -= B(c, j) * ws.x[j];
+    ws.x[c] = v / B(c, c);
+  }
   for (int i = 0; i < n; ++i)
-    if (ws.basis[i] >= n && ws.basis[i] < 2 * n) z[ws.basis[i] - n] = std::max(0.0, T(i, rhs));
-  return z.allFinite() ? SolveStatus::Converged : SolveStatus::NumericalFailure;
+    if (ws.basis[i] >= n) z[ws.basis[i] - n] = std::max(0.0, ws.x[i]);
+  if (!z.allFinite()) return SolveStatus::NumericalFailure;
+  // a solution: w = M z + q >= 0 (to round-off); otherwise the path took a wrong pivot
+  const double qs = 1.0 + q.lpNorm<Eigen::Infinity>();
+  for (int i = 0; i < n; ++i)
+    if (M.row(i).dot(z) + q[i] < -1e-9 * qs) return SolveStatus::NumericalFailure;
+  return SolveStatus::Converged;
 }
 
 }  // namespace sinew::contact

@@ -15,7 +15,13 @@
 // round-off, whatever the conditioning of R (large impratio).
 //
 // Per contact (MuJoCo's parameters, contact/softness.hpp):
-//   c_ref = c + dt a_ref,  a_ref_n = -B c_n - K d(r) r (r = -depth),  a_ref_t = -B c_t
+//   c_ref = c + dt a_ref,  a_ref_n = -B c_n - K d(r) r (r = -depth),
+//   a_ref_t = -max(B |c_t|, min(|c_t| / dt, mu lambda_n,prev A_tt / dt)) c_t / |c_t|
+// MuJoCo's friction reference is -B c_t: below |c_t| = mu g / B (5 cm/s at solref 0.02) it asks
+// for less than Coulomb's deceleration, so the end of a slide decays exponentially (MuJoCo's
+// t(v < 1e-3) is 5.8 % late, SCENARIOS.md 1). Ours asks at least for the deceleration that
+// Coulomb friction produced in the last step (lambda_prev from the warm start), without
+// stopping past zero: the slide ends at mu g, and a fast slide is MuJoCo's.
 //   R_n = (1 - d) / d A_nn,  R_t = R_n / impratio
 // plus the rest stabilisation of SolverOptions::rest_velocity: c_ref += R lambda_prev (and the
 // spring on r + rest_penetration for a time-constant softness).
@@ -75,15 +81,19 @@ void prepare(const SolverOptions& o, ContactWorkspace& ws) {
     s.R.segment<3>(3 * k) << Rn, Rt, Rt;
     // kinetic friction for a contact that was sliding, static otherwise
     s.mu[k] = c.tail<2>().norm() > 1e-3 ? cp.mu_kinetic : cp.mu_static;
+    const Vector3 lp = ws.lambda.segment<3>(3 * k);  // warm start: last step's impulse
     Vector3 ref = c - ws.dt * g.damping * c;
+    // friction reference: at least the deceleration Coulomb friction gave last step (see top)
+    const double ct = c.tail<2>().norm();
+    const double att = 0.5 * (ws.A(3 * k + 1, 3 * k + 1) + ws.A(3 * k + 2, 3 * k + 2));
+    const double decel = std::min(ct / ws.dt, s.mu[k] * std::max(0.0, lp[0]) * att / ws.dt);
+    if (ct > 0.0 && decel > g.damping * ct) ref.tail<2>() = c.tail<2>() * (1.0 - ws.dt * decel / ct);
+    // rest stabilisation (problem.hpp): the regulariser centred on lambda_prev
     const bool rest = c.norm() < o.rest_velocity;
     const bool rest_normal = rest && cp.softness.time_constant > 0.0;
     ref[0] -= ws.dt * g.stiffness * d * (rest_normal ? r + o.rest_penetration : r);
-    if (rest) {  // rest stabilisation (problem.hpp): the regulariser centred on lambda_prev
-      const Vector3 lp = ws.lambda.segment<3>(3 * k);
-      ref.tail<2>() += Rt * lp.tail<2>();
-      if (rest_normal) ref[0] += Rn * lp[0];
-    }
+    if (rest_normal) ref[0] += Rn * lp[0];
+    if (rest) ref.tail<2>() += Rt * lp.tail<2>();
     s.c_ref.segment<3>(3 * k) = ref;
   }
 }

@@ -73,7 +73,7 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
   const int max_pivots = std::max(10 * n, options.max_iterations);
   SolveStatus status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots);
   std::uint64_t seed = 0x5eed;
-  for (int attempt = 0; attempt < 4 && (status == SolveStatus::Infeasible || status == SolveStatus::MaxIterations); ++attempt) {
+  for (int attempt = 0; attempt < 4 && status != SolveStatus::Converged; ++attempt) {
     for (int i = 0; i < n; ++i) s.lcp.cover[i] = 1.0 + uniform01(seed);
     status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots, s.lcp.cover.head(n));
   }

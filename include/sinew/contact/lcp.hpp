@@ -18,12 +18,15 @@ struct LemkeWorkspace {
   MatrixX T;               ///< max_n x (2 max_n + 2): [I  -M  -e  q] after pivoting
   std::vector<int> basis;  ///< basic variable of each row: w_i = i, z_i = n + i, z0 = 2 n
   VectorX cover;           ///< max_n: scratch for a covering vector
+  MatrixX B;               ///< max_n square: the final basis, to recompute the solution
+  VectorX x;               ///< max_n
   int pivots = 0;          ///< of the last solve
 };
 
 /// Solves LCP(M, q) (n = q.size() <= ws.max_n) into z. Returns Converged, Infeasible (ray
 /// termination), MaxIterations (more than max_pivots pivots) or NumericalFailure (sizes,
-/// non-finite data); z is zero unless Converged.
+/// non-finite data, or a final basis whose solution, recomputed from M and q, violates
+/// w >= 0 by more than 1e-9 (1 + |q|): a wrong pivot on a degenerate path).
 SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
                   LemkeWorkspace& ws, int max_pivots) noexcept;
 /// Same with the covering vector d > 0 instead of e = 1 (a different almost-complementary path:

@@ -52,12 +52,13 @@ struct SolverOptions {
   /// Rest stabilisation. MuJoCo's soft contact leaks a fraction (1 - d) of the unconstrained
   /// acceleration, so a resting body sinks until the reference spring carries the leak, and the
   /// loads of a stack add up (MuJoCo elliptic: 3.7 mm at the top of five boxes, SCENARIOS.md 4).
-  /// For a contact with a time-constant softness (solref > 0) whose velocity |c| at the start of
-  /// the step is below rest_velocity, the regulariser is centred on the last step's impulse,
-  /// R (lambda - lambda_prev) (a proximal point step): transients (impacts, the bounce table)
-  /// are MuJoCo's, the equilibrium is that of the hard constraint a = a_ref (no sinking, no
-  /// creep). Stiffness / damping softness (solref < 0, e.g. from physical units, softness.hpp)
-  /// keeps its static deflection. 0 turns it off (MuJoCo's model exactly).
+  /// While a contact's velocity |c| at the start of the step is below rest_velocity, its
+  /// regulariser is centred on the last step's impulse, R (lambda - lambda_prev) (a proximal
+  /// point step), for the normal row only with a time-constant softness (solref > 0).
+  /// Transients (impacts, the bounce table) stay MuJoCo's; the equilibrium is that of the hard
+  /// constraint a = a_ref: no sinking, no creep. Stiffness / damping softness (solref < 0, e.g.
+  /// from physical units, softness.hpp) keeps its static deflection. 0 turns it off (MuJoCo's
+  /// model exactly).
   double rest_velocity = 1e-2;  ///< m/s
   /// The penetration a rest-stabilised contact settles at (its spring acts on depth minus
   /// this): kept above zero so that a resting contact does not flicker out of detection.
