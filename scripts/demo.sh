@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is needed, builds the `sinew` command, and shows what it does on a bundled robot.
+# Installs what is needed, builds the `sinew` command and the report pages, and runs the main job:
+# `sinew demo`, a simulated arm inserting a peg by touch, written as a report and a 3-D replay.
+# With --tour it then shows more of the command on bundled robots.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh
@@ -8,6 +10,13 @@ bash scripts/build.sh sinew_cli
 bash scripts/web.sh  # npm ci in web/ (when the lock changed) and the report / replay page bundles
 SINEW=${SINEW_BUILD_DIR:-build}/apps/sinew
 say() { printf '\n\033[1m== %s\033[0m\n$ %s\n' "$1" "$2"; }
+
+# The main job: an arm that finds a hole by touch (simulated at 1 kHz), with a report and a replay.
+say "The main job: a simulated Franka Panda finds a hole by touch and inserts a peg" "sinew demo --seed 1 --out sinew-out"
+"$SINEW" demo --seed 1 --out sinew-out
+echo
+echo "Open sinew-out/report.html (plots, phases) and sinew-out/replay.html (3-D replay) in a browser."
+[ "${1:-}" = "--tour" ] || { echo "scripts/demo.sh --tour shows more of the sinew command."; exit 0; }
 
 say "A UR5 arm: its joints, sizes, mass and frames" "sinew info ur5"
 "$SINEW" info ur5
@@ -23,8 +32,7 @@ say "Torques that hold the UR5 there against gravity, and its mass matrix" "sine
 say "Back from the tool pose to joint angles (inverse kinematics, joint limits respected)" \
     "sinew ik ur5 --tip tool0 --target 0.47489 0.10922 0.41951 0.4998 0.5002 0.5002 0.4998"
 "$SINEW" ik ur5 --tip tool0 --target 0.47489 0.10922 0.41951 0.4998 0.5002 0.5002 0.4998 --tolerance 1e-4
-say "A sample run written as an HTML report and a 3-D replay (open them in a browser)" \
-    "sinew report-example --out sinew-out"
-"$SINEW" report-example --out sinew-out || echo "(the pages need the bundles of scripts/web.sh: node and npm)"
+say "A joint-space step of a UR5 as a report and a replay too" "sinew report-example --out sinew-out/example"
+"$SINEW" report-example --out sinew-out/example
 echo
 echo "Next: scripts/test.sh runs every test; 'build/apps/sinew bench kin panda' times sinew against KDL and MuJoCo."
