@@ -42,12 +42,24 @@ ExampleResult write_example(const std::string& urdf_path, const std::string& out
   Plot& eplot = rep.add_plot("Tool position (tool0) against its reference", "m",
                              {"x", "y", "z", "x ref", "y ref", "z ref"});
   Replay rp("UR5 joint impedance: a step in the desired joint position");
-  add_robot(rp, m);
+  const int first = add_robot(rp, m);  // body first + i is joint i
   const int target = rp.add_body("tool reference");
   Shape marker = Shape::sphere(0.03, target, SE3(), "#59a14f");
   marker.opacity = 0.5;
   rp.add_shape(marker);
   rp.add_shape(Shape::box({0.12, 0.12, 0.01}, -1, SE3(Matrix3::Identity(), {0, 0, -0.012}), "#7f7f7f"));  // base plate
+  // a tool on the flange: a capsule along tool0's z axis, fixed to the last joint's body
+  const Frame& flange = m.frames[static_cast<std::size_t>(tool)];
+  const SE3 X_tool = flange.placement * SE3(Matrix3::Identity(), {0, 0, 0.04});
+  rp.add_shape(Shape::capsule(0.015, 0.05, first + flange.parent_joint, X_tool, "#e15759"));
+  // a pad on the ground under the reference after the step (a plane), so every shape type is shown
+  Data data_goal(m);
+  forward_kinematics(m, data_goal, q0 + step);
+  Vector3 pad = update_frame_placement(m, data_goal, tool).translation;
+  pad.z() = 0.001;
+  Shape pad_shape = Shape::plane(0.08, 0.08, -1, SE3(Matrix3::Identity(), pad), "#59a14f");
+  pad_shape.opacity = 0.4;
+  rp.add_shape(pad_shape);
 
   ExampleResult res;
   std::vector<SE3> poses(static_cast<std::size_t>(rp.nbodies()));
@@ -63,7 +75,7 @@ ExampleResult write_example(const std::string& urdf_path, const std::string& out
     tplot.add_sample(t, tau);
     eplot.add_sample(t, {X.translation[0], X.translation[1], X.translation[2], X_ref.translation[0],
                          X_ref.translation[1], X_ref.translation[2]});
-    std::copy(data.oMi.begin(), data.oMi.end(), poses.begin());
+    std::copy(data.oMi.begin(), data.oMi.end(), poses.begin() + first);
     poses[static_cast<std::size_t>(target)] = X_ref;
     rp.add_frame(t, poses);
     res.peak_torque = std::max(res.peak_torque, tau.cwiseAbs().maxCoeff());
