@@ -20,6 +20,16 @@ namespace {
 struct MjScene {
   mjModel* m = nullptr;
   mjData* d = nullptr;
+  static MjScene file(const std::string& path) {
+    MjScene s;
+    char err[1000] = "";
+    s.m = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
+    EXPECT_NE(s.m, nullptr) << err;
+    if (s.m) s.d = mj_makeData(s.m), mj_forward(s.m, s.d);
+    return s;
+  }
+  MjScene() = default;
+  MjScene(MjScene&& o) noexcept : m(o.m), d(o.d) { o.m = nullptr, o.d = nullptr; }
   explicit MjScene(const std::string& xml) {
     char name[] = "/tmp/sinew_collision_XXXXXX.xml";
     const int fd = mkstemps(name, 4);
@@ -134,4 +144,37 @@ TEST(CollisionMujoco, RoundShapesAboveTheFloor) {
 TEST(CollisionMujoco, CapsuleLyingOnABox) {
   compare("<geom type='box' size='0.3 0.3 0.05' pos='0 0 1'/>"
           "<body pos='0.05 0.02 1.079' euler='0 1.5707963267948966 0.3'><freejoint/><geom type='capsule' size='0.03 0.1'/></body>", 2, 1e-9);
+}
+
+TEST(CollisionMujoco, TumblingPileInitialPoses) {
+  // scenarios/pile10.xml at t = 0: overlapping rotated cubes (face, edge and corner contacts). Per
+  // colliding pair: the same pairs, the same normal, and the same deepest penetration (MuJoCo's
+  // face-face contacts report half of it, its edge contacts all of it)
+  const MjScene s = MjScene::file(std::string(SINEW_MODELS_DIR) + "/scenes/pile10.xml");
+  ASSERT_NE(s.d, nullptr);
+  const auto ours = sinew_contacts(s);
+  std::vector<std::pair<int, int>> pairs;
+  for (int k = 0; k < s.d->ncon; ++k) {
+    const mjContact& c = s.d->contact[k];
+    const std::pair<int, int> p(std::min(c.geom1, c.geom2), std::max(c.geom1, c.geom2));
+    if (std::find(pairs.begin(), pairs.end(), p) != pairs.end()) continue;
+    pairs.push_back(p);
+    double mj = 0.0, us = 0.0;
+    Vector3 n(c.frame[0], c.frame[1], c.frame[2]);
+    if (c.geom1 > c.geom2) n = -n;
+    for (int j = 0; j < s.d->ncon; ++j)
+      if (std::min(s.d->contact[j].geom1, s.d->contact[j].geom2) == p.first && std::max(s.d->contact[j].geom1, s.d->contact[j].geom2) == p.second)
+        mj = std::max(mj, -s.d->contact[j].dist);
+    int found = 0;
+    for (const auto& q : ours)
+      if (q.geom_a == p.first && q.geom_b == p.second) {
+        ++found, us = std::max(us, q.depth);
+        EXPECT_LT((q.normal - n).norm(), 1e-9) << p.first << "-" << p.second;
+      }
+    EXPECT_GT(found, 0) << p.first << "-" << p.second;
+    EXPECT_TRUE(std::abs(us - mj) < 1e-9 || std::abs(us - 2 * mj) < 1e-9) << p.first << "-" << p.second << ": " << us << " vs MuJoCo " << mj;
+  }
+  EXPECT_GE(pairs.size(), 6u);
+  for (const auto& q : ours)  // and no pair MuJoCo does not see
+    EXPECT_TRUE(std::find(pairs.begin(), pairs.end(), std::make_pair(q.geom_a, q.geom_b)) != pairs.end());
 }
