@@ -13,15 +13,14 @@ LemkeWorkspace::LemkeWorkspace(int n)
 
 namespace {
 
-void pivot(MatrixX& T, int n, int row, int col) {
+void pivot(LemkeWorkspace::RowMajorMatrix& T, int n, int row, int col) {
   const int cols = 2 * n + 2;
-  const double p = T(row, col);
-  for (int j = 0; j < cols; ++j) T(row, j) /= p;
+  auto pr = T.row(row).head(cols);
+  pr /= T(row, col);
   for (int i = 0; i < n; ++i) {
     if (i == row) continue;
     const double f = T(i, col);
-    if (f == 0.0) continue;
-    for (int j = 0; j < cols; ++j) T(i, j) -= f * T(row, j);
+    if (f != 0.0) T.row(i).head(cols) -= f * pr;
   }
 }
 
@@ -48,7 +47,7 @@ SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const Vec
   if (q[r] >= 0.0) return SolveStatus::Converged;  // z = 0 solves it
   // T = [I  -M  -e  q]; only the first n rows and 2 n + 2 columns are used
   const int z0 = 2 * n, rhs = 2 * n + 1;
-  MatrixX& T = ws.T;
+  LemkeWorkspace::RowMajorMatrix& T = ws.T;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) T(i, j) = i == j ? 1.0 : 0.0;
     for (int j = 0; j < n; ++j) T(i, n + j) = -M(i, j);
@@ -87,7 +86,7 @@ SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const Vec
   // The tableau has accumulated the round-off of every pivot: recompute the basic solution of
   // the final basis from M and q (B x = q, B's columns e_j for a basic w_j, -M e_j for a basic
   // z_j; Gaussian elimination with partial pivoting), then check it.
-  MatrixX& B = ws.B;
+  LemkeWorkspace::RowMajorMatrix& B = ws.B;
   for (int i = 0; i < n; ++i) {
     const int b = ws.basis[i];
     for (int r = 0; r < n; ++r) B(r, i) = b < n ? (r == b ? 1.0 : 0.0) : -M(r, b - n);
@@ -102,7 +101,7 @@ SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const Vec
     for (int r = c + 1; r < n; ++r) {
       const double f = B(r, c) / B(c, c);
       if (f == 0.0) continue;
-      for (int j = c; j < n; ++j) B(r, j) -= f * B(c, j);
+      B.row(r).segment(c, n - c) -= f * B.row(c).segment(c, n - c);
       ws.x[r] -= f * ws.x[c];
     }
   }

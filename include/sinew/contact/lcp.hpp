@@ -13,12 +13,13 @@
 namespace sinew::contact {
 
 struct LemkeWorkspace {
+  using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   explicit LemkeWorkspace(int max_n = 0);
   int max_n = 0;
-  MatrixX T;               ///< max_n x (2 max_n + 2): [I  -M  -e  q] after pivoting
+  RowMajorMatrix T;        ///< max_n x (2 max_n + 2): [I  -M  -e  q] after pivoting (row operations)
   std::vector<int> basis;  ///< basic variable of each row: w_i = i, z_i = n + i, z0 = 2 n
   VectorX cover;           ///< max_n: scratch for a covering vector
-  MatrixX B;               ///< max_n square: the final basis, to recompute the solution
+  RowMajorMatrix B;        ///< max_n square: the final basis, to recompute the solution
   VectorX x;               ///< max_n
   int pivots = 0;          ///< of the last solve
 };
