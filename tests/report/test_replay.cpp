@@ -126,6 +126,39 @@ TEST_F(ReplayPage, RobotHelperDrawsEveryJointAndLinkOfTheUr5) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[static_cast<std::size_t>(7 * i + c)], data.oMi[i].translation[c], 1e-6);
 }
 
+// Visual primitives are drawn (box full extents become half-extents), meshes are not, and collision
+// primitives only stand in when there is no visual one.
+TEST_F(ReplayPage, RobotHelperDrawsTheModelsPrimitiveGeometries) {
+  const std::string link = R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>)";
+  const std::string urdf = R"(<robot name="r"><link name="base">)" + link +
+                           R"(<visual><geometry><box size="0.2 0.4 0.6"/></geometry></visual>
+      <collision><geometry><sphere radius="0.5"/></geometry></collision></link>
+    <link name="arm">)" + link + R"(<visual><origin xyz="0 0 0.25"/><geometry><cylinder radius="0.05" length="0.5"/></geometry></visual>
+      <visual><geometry><mesh filename="arm.stl"/></geometry></visual></link>
+    <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0 0 0.3"/><axis xyz="0 1 0"/>
+      <limit lower="-1" upper="1" effort="10" velocity="1"/></joint></robot>)";
+  const Model m = load_urdf_string(urdf);
+  Replay r("geometries");
+  add_robot(r, m);
+  const nlohmann::json d = page_data(r.html());
+  std::vector<nlohmann::json> grey;
+  for (const auto& s : d["shapes"])
+    if (s["color"] == RobotStyle().geometry_color) grey.push_back(s);
+  ASSERT_EQ(grey.size(), 2u) << "the box and the cylinder; not the mesh, not the collision sphere";
+  EXPECT_EQ(grey[0]["type"], "box");
+  EXPECT_EQ(grey[0]["size"], nlohmann::json::array({0.1, 0.2, 0.3}));
+  EXPECT_EQ(grey[1]["type"], "cylinder");
+  EXPECT_EQ(grey[1]["size"][0], 0.05);
+  EXPECT_EQ(grey[1]["size"][1], 0.5);
+  EXPECT_DOUBLE_EQ(grey[1]["position"][2], 0.25);
+
+  Replay none("no geometries");
+  RobotStyle plain;
+  plain.geometries = false;
+  add_robot(none, m, plain);
+  for (const auto& s : page_data(none.html())["shapes"]) EXPECT_NE(s["color"], plain.geometry_color);
+}
+
 TEST_F(ReplayPage, SampleRunWritesBothPagesWithASettledStep) {
   const std::string out = (dir_ / "out").string();
   const ExampleResult res = write_example(kUr5, out);
