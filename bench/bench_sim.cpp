@@ -84,7 +84,7 @@ void BM_Sinew(benchmark::State& state, const SceneCase& c, contact::SolverType s
       if (sim.step() != sim::Status::Running) break;
     const double t = thread_seconds() - t0;
     state.SetIterationTime(t);
-    r.rates.push_back(g_steps / t);
+    r.rates.push_back(static_cast<double>(sim.steps()) / t);  // the steps done (a stopped run is marked below)
     r.contacts.push_back(static_cast<double>(sim.total_contacts()) / std::max<long>(1, sim.steps()));
     if (sim.status() != sim::Status::Running) r.status = sim.status_message();
   }
