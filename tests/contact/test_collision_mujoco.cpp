@@ -48,37 +48,59 @@ struct MjScene {
   }
 };
 
-// The same geoms in sinew, each on its own body placed at MuJoCo's geom pose (the world's geoms
-// stay static); returns the contacts.
+// The same geoms in sinew on MuJoCo's bodies (body i = sinew body i at MuJoCo's xpos / xmat, each
+// geom at its pose in its body), MuJoCo's parent-child filter as excluded body pairs, its <exclude>
+// pairs, contype / conaffinity and margins; returns the contacts.
 std::vector<ContactPoint> sinew_contacts(const MjScene& s) {
+  const mjModel* m = s.m;
+  const mjData* d = s.d;
+  auto pose = [](const double* pos, const double* mat) {
+    Matrix3 R;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R(r, c) = mat[3 * r + c];
+    return SE3(R, Vector3(pos[0], pos[1], pos[2]));
+  };
+  std::vector<SE3> oMi;
+  for (int b = 0; b < m->nbody; ++b) oMi.push_back(pose(d->xpos + 3 * b, d->xmat + 9 * b));
   std::vector<Geom> geoms;
-  std::vector<SE3> oMi = {SE3()};
-  for (int i = 0; i < s.m->ngeom; ++i) {
+  for (int i = 0; i < m->ngeom; ++i) {
     Geom g;
-    switch (s.m->geom_type[i]) {
+    switch (m->geom_type[i]) {
       case mjGEOM_PLANE: g.shape = Shape::Plane; break;
       case mjGEOM_SPHERE: g.shape = Shape::Sphere; break;
       case mjGEOM_CAPSULE: g.shape = Shape::Capsule; break;
       case mjGEOM_CYLINDER: g.shape = Shape::Cylinder; break;
       default: g.shape = Shape::Box; break;
     }
-    for (int k = 0; k < 3; ++k) g.size[k] = s.m->geom_size[3 * i + k];
-    Matrix3 R;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) R(r, c) = s.d->geom_xmat[9 * i + 3 * r + c];
-    const SE3 X(R, Vector3(s.d->geom_xpos[3 * i], s.d->geom_xpos[3 * i + 1], s.d->geom_xpos[3 * i + 2]));
-    if (s.m->geom_bodyid[i] == 0) {
-      g.body = 0, g.placement = X;
-    } else {
-      g.body = static_cast<int>(oMi.size());
-      oMi.push_back(X);
-    }
+    for (int k = 0; k < 3; ++k) g.size[k] = m->geom_size[3 * i + k];
+    g.body = m->geom_bodyid[i];
+    g.placement = oMi[static_cast<std::size_t>(g.body)].actInv(pose(d->geom_xpos + 3 * i, d->geom_xmat + 9 * i));
+    g.contype = static_cast<std::uint32_t>(m->geom_contype[i]), g.conaffinity = static_cast<std::uint32_t>(m->geom_conaffinity[i]);
+    g.margin = m->geom_margin[i];
     geoms.push_back(g);
   }
-  CollisionWorld w(geoms, {}, 64);
-  std::vector<ContactPoint> out(64);
+  CollisionWorld w(geoms, {}, 256);
+  for (int b = 1; b < m->nbody; ++b)
+    if (m->body_parentid[b] > 0) w.exclude_body_pair(b, m->body_parentid[b]);
+  for (int e = 0; e < m->nexclude; ++e) w.exclude_body_pair(m->exclude_signature[e] >> 16, m->exclude_signature[e] & 0xFFFF);
+  std::vector<ContactPoint> out(256);
   out.resize(static_cast<std::size_t>(w.detect(oMi, out)));
   return out;
+}
+
+// Every MuJoCo contact has a sinew twin: same geoms, normal, point, depth (scaled, see below).
+void expect_same_contacts(const MjScene& s, const std::vector<ContactPoint>& ours, double tol_depth, double mj_depth_scale) {
+  for (int k = 0; k < s.d->ncon; ++k) {
+    const mjContact& c = s.d->contact[k];
+    const Vector3 n(c.frame[0], c.frame[1], c.frame[2]), p(c.pos[0], c.pos[1], c.pos[2]);
+    const auto it = std::find_if(ours.begin(), ours.end(), [&](const ContactPoint& q) {
+      const bool same = q.geom_a == c.geom1 && q.geom_b == c.geom2;
+      const bool swapped = q.geom_a == c.geom2 && q.geom_b == c.geom1;
+      const Vector3 qn = swapped ? Vector3(-q.normal) : q.normal;
+      return (same || swapped) && (qn - n).norm() < 1e-6 && std::abs(q.depth + mj_depth_scale * c.dist) < tol_depth && (q.position - p).norm() < 1e-6;
+    });
+    EXPECT_TRUE(it != ours.end()) << "MuJoCo contact " << k << " geoms " << c.geom1 << "-" << c.geom2 << " at " << p.transpose() << " dist " << c.dist << " n " << n.transpose();
+  }
 }
 
 // mj_depth_scale: MuJoCo 2.2's box-box routine reports dist as half the penetration (its contact
@@ -89,20 +111,9 @@ void compare(const std::string& body_xml, int expected_count, double tol_depth, 
   const auto ours = sinew_contacts(s);
   ASSERT_EQ(s.d->ncon, expected_count);
   ASSERT_EQ(static_cast<int>(ours.size()), expected_count);
+  expect_same_contacts(s, ours, tol_depth, mj_depth_scale);
   double mj_max = -1e300, our_max = -1e300;
-  for (int k = 0; k < s.d->ncon; ++k) {
-    const mjContact& c = s.d->contact[k];
-    mj_max = std::max(mj_max, -mj_depth_scale * c.dist);
-    const Vector3 n(c.frame[0], c.frame[1], c.frame[2]), p(c.pos[0], c.pos[1], c.pos[2]);
-    // a sinew contact between the same geoms with the same normal, depth and point
-    const auto it = std::find_if(ours.begin(), ours.end(), [&](const ContactPoint& q) {
-      const bool same = q.geom_a == c.geom1 && q.geom_b == c.geom2;
-      const bool swapped = q.geom_a == c.geom2 && q.geom_b == c.geom1;
-      const Vector3 qn = swapped ? Vector3(-q.normal) : q.normal;
-      return (same || swapped) && (qn - n).norm() < 1e-6 && std::abs(q.depth + mj_depth_scale * c.dist) < tol_depth && (q.position - p).norm() < 1e-6;
-    });
-    EXPECT_TRUE(it != ours.end()) << "MuJoCo contact " << k << " at " << p.transpose() << " dist " << c.dist << " n " << n.transpose();
-  }
+  for (int k = 0; k < s.d->ncon; ++k) mj_max = std::max(mj_max, -mj_depth_scale * s.d->contact[k].dist);
   for (const auto& q : ours) our_max = std::max(our_max, q.depth);
   EXPECT_NEAR(mj_max, our_max, tol_depth);
 }
@@ -177,4 +188,32 @@ TEST(CollisionMujoco, TumblingPileInitialPoses) {
   EXPECT_GE(pairs.size(), 6u);
   for (const auto& q : ours)  // and no pair MuJoCo does not see
     EXPECT_TRUE(std::find(pairs.begin(), pairs.end(), std::make_pair(q.geom_a, q.geom_b)) != pairs.end());
+}
+
+TEST(CollisionMujoco, SameContactsOnTheHumanoidAndTheGo2AlongMujocosTrajectories) {
+  // capsules, spheres, boxes and cylinders on the floor and on each other, MuJoCo's parent filter:
+  // every contact equal (count, geoms, normal, point, depth, gaps within the margin included)
+  struct Run {
+    std::string path;
+    bool keyframe;
+    int steps;
+  };
+  const std::string humanoid = "/usr/share/mujoco/model/humanoid/humanoid.xml";
+  std::vector<Run> runs = {{std::string(SINEW_MODELS_DIR) + "/scenes/go2_collision.xml", true, 200},
+                           {std::string(SINEW_MODELS_DIR) + "/scenes/go2_collision.xml", true, 500}};
+  if (std::ifstream(humanoid).good())
+    for (const int n : {150, 250, 400, 1000}) runs.push_back({humanoid, false, n});
+  int total = 0;
+  for (const Run& r : runs) {
+    MjScene s = MjScene::file(r.path);
+    ASSERT_NE(s.d, nullptr) << r.path;
+    if (r.keyframe) mj_resetDataKeyframe(s.m, s.d, 0);
+    for (int k = 0; k < r.steps; ++k) mj_step(s.m, s.d);
+    mj_forward(s.m, s.d);
+    const auto ours = sinew_contacts(s);
+    EXPECT_EQ(static_cast<int>(ours.size()), s.d->ncon) << r.path << " after " << r.steps;
+    expect_same_contacts(s, ours, 1e-9, 1.0);
+    total += s.d->ncon;
+  }
+  EXPECT_GT(total, 20);
 }
