@@ -14,8 +14,9 @@ namespace sinew::contact {
 enum class Shape : std::uint8_t { Plane, Sphere, Box, Capsule, Cylinder, Convex };
 const char* shape_name(Shape s);
 
-/// A convex polytope given by its vertices (local frame of its geom); hull faces are computed
-/// by the collision layer when it is added to a CollisionWorld.
+/// A convex polytope given by its vertices (local frame of its geom). The collision layer works on
+/// the vertices directly: support points for GJK / EPA (interior vertices are harmless), and the
+/// face touching another shape is found as the vertices within 0.02 rad of the support plane.
 struct ConvexMesh {
   std::string name;
   std::vector<Vector3> vertices;
