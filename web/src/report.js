@@ -1,5 +1,5 @@
 // The report page: a summary table, then one uPlot chart per plot of the data block, every chart
-// with the phases drawn as shaded bands (and named along the top). Data format: the C++ writer,
+// with the phases drawn as shaded bands (and named along the top) and one cursor time for all. Data format: the C++ writer,
 // src/report/report.cpp. Offline by construction: uPlot and its CSS are bundled into this file.
 import uPlot from 'uplot';
 import uplotCss from 'uplot/dist/uPlot.min.css';
@@ -44,10 +44,10 @@ function phaseBands(phases) {
         ctx.save();
         ctx.font = `${Math.round(11 * devicePixelRatio)}px system-ui, sans-serif`;
         ctx.textBaseline = 'top';
-        phases.forEach((p, i) => {
+        ctx.fillStyle = '#555';
+        phases.forEach((p) => {
           const [x0, x1] = xs(u, p);
           if (x1 <= x0) return;
-          ctx.fillStyle = phaseColour(i);
           ctx.fillText(p.name, x0 + 3 * devicePixelRatio, u.bbox.top + 3 * devicePixelRatio, x1 - x0);
         });
         ctx.restore();
@@ -85,6 +85,7 @@ function drawPlot(parent, plot, phases) {
     width: plotWidth(),
     height: 260,
     scales: { x: { time: false } },
+    cursor: { sync: { key: 'sinew-time' } },  // hovering one plot shows the same time on all
     axes: [{ label: 'time [s]' }, { label: plot.y_unit }],
     series,
     plugins: [phaseBands(phases)],
