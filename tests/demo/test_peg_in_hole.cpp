@@ -36,7 +36,7 @@ TEST_P(Insertion, PegGoesInWithBoundedForces) {
   EXPECT_TRUE(r.success) << r.message;
   EXPECT_GE(r.insertion_depth, c.required_depth);
   EXPECT_LT(r.sim_time, c.duration);
-  EXPECT_LT(r.peak_force, 40.0);
+  EXPECT_LT(r.peak_force, 25.0);
   EXPECT_EQ(r.sim_status, "running");
   const auto names = phase_names(r);
   ASSERT_GE(names.size(), 4u);
