@@ -217,3 +217,22 @@ TEST(CollisionMujoco, SameContactsOnTheHumanoidAndTheGo2AlongMujocosTrajectories
   }
   EXPECT_GT(total, 20);
 }
+
+TEST(CollisionMujoco, CylinderOnPlaneDeepestPoint) {
+  // MuJoCo samples a flat-standing cylinder's rim at 3 points 120 degrees apart, sinew at 4 (90
+  // degrees): compare the deepest point (position and depth) and that both see the contact
+  for (const char* euler : {"0 0 0", "0.01 0 0", "0.2 0.1 0", "0.7 0 0.3"}) {
+    const MjScene s("<mujoco><compiler angle='radian'/><worldbody><geom type='plane' size='0 0 1'/>"
+                    "<body pos='0.1 0.2 0.0955' euler='" + std::string(euler) + "'><freejoint/><geom type='cylinder' size='0.05 0.1'/></body></worldbody></mujoco>");
+    ASSERT_NE(s.d, nullptr);
+    const auto ours = sinew_contacts(s);
+    ASSERT_GT(s.d->ncon, 0) << euler;
+    ASSERT_FALSE(ours.empty()) << euler;
+    int km = 0;
+    for (int k = 1; k < s.d->ncon; ++k)
+      if (s.d->contact[k].dist < s.d->contact[km].dist) km = k;
+    const auto it = std::max_element(ours.begin(), ours.end(), [](const ContactPoint& a, const ContactPoint& b) { return a.depth < b.depth; });
+    EXPECT_NEAR(it->depth, -s.d->contact[km].dist, 1e-12) << euler;
+    EXPECT_LT((it->position - Vector3(s.d->contact[km].pos[0], s.d->contact[km].pos[1], s.d->contact[km].pos[2])).norm(), 1e-9) << euler;
+  }
+}
