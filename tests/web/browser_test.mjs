@@ -142,12 +142,15 @@ await section('replay', async () => {
     .then(() => true, () => false);
   const t1 = await readout();
   check(advanced && t1 > t0, `replay: play advances the time read-out (${t0} s -> ${t1} s)`);
-  await page.click('#sinew-play');  // pause
-  // move the slider: a click at 80 % of its width
+  if ((await page.textContent('#sinew-play')) === 'Pause') await page.click('#sinew-play');
+  await rendered(page);
+  // move the slider: a click at 80 % of its width (10 % if the time is already past the middle;
+  // the arm is still in the hold phase and settled after the step, so the picture differs)
   const box = await page.locator('#sinew-slider').boundingBox();
   const before = await page.evaluate(pixelsJs, { sel: view });
   const tb = await readout();
-  await page.mouse.click(box.x + 0.8 * box.width, box.y + box.height / 2);
+  const end = await page.evaluate(() => Number(document.querySelector('#sinew-slider').max));
+  await page.mouse.click(box.x + (tb < 0.5 * end ? 0.8 : 0.1) * box.width, box.y + box.height / 2);
   await rendered(page);
   const ta = await readout();
   const after = await page.evaluate(pixelsJs, { sel: view });
