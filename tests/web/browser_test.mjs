@@ -4,7 +4,9 @@
 // plots or a blank 3-D view, when play does not advance the time read-out, or when moving the slider
 // changes neither the time nor the picture. Screenshots go to --screenshots. Exit 77 (ctest skip)
 // only when /usr/bin/chromium is absent.
-//   node browser_test.mjs --sinew PATH --web WEB_DIR --out DIR --screenshots DIR
+//   node browser_test.mjs --sinew PATH --web WEB_DIR --out DIR --screenshots DIR [--command demo]
+// --command names the sinew subcommand that writes the pages (report-example by default; `demo`
+// for the main job's report and replay).
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -30,7 +32,9 @@ const check = (ok, what) => {
 };
 
 // Fills the output directory with report.html and replay.html.
-execFileSync(args.sinew, ['report-example', '--out', args.out], { stdio: 'inherit' });
+const command = args.command || 'report-example';
+execFileSync(args.sinew, [command, '--out', args.out, ...(command === 'demo' ? ['--seed', '1', '--quiet'] : [])],
+  { stdio: 'inherit' });
 mkdirSync(args.screenshots, { recursive: true });
 
 const require = createRequire(join(resolve(args.web), 'package.json'));
@@ -111,7 +115,8 @@ await section('report', async () => {
   const page = await open('report.html');
   await page.waitForFunction(() => window.sinewReport && window.sinewReport.ready, null, { timeout: 20000 });
   const n = await page.evaluate(() => document.querySelectorAll('.sinew-plot canvas').length);
-  check(n === 3, `report: 3 plot canvases (found ${n})`);
+  const plots = await page.evaluate(() => document.querySelectorAll('.sinew-plot').length);
+  check(n >= 3 && n === plots, `report: a canvas in each of the ${plots} plots (found ${n}, at least 3)`);
   // series are drawn in the palette colours of web/src/common.js, the first six here
   const colours = ['#4e79a7', '#f28e2b', '#e15759', '#76b7b2', '#59a14f', '#edc948']
     .map((h) => [1, 3, 5].map((k) => parseInt(h.slice(k, k + 2), 16)));
