@@ -7,7 +7,8 @@
 // when they form a face). When one of the features is a face, the other is clipped against it
 // (Sutherland-Hodgman, manifold.cpp) and every clipped point gets its own depth along n, so a box
 // lying on a mesh face or a capsule lying on a box gets 2 to 4 points; otherwise the single
-// deepest point is reported.
+// deepest point is reported, or, for two parallel segments (capsule / cylinder sides), both ends of
+// their overlap.
 #include <algorithm>
 #include <cmath>
 
@@ -130,6 +131,27 @@ Feature feature(const Posed& g, const Vector3& d) {
   return f;
 }
 
+// Two parallel segments (capsule or cylinder sides lying along each other): both ends of the
+// overlap of b's segment projected on a's, each with its own depth along n.
+int parallel_segments(const Feature& fa, const Feature& fb, const Vector3& n, double ra, double rb, double margin,
+                      Manifold& m) {
+  const Vector3 da = fa.p[1] - fa.p[0], db = fb.p[1] - fb.p[0];
+  const double la = da.norm(), lb = db.norm();
+  if (la <= 0.0 || lb <= 0.0 || da.cross(db).norm() > std::sin(kFeatureTol) * la * lb) return 0;
+  const Vector3 ua = da / la;
+  const double t0 = (fb.p[0] - fa.p[0]).dot(ua), t1 = (fb.p[1] - fa.p[0]).dot(ua);
+  const double lo = std::max(0.0, std::min(t0, t1)), hi = std::min(la, std::max(t0, t1));
+  if (hi <= lo) return 0;
+  int added = 0;
+  for (const double t : {lo, hi}) {
+    const Vector3 pa = fa.p[0] + t * ua;
+    const Vector3 pb = fb.p[0] + std::clamp((pa - fb.p[0]).dot(db) / (lb * lb), 0.0, 1.0) * db;
+    const double depth = ra + rb - (pb - pa).dot(n);
+    if (depth > -margin) m.add(0.5 * ((pa + ra * n) + (pb - rb * n)), depth), ++added;
+  }
+  return added;
+}
+
 }  // namespace
 
 void gjk_epa_pair(const Posed& a, const Posed& b, double margin, Manifold& m) noexcept {
@@ -146,6 +168,8 @@ void gjk_epa_pair(const Posed& a, const Posed& b, double margin, Manifold& m) no
     if (clip_incident(fa.p, fa.n, n, fb.p, fb.n, rb, margin, m) > 0) return;
   } else if (fb.face) {
     if (clip_incident(fb.p, fb.n, -n, fa.p, fa.n, ra, margin, m) > 0) return;
+  } else if (fa.n == 2 && fb.n == 2 && parallel_segments(fa, fb, n, ra, rb, margin, m) > 0) {
+    return;
   }
   m.n = 0;
   m.add(0.5 * ((pen.pa + ra * n) + (pen.pb - rb * n)), depth);

@@ -105,3 +105,22 @@ TEST(CollisionGjk, CylinderOnBoxAndSphereOnCylinder) {
   ASSERT_EQ(s2.size(), 1u);
   EXPECT_NEAR(s2[0].depth, 0.002, 1e-9);
 }
+
+TEST(CollisionGjk, ParallelCylindersAndCapsuleTouchAlongALine) {
+  // two cylinders lying along x, side by side in y, overlapping over x in [0.05, 0.1]: 2 points
+  const Matrix3 Rx = rot(M_PI / 2, Vector3::UnitY());
+  const auto cc = contacts(cylinder(0.05, 0.1), pose(Vector3::Zero(), Rx), cylinder(0.04, 0.1), pose(Vector3(0.15, 0.089, 0), Rx));
+  ASSERT_EQ(cc.size(), 2u);
+  for (const auto& c : cc) {
+    EXPECT_NEAR(c.depth, 0.001, 1e-7);
+    // EPA stops when the support gains < 1e-10 m: on two curved sides the normal is then known to
+    // about sqrt(2e-10 / r) ~ 5e-5 rad (the depth, second order in it, to 1e-9)
+    EXPECT_LT((c.normal - Vector3::UnitY()).norm(), 1e-4);
+  }
+  EXPECT_NEAR(std::abs(cc[0].position.x() - cc[1].position.x()), 0.05, 1e-5);
+  // a capsule lying on a lying cylinder (along y): 2 points over the full overlap
+  const Matrix3 Ry = rot(M_PI / 2, Vector3::UnitX());
+  const auto cap = contacts(cylinder(0.05, 0.2), pose(Vector3::Zero(), Ry), capsule(0.03, 0.1), pose(Vector3(0, 0.05, 0.078), Ry));
+  ASSERT_EQ(cap.size(), 2u);
+  for (const auto& c : cap) EXPECT_NEAR(c.depth, 0.002, 1e-7);
+}
