@@ -24,19 +24,70 @@ void pivot(LemkeWorkspace::RowMajorMatrix& T, int n, int row, int col) {
   }
 }
 
+// The solution of the final basis recomputed from M + diag(shift) and q (B x = q, B's columns
+// e_j for a basic w_j, -(M + shift) e_j for a basic z_j; Gaussian elimination with partial
+// pivoting), if B is regular and the solution has w >= 0 to round-off.
+bool basic_solution(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& shift,
+                    const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z, LemkeWorkspace& ws) {
+  const int n = static_cast<int>(q.size());
+  const auto Mij = [&](int i, int j) { return M(i, j) + (i == j && shift.size() ? shift[i] : 0.0); };
+  LemkeWorkspace::RowMajorMatrix& B = ws.B;
+  double scale = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const int b = ws.basis[i];
+    for (int r = 0; r < n; ++r) B(r, i) = b < n ? (r == b ? 1.0 : 0.0) : -Mij(r, b - n);
+    ws.x[i] = q[i];
+    scale = std::max(scale, B.col(i).head(n).cwiseAbs().maxCoeff());
+  }
+  for (int c = 0; c < n; ++c) {
+    int p = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::abs(B(r, c)) > std::abs(B(p, c))) p = r;
+    if (!(std::abs(B(p, c)) > 1e-13 * scale)) return false;  // singular basis
+    if (p != c) B.row(p).head(n).swap(B.row(c).head(n)), std::swap(ws.x[p], ws.x[c]);
+    for (int r = c + 1; r < n; ++r) {
+      const double f = B(r, c) / B(c, c);
+      if (f == 0.0) continue;
+      B.row(r).segment(c, n - c) -= f * B.row(c).segment(c, n - c);
+      ws.x[r] -= f * ws.x[c];
+    }
+  }
+  for (int c = n - 1; c >= 0; --c) {
+    double v = ws.x[c];
+    for (int j = c + 1; j < n; ++j) v -= B(c, j) * ws.x[j];
+    ws.x[c] = v / B(c, c);
+  }
+  const double qs = 1.0 + q.lpNorm<Eigen::Infinity>();
+  z.setZero();
+  for (int i = 0; i < n; ++i) {
+    if (ws.basis[i] < n) continue;
+    if (ws.x[i] < -1e-9 * qs) return false;
+    z[ws.basis[i] - n] = std::max(0.0, ws.x[i]);
+  }
+  if (!z.allFinite()) return false;
+  for (int i = 0; i < n; ++i) {
+    double w = q[i];
+    for (int j = 0; j < n; ++j) w += Mij(i, j) * z[j];
+    if (w < -1e-9 * qs) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
                   LemkeWorkspace& ws, int max_pivots) noexcept {
-  return lemke(M, q, z, ws, max_pivots, ws.cover.head(0));
+  return lemke(M, q, z, ws, max_pivots, ws.cover.head(0), ws.cover.head(0));
 }
 
 SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
-                  LemkeWorkspace& ws, int max_pivots, const Eigen::Ref<const VectorX>& d) noexcept {
+                  LemkeWorkspace& ws, int max_pivots, const Eigen::Ref<const VectorX>& d,
+                  const Eigen::Ref<const VectorX>& shift) noexcept {
   const int n = static_cast<int>(q.size());
   ws.pivots = 0;
   if (n > ws.max_n || M.rows() != n || M.cols() != n || z.size() != n) return SolveStatus::NumericalFailure;
   if (d.size() != 0 && (d.size() != n || !(d.minCoeff() > 0.0))) return SolveStatus::NumericalFailure;
+  if (shift.size() != 0 && shift.size() != n) return SolveStatus::NumericalFailure;
   const auto cover = [&](int i) { return d.size() == 0 ? 1.0 : d[i]; };
   z.setZero();
   if (n == 0) return SolveStatus::Converged;
@@ -45,12 +96,13 @@ SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const Vec
   for (int i = 1; i < n; ++i)
     if (q[i] / cover(i) < q[r] / cover(r)) r = i;
   if (q[r] >= 0.0) return SolveStatus::Converged;  // z = 0 solves it
-  // T = [I  -M  -e  q]; only the first n rows and 2 n + 2 columns are used
+  // T = [I  -(M + shift)  -d  q]; only the first n rows and 2 n + 2 columns are used
   const int z0 = 2 * n, rhs = 2 * n + 1;
   LemkeWorkspace::RowMajorMatrix& T = ws.T;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) T(i, j) = i == j ? 1.0 : 0.0;
     for (int j = 0; j < n; ++j) T(i, n + j) = -M(i, j);
+    if (shift.size()) T(i, n + i) -= shift[i];
     T(i, z0) = -cover(i);
     T(i, rhs) = q[i];
     ws.basis[i] = i;
@@ -83,41 +135,12 @@ SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const Vec
     ws.basis[row] = entering;
     if (leaving == z0) break;
   }
-  // The tableau has accumulated the round-off of every pivot: recompute the basic solution of
-  // the final basis from M and q (B x = q, B's columns e_j for a basic w_j, -M e_j for a basic
-  // z_j; Gaussian elimination with partial pivoting), then check it.
-  LemkeWorkspace::RowMajorMatrix& B = ws.B;
-  for (int i = 0; i < n; ++i) {
-    const int b = ws.basis[i];
-    for (int r = 0; r < n; ++r) B(r, i) = b < n ? (r == b ? 1.0 : 0.0) : -M(r, b - n);
-    ws.x[i] = q[i];
-  }
-  for (int c = 0; c < n; ++c) {
-    int p = c;
-    for (int r = c + 1; r < n; ++r)
-      if (std::abs(B(r, c)) > std::abs(B(p, c))) p = r;
-    if (!(std::abs(B(p, c)) > 0.0)) return SolveStatus::NumericalFailure;
-    if (p != c) B.row(p).head(n).swap(B.row(c).head(n)), std::swap(ws.x[p], ws.x[c]);
-    for (int r = c + 1; r < n; ++r) {
-      const double f = B(r, c) / B(c, c);
-      if (f == 0.0) continue;
-      B.row(r).segment(c, n - c) -= f * B.row(c).segment(c, n - c);
-      ws.x[r] -= f * ws.x[c];
-    }
-  }
-  for (int c = n - 1; c >= 0; --c) {
-    double v = ws.x[c];
-    for (int j = c + 1; j < n; ++j) v -= B(c, j) * ws.x[j];
-    ws.x[c] = v / B(c, c);
-  }
-  for (int i = 0; i < n; ++i)
-    if (ws.basis[i] >= n) z[ws.basis[i] - n] = std::max(0.0, ws.x[i]);
-  if (!z.allFinite()) return SolveStatus::NumericalFailure;
-  // a solution: w = M z + q >= 0 (to round-off); otherwise the path took a wrong pivot
-  const double qs = 1.0 + q.lpNorm<Eigen::Infinity>();
-  for (int i = 0; i < n; ++i)
-    if (M.row(i).dot(z) + q[i] < -1e-9 * qs) return SolveStatus::NumericalFailure;
-  return SolveStatus::Converged;
+  // The tableau has accumulated the round-off of every pivot: recompute the final basis's
+  // solution, from M itself first (the shift only steered the path), and check it.
+  if (shift.size() && basic_solution(M, ws.cover.head(0), q, z, ws)) return SolveStatus::Converged;
+  if (basic_solution(M, shift, q, z, ws)) return SolveStatus::Converged;
+  z.setZero();
+  return SolveStatus::NumericalFailure;  // a wrong pivot on a degenerate path
 }
 
 }  // namespace sinew::contact

@@ -104,7 +104,7 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
   const int nl = std::min(max_contacts_, kLemkeMaxContacts) * kLemkeVarsPerContact;
   lemke.max_vars = nl;
   lemke.M = MatrixX::Zero(nl, nl);
-  lemke.q = lemke.z = VectorX::Zero(nl);
+  lemke.q = lemke.z = lemke.shift = VectorX::Zero(nl);
   lemke.lcp = LemkeWorkspace(nl);
 }
 

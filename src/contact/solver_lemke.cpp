@@ -46,10 +46,10 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
   auto M = s.M.topLeftCorner(n, n);
   M.setZero();
   // A contact set with more contacts than the bodies have dofs (a box on four corners) makes
-  // A singular and the LCP degenerate. A compliance eps on the (lambda_n, beta) rows, 1e-7 of
-  // A's largest diagonal entry (1e-9 m/s at 5 mN s), makes that block positive definite; the
-  // gamma rows stay exact, so the friction cone is not exceeded.
-  const double eps = 1e-7 * ws.A.diagonal().head(3 * nc).maxCoeff();
+  // A singular and the LCP degenerate. Lemke pivots with a compliance eps on the (lambda_n,
+  // beta) rows, 1e-10 of A's largest diagonal entry, which makes that block positive definite;
+  // the final basis's solution is recomputed without it when that basis allows (lcp.hpp).
+  const double eps = 1e-10 * ws.A.diagonal().head(3 * nc).maxCoeff();
   for (int k = 0; k < nc; ++k) {
     for (int l = 0; l < nc; ++l) {
       const Matrix3 Akl = ws.A.block<3, 3>(3 * k, 3 * l);
@@ -60,7 +60,8 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
     const int g = k * nk + N + 1;
     for (int i = 0; i < N; ++i) M(k * nk + 1 + i, g) = 1.0, M(g, k * nk + 1 + i) = -1.0;
     M(g, k * nk) = detail::friction_coefficient(ws, k);
-    M.diagonal().segment(k * nk, N + 1).array() += eps;
+    s.shift.segment(k * nk, N + 1).setConstant(eps);
+    s.shift[k * nk + N + 1] = 0.0;
     auto q = s.q.segment(k * nk, nk);
     const Vector3 cf = ws.c_free.segment<3>(3 * k);
     q[0] = cf[0] - detail::normal_target(options, ws, k);
@@ -71,11 +72,11 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
   // degenerate) is retried with other covering vectors, pseudo-random in [1, 2) from a fixed
   // seed (deterministic)
   const int max_pivots = std::max(10 * n, options.max_iterations);
-  SolveStatus status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots);
+  SolveStatus status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots, s.lcp.cover.head(0), s.shift.head(n));
   std::uint64_t seed = 0x5eed;
   for (int attempt = 0; attempt < 4 && status != SolveStatus::Converged; ++attempt) {
     for (int i = 0; i < n; ++i) s.lcp.cover[i] = 1.0 + uniform01(seed);
-    status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots, s.lcp.cover.head(n));
+    status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots, s.lcp.cover.head(n), s.shift.head(n));
   }
   ws.iterations = s.lcp.pivots;
   for (int k = 0; k < nc; ++k) ws.lambda.segment<3>(3 * k).noalias() = Gk.lazyProduct(s.z.segment(k * nk, N + 1));

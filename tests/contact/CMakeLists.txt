@@ -5,6 +5,8 @@ sinew_add_test(test_collision_world test_collision_world.cpp ../common/alloc_cou
 target_include_directories(test_collision_world PRIVATE ../common)
 # contact solvers (problem assembly, convex, PGS, Lemke)
 sinew_add_test(test_contact_scenarios test_contact_scenarios.cpp LIBS sinew_contact)
+sinew_add_test(test_contact_solvers test_contact_solvers.cpp ../common/alloc_counter.cpp LIBS sinew_contact)
+target_include_directories(test_contact_solvers PRIVATE ../common)
 if(TARGET sinew_mujoco)
   sinew_add_test(test_contact_bounce test_contact_bounce.cpp LIBS sinew_contact sinew_mujoco)
 endif()

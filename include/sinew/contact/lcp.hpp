@@ -31,8 +31,12 @@ struct LemkeWorkspace {
 SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
                   LemkeWorkspace& ws, int max_pivots) noexcept;
 /// Same with the covering vector d > 0 instead of e = 1 (a different almost-complementary path:
-/// the way out of a degenerate path that ends on a false ray in floating point).
+/// the way out of a degenerate path that ends on a false ray in floating point), and pivoting
+/// on M + diag(shift) (a regularisation that steers the path of a degenerate LCP); the final
+/// basis's solution is then computed from M itself when that basis is regular and feasible,
+/// from M + diag(shift) otherwise. Empty d or shift: e = 1, no shift.
 SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
-                  LemkeWorkspace& ws, int max_pivots, const Eigen::Ref<const VectorX>& d) noexcept;
+                  LemkeWorkspace& ws, int max_pivots, const Eigen::Ref<const VectorX>& d,
+                  const Eigen::Ref<const VectorX>& shift) noexcept;
 
 }  // namespace sinew::contact

@@ -94,7 +94,7 @@ struct PgsScratch {
 struct LemkeScratch {
   int max_vars = 0;          ///< LCP size capacity: 6 per contact (Pyramid4) for up to 32 contacts
   MatrixX M;                 ///< the LCP matrix (w = M z + q)
-  VectorX q, z;
+  VectorX q, z, shift;
   LemkeWorkspace lcp;
 };
 
