@@ -1,6 +1,6 @@
 // Browser test of the report and replay pages (issue 8): runs `sinew report-example` into the build
 // tree, opens both pages from file:// URLs in Debian's headless Chromium (playwright-core), and fails
-// on any console error, page error or network request that is not a file (all are blocked), on blank
+// on any console error (or three.js warning), page error or network request that is not a file (all are blocked), on blank
 // plots or a blank 3-D view, when play does not advance the time read-out, or when moving the slider
 // changes neither the time nor the picture. Screenshots go to --screenshots. Exit 77 (ctest skip)
 // only when /usr/bin/chromium is absent.
@@ -58,7 +58,11 @@ await context.route('**/*', (route) => {
 
 async function open(name) {
   const page = await context.newPage();
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(`${name}: console: ${m.text()}`); });
+  // errors, and three.js's warnings (a misused API): Chromium's own GL driver notes are not counted
+  page.on('console', (m) => {
+    if (m.type() === 'error' || (m.type() === 'warning' && m.text().startsWith('THREE.')))
+      errors.push(`${name}: console ${m.type()}: ${m.text()}`);
+  });
   page.on('pageerror', (e) => errors.push(`${name}: page error: ${e.message}`));
   page.on('request', (r) => { if (!local(r.url())) offline.push(r.url()); });
   await page.goto(pathToFileURL(join(resolve(args.out), name)).href);

@@ -38,9 +38,9 @@ function geometry(s) {
 
 function mesh(s) {
   const m = new MeshStandardMaterial({
-    color: new Color(s.color), roughness: 0.7, metalness: 0.1,
-    transparent: s.opacity < 1, opacity: s.opacity, side: s.type === 'plane' ? DoubleSide : undefined,
+    color: new Color(s.color), roughness: 0.7, metalness: 0.1, transparent: s.opacity < 1, opacity: s.opacity,
   });
+  if (s.type === 'plane') m.side = DoubleSide;  // seen from below too
   const obj = new Mesh(geometry(s), m);
   obj.position.fromArray(s.position);
   obj.quaternion.fromArray(s.quaternion);
