@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "alloc_counter.hpp"
+#include "arm_fixtures.hpp"
 #include "sinew/control/arm_sim.hpp"
 #include "sinew/control/critical_damping.hpp"
 #include "sinew/control/task_impedance.hpp"
@@ -18,31 +19,12 @@
 
 using namespace sinew;
 using namespace sinew::control;
+using test::displacement;
+using test::pose_of;
+using test::ur5_q0;
 using Form = TaskImpedanceController::Form;
 
 namespace {
-
-Model load(const char* name) { return load_urdf(std::string(SINEW_MODELS_DIR) + "/" + name); }
-
-VectorX ur5_q0() {
-  VectorX q(6);
-  q << 0.1, -1.0, 1.2, -0.4, 1.0, 0.3;
-  return q;
-}
-
-SE3 pose_of(const Model& m, const VectorX& q, int frame) {
-  Data d(m);
-  forward_kinematics(m, d, q);
-  return update_frame_placement(m, d, frame);
-}
-
-// [p - p_d; log3(R R_d^T)]: the displacement of the frame from the reference, world axes
-Vector6 displacement(const SE3& T, const SE3& ref) {
-  Vector6 x;
-  x.head<3>() = T.translation - ref.translation;
-  x.tail<3>() = log3(T.rotation * ref.rotation.transpose());
-  return x;
-}
 
 // Runs the controller against the simulator for `seconds` with the external wrench F on the
 // robot, fed to the controller as the measured wrench when `sensed`.
@@ -64,7 +46,7 @@ struct FormCase {
 class DeflectionTest : public ::testing::TestWithParam<FormCase> {};
 
 TEST_P(DeflectionTest, SteadyStateDeflectionIsForceOverStiffness) {
-  const Model m = load("ur5_robot.urdf");
+  const Model m = test::load_model("ur5_robot.urdf");
   const int ee = m.frame_id("tool0");
   const VectorX q0 = ur5_q0();
   Impedance g;
@@ -100,7 +82,7 @@ double critical_step(double m, double k, double f, double t) {
 
 TEST(TaskImpedance, MeasuredForceGivesTheDesiredImpedanceDynamics) {
   // Md x'' + D x' + K x = F_ext on each axis, whatever the arm's own inertia
-  const Model m = load("ur5_robot.urdf");
+  const Model m = test::load_model("ur5_robot.urdf");
   const int ee = m.frame_id("tool0");
   Impedance g;
   g.K << 400, 600, 800, 20, 20, 20;
@@ -132,7 +114,7 @@ TEST(TaskImpedance, MeasuredForceGivesTheDesiredImpedanceDynamics) {
 TEST(TaskImpedance, InertiaShapingDecouplesTheTask) {
   // a 5 cm step along x: the frame follows the designed critically damped response along x and
   // moves nowhere else (the arm's coupled inertia is cancelled)
-  const Model m = load("ur5_robot.urdf");
+  const Model m = test::load_model("ur5_robot.urdf");
   const int ee = m.frame_id("tool0");
   Impedance g;
   g.K = Vector6::Constant(400.0);
@@ -157,7 +139,7 @@ TEST(TaskImpedance, InertiaShapingDecouplesTheTask) {
 }
 
 TEST(TaskImpedance, NullSpaceTorqueMovesTheJointsNotTheEndEffector) {
-  const Model m = load("panda.urdf");
+  const Model m = test::load_model("panda.urdf");
   const int ee = m.frame_id("panda_link8");
   VectorX q0(m.nq);
   q0 << 0.0, -0.4, 0.1, -2.0, 0.1, 1.6, 0.8, 0.0, 0.0;
@@ -198,7 +180,7 @@ TEST(TaskImpedance, NullSpaceTorqueMovesTheJointsNotTheEndEffector) {
 }
 
 TEST(TaskImpedance, TorqueLimitsClipAndAreReported) {
-  const Model m = load("ur5_robot.urdf");
+  const Model m = test::load_model("ur5_robot.urdf");
   const int ee = m.frame_id("tool0");
   Impedance g;
   g.K = Vector6::Constant(1e5);
@@ -265,7 +247,7 @@ TEST(CriticalDamping, EveryModeGetsTheDampingRatio) {
 }
 
 TEST(TaskImpedance, TickAndSimulatorStepDoNotAllocate) {
-  const Model m = load("panda.urdf");
+  const Model m = test::load_model("panda.urdf");
   const int ee = m.frame_id("panda_link8");
   Impedance g;
   g.K = Vector6::Constant(300.0);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "alloc_counter.hpp"
+#include "arm_fixtures.hpp"
 #include "sinew/control/admittance.hpp"
 #include "sinew/control/arm_sim.hpp"
 #include "sinew/control/variable_impedance.hpp"
@@ -16,23 +17,12 @@
 
 using namespace sinew;
 using namespace sinew::control;
+using test::displacement;
+using test::pose_of;
+using test::ur5_q0;
 using Form = TaskImpedanceController::Form;
 
 namespace {
-
-Model ur5() { return load_urdf(std::string(SINEW_MODELS_DIR) + "/ur5_robot.urdf"); }
-
-VectorX ur5_q0() {
-  VectorX q(6);
-  q << 0.1, -1.0, 1.2, -0.4, 1.0, 0.3;
-  return q;
-}
-
-SE3 pose_of(const Model& m, const VectorX& q, int frame) {
-  Data d(m);
-  forward_kinematics(m, d, q);
-  return update_frame_placement(m, d, frame);
-}
 
 TEST(Admittance, FilterIsTheContinuousSystemAtTheSamples) {
   // step response of m x'' + d x' + k x = f (underdamped, zeta = 0.25) and of a pure damper
@@ -75,7 +65,7 @@ TEST(Admittance, FilterIsTheContinuousSystemAtTheSamples) {
 TEST(Admittance, ArmReachesTheCommandedCompliance) {
   // inner loop: stiff inertia-shaped operational-space position control of the admittance's
   // reference; outer: the measured wrench through Ma x'' + Da x' + Ka x = F
-  const Model m = ur5();
+  const Model m = test::load_model("ur5_robot.urdf");
   const int ee = m.frame_id("tool0");
   Impedance stiff;
   stiff.K = Vector6::Constant(1e5);
@@ -101,13 +91,8 @@ TEST(Admittance, ArmReachesTheCommandedCompliance) {
     ASSERT_TRUE(inner.tick(sim.q(), sim.v(), adm.reference(nominal), Vector6::Zero(), zero, tau));
     ASSERT_TRUE(sim.step(tau));
   }
-  const SE3 T = pose_of(m, sim.q(), ee);
-  const Vector3 dp = T.translation - nominal.pose.translation;
-  const Vector3 dr = log3(T.rotation * nominal.pose.rotation.transpose());
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(dp[i], F[i] / p.K[i], 0.01 * std::abs(F[i] / p.K[i])) << i;
-    EXPECT_NEAR(dr[i], F[3 + i] / p.K[3 + i], 0.01 * std::abs(F[3 + i] / p.K[3 + i])) << i;
-  }
+  const Vector6 x = displacement(pose_of(m, sim.q(), ee), nominal.pose);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(x[i], F[i] / p.K[i], 0.01 * std::abs(F[i] / p.K[i])) << i;
 }
 
 TEST(VariableImpedance, ScheduleBlendsWithoutSteps) {
@@ -195,7 +180,7 @@ TEST(HandGuiding, StateMachineFollowsTheThresholdsAndTimes) {
 }
 
 TEST(HandGuiding, ArmFollowsTheHandAndStaysWhereItIsLeft) {
-  const Model m = ur5();
+  const Model m = test::load_model("ur5_robot.urdf");
   const int ee = m.frame_id("tool0");
   HandGuiding guide;
   TaskImpedanceController ctl(m, ee, Form::JacobianTranspose, guide.gains());
