@@ -66,6 +66,8 @@ Simulator::Simulator(Scene scene)
   reset();
 }
 
+Simulator::~Simulator() = default;
+
 void Simulator::reset() {
   q_ = scene_.q0;
   v_ = scene_.v0;

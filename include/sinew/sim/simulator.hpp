@@ -46,6 +46,9 @@ class Simulator {
  public:
   /// Copies the scene; throws ModelError when it is invalid or asks RK4 / Implicit with contacts.
   explicit Simulator(Scene scene);
+  ~Simulator();  // out of line: the library owns the layout of every member
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
 
   const Scene& scene() const { return scene_; }
   const Model& model() const { return scene_.model; }
