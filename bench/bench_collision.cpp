@@ -1,6 +1,8 @@
-// Collision detection on the 10-box pile (models/scenes/pile10.xml, SCENARIOS.md 5b): sinew's
-// CollisionWorld::detect against MuJoCo's mj_collision on the same poses, in the same run, at two
-// moments of MuJoCo's own trajectory (boxes still tumbling at 0.3 s, the resting pile at 5 s).
+// Collision detection on the throughput scenes (SCENARIOS.md 5): sinew's CollisionWorld::detect
+// against MuJoCo's mj_collision on the same poses, in the same run, at moments of MuJoCo's own
+// trajectory: the 10-box pile (models/scenes/pile10.xml) still tumbling at 0.3 s and at rest at 5 s,
+// the humanoid (Debian's libmujoco-samples, when installed) lying at 5 s, the Go2 (collision-only
+// copy) from its home keyframe, falling unactuated for 0.2 s.
 // Both are timed after the kinematics (sinew: forward_kinematics; MuJoCo: mj_kinematics), so only
 // broad phase, narrow phase and contact assembly are compared. Prints the ratio.
 //   bench_collision [Google Benchmark flags]
@@ -9,6 +11,7 @@
 
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,13 +24,26 @@ namespace {
 
 using namespace sinew;
 
-const std::string kScene = std::string(SINEW_MODELS_DIR) + "/scenes/pile10.xml";
-
 struct Moment {
-  const char* name;
-  int steps;  // MuJoCo steps from the initial state
+  std::string name, path;
+  bool keyframe;  // start from keyframe 0
+  int steps;      // MuJoCo steps from the initial state
 };
-const Moment kMoments[] = {{"tumbling_0.3s", 300}, {"resting_5s", 5000}};
+const std::string kScenes = std::string(SINEW_MODELS_DIR) + "/scenes/";
+const Moment kMoments[] = {{"pile10_tumbling", kScenes + "pile10.xml", false, 300},
+                           {"pile10_resting", kScenes + "pile10.xml", false, 5000},
+                           {"humanoid_lying", "/usr/share/mujoco/model/humanoid/humanoid.xml", false, 1000},
+                           {"go2_home", kScenes + "go2_collision.xml", true, 100}};
+
+// One scene in both libraries at one moment.
+struct Case {
+  std::string name;
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  sim::Scene scene;
+  std::unique_ptr<contact::CollisionWorld> world;
+  std::unique_ptr<Data> data;
+};
 
 struct Reporter : benchmark::ConsoleReporter {
   std::map<std::string, double> ns;
@@ -42,61 +58,55 @@ struct Reporter : benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  char err[1000] = "";
-  mjModel* m = mj_loadXML(kScene.c_str(), nullptr, err, sizeof err);
-  if (!m) {
-    std::fprintf(stderr, "bench_collision: %s: %s\n", kScene.c_str(), err);
-    return 1;
-  }
-  mjData* d = mj_makeData(m);
-  const sim::Scene scene = sim::load_mjcf(kScene);
-  contact::CollisionWorld world(scene.model, scene.geoms, scene.meshes, 256, scene.filter_parent);
-  for (const auto& [a, b] : scene.excluded_bodies) world.exclude_body_pair(a, b);
-  Data data(scene.model);
-  std::vector<contact::ContactPoint> out(256);
-  std::vector<VectorX> qs;
-  std::vector<mjData*> states;
-  int done = 0;
+  std::vector<std::unique_ptr<Case>> cases;
   for (const Moment& mo : kMoments) {
-    for (; done < mo.steps; ++done) mj_step(m, d);
-    mjData* copy = mj_copyData(nullptr, m, d);
-    mj_kinematics(m, copy);
-    states.push_back(copy);
-    VectorX q(scene.model.nq);
-    sim::q_from_mujoco(scene.model, d->qpos, q);
-    qs.push_back(q);
+    char err[1000] = "";
+    mjModel* m = mj_loadXML(mo.path.c_str(), nullptr, err, sizeof err);
+    if (!m) {
+      std::fprintf(stderr, "bench_collision: %s skipped: %s\n", mo.path.c_str(), err);
+      continue;
+    }
+    auto c = std::make_unique<Case>();
+    c->name = mo.name, c->m = m, c->d = mj_makeData(m);
+    if (mo.keyframe) mj_resetDataKeyframe(m, c->d, 0);
+    for (int k = 0; k < mo.steps; ++k) mj_step(m, c->d);
+    mj_kinematics(m, c->d);
+    c->scene = sim::load_mjcf(mo.path);
+    c->world = std::make_unique<contact::CollisionWorld>(c->scene.model, c->scene.geoms, c->scene.meshes, 256, c->scene.filter_parent);
+    for (const auto& [a, b] : c->scene.excluded_bodies) c->world->exclude_body_pair(a, b);
+    c->data = std::make_unique<Data>(c->scene.model);
+    VectorX q(c->scene.model.nq);
+    sim::q_from_mujoco(c->scene.model, c->d->qpos, q);
+    forward_kinematics(c->scene.model, *c->data, q);
+    cases.push_back(std::move(c));
   }
-  for (std::size_t k = 0; k < states.size(); ++k) {
-    const std::string tag = kMoments[k].name;
-    mjData* st = states[k];
-    benchmark::RegisterBenchmark(("sinew_detect/" + tag).c_str(), [&, k](benchmark::State& s) {
-      forward_kinematics(scene.model, data, qs[k]);
+  std::vector<contact::ContactPoint> out(256);
+  for (const auto& cp : cases) {
+    Case* c = cp.get();
+    benchmark::RegisterBenchmark(("sinew_detect/" + c->name).c_str(), [c, &out](benchmark::State& s) {
       int n = 0;
       for (auto _ : s) {
-        n = world.detect(scene.model, data, out);
+        n = c->world->detect(c->scene.model, *c->data, out);
         benchmark::DoNotOptimize(n);
       }
       s.counters["contacts"] = n;
     });
-    benchmark::RegisterBenchmark(("mujoco_collision/" + tag).c_str(), [m, st](benchmark::State& s) {
+    benchmark::RegisterBenchmark(("mujoco_collision/" + c->name).c_str(), [c](benchmark::State& s) {
       for (auto _ : s) {
-        mj_collision(m, st);
-        benchmark::DoNotOptimize(st->ncon);
+        mj_collision(c->m, c->d);
+        benchmark::DoNotOptimize(c->d->ncon);
       }
-      s.counters["contacts"] = st->ncon;
+      s.counters["contacts"] = c->d->ncon;
     });
   }
   Reporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
-  std::printf("\n%-16s %12s %12s %14s\n", "pile10", "sinew ns", "MuJoCo ns", "MuJoCo/sinew");
-  for (const Moment& mo : kMoments) {
-    const std::string tag = mo.name;
-    const auto a = rep.ns.find("sinew_detect/" + tag), b = rep.ns.find("mujoco_collision/" + tag);
+  std::printf("\n%-18s %10s %10s %14s\n", "scene", "sinew ns", "MuJoCo ns", "MuJoCo/sinew");
+  for (const auto& c : cases) {
+    const auto a = rep.ns.find("sinew_detect/" + c->name), b = rep.ns.find("mujoco_collision/" + c->name);
     if (a == rep.ns.end() || b == rep.ns.end()) continue;
-    std::printf("%-16s %12.0f %12.0f %14.2f\n", mo.name, a->second, b->second, b->second / a->second);
+    std::printf("%-18s %10.0f %10.0f %14.2f\n", c->name.c_str(), a->second, b->second, b->second / a->second);
   }
-  for (mjData* st : states) mj_deleteData(st);
-  mj_deleteData(d);
-  mj_deleteModel(m);
+  for (const auto& c : cases) mj_deleteData(c->d), mj_deleteModel(c->m);
   return 0;
 }
