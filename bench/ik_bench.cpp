@@ -9,7 +9,10 @@
 #include <stdexcept>
 
 #include "kdl_reference.hpp"
+#include "sinew/ik/analytic6r.hpp"
 #include "sinew/ik/numerical.hpp"
+#include "sinew/ik/race.hpp"
+#include "sinew/ik/sqp.hpp"
 #include "sinew/kinematics/forward.hpp"
 #include "sinew/model/urdf.hpp"
 #include "sinew/spatial/se3_lie.hpp"
@@ -111,6 +114,43 @@ std::vector<IkSolverStats> run_ik_bench(const IkBenchOptions& o) {
       t.frame = tip;
       t.pose = goals[s];
       return VectorX(solver.solve(t, mid).q);
+    });
+  }
+  {
+    SqpIkOptions opt;
+    opt.tolerance = o.tolerance;
+    opt.time_budget = o.timeout;
+    SqpIkSolver solver(model, opt);
+    solver.set_chain(base, tip);
+    run("sinew_sqp", [&](int s) {
+      IkTarget t;
+      t.frame = tip;
+      t.pose = goals[s];
+      return VectorX(solver.solve(t, mid).q);
+    });
+  }
+  for (bool threaded : {true, false}) {
+    RaceOptions opt;
+    opt.tolerance = o.tolerance;
+    opt.time_budget = o.timeout;
+    opt.threaded = threaded;
+    RacingIkSolver solver(model, opt);
+    solver.set_chain(base, tip);
+    run(threaded ? "sinew_race" : "sinew_race_1t", [&](int s) {
+      IkTarget t;
+      t.frame = tip;
+      t.pose = goals[s];
+      return VectorX(solver.solve(t, mid).q);
+    });
+  }
+  if (const auto arm = detect_analytic_6r(model, tip)) {  // the closest solution within limits
+    Analytic6RSolutions sol;
+    VectorX q = mid;
+    run("sinew_analytic", [&](int s) {
+      analytic_6r_ik(*arm, goals[s], mid, sol);
+      q = mid;
+      if (sol.count > 0) set_chain_configuration(*arm, sol.q[0], q);
+      return q;
     });
   }
   std::vector<double> seed(nj), qk;

@@ -13,7 +13,7 @@ struct IkBenchOptions {
   std::string urdf_path, base, tip;
   int n = 10000;
   double tolerance = 1e-5, timeout = 5e-3;
-  std::string solver = "all";  ///< all, sinew_lm, sinew_dls, kdl_nr_jl, kdl_lma
+  std::string solver = "all";  ///< all, sinew_lm, sinew_dls, sinew_sqp, sinew_race, sinew_race_1t, sinew_analytic, kdl_nr_jl, kdl_lma
 };
 
 struct IkSolverStats {

@@ -4,6 +4,8 @@
 #include "sinew/ik/analytic6r.hpp"
 #include "sinew/ik/numerical.hpp"
 #include "sinew/ik/planar_analytic.hpp"
+#include "sinew/ik/race.hpp"
+#include "sinew/ik/sqp.hpp"
 #include "sinew/ik/redundancy.hpp"
 #include "sinew/ik/workspace.hpp"
 
@@ -52,6 +54,77 @@ void bind_analytic_6r(py::module_& m) {
     return out;
   }, py::arg("model"), py::arg("arm"), py::arg("target"), py::arg("seed"),
      "every closed-form solution within limits, closest to the seed first: dict with status, solutions (full q), distance");
+}
+
+IkTarget pose_target(const Model& mm, const FrameArg& frame, const SE3& pose, const VectorX& seed) {
+  IkTarget t;
+  t.frame = frame_index(mm, frame);
+  t.pose = pose;
+  mm.check_q(seed.size(), "seed");
+  return t;
+}
+
+void bind_sqp_and_race(py::module_& m) {
+  py::class_<SqpIkOptions>(m, "SqpIkOptions")
+      .def(py::init<>())
+      .def_readwrite("tolerance", &SqpIkOptions::tolerance)
+      .def_readwrite("max_iterations", &SqpIkOptions::max_iterations)
+      .def_readwrite("time_budget", &SqpIkOptions::time_budget, "seconds")
+      .def_readwrite("random_restarts", &SqpIkOptions::random_restarts)
+      .def_readwrite("max_restarts", &SqpIkOptions::max_restarts)
+      .def_readwrite("seed", &SqpIkOptions::seed)
+      .def_readwrite("near", &SqpIkOptions::near)
+      .def_readwrite("mu0", &SqpIkOptions::mu0)
+      .def_readwrite("max_step", &SqpIkOptions::max_step);
+  py::class_<SqpIkSolver>(m, "SqpIkSolver", "IK by SQP on sinew's QP solver: min |q - seed|^2 s.t. the pose, within limits")
+      .def(py::init<const Model&, const SqpIkOptions&>(), py::arg("model"), py::arg("options") = SqpIkOptions(),
+           py::keep_alive<1, 2>())
+      .def("solve", [](SqpIkSolver& s, const FrameArg& frame, const SE3& pose, const VectorX& seed) {
+        const IkResult& r = s.solve(pose_target(s.model(), frame, pose, seed), seed);
+        if (r.status == IkStatus::InvalidTarget) throw ArgumentError("ik: invalid target (non-finite pose)");
+        return r;
+      }, py::arg("frame"), py::arg("pose"), py::arg("seed"), "an IkResult (a copy)")
+      .def("set_chain", [](SqpIkSolver& s, const FrameArg& base, const FrameArg& tip) {
+        s.set_chain(frame_index(s.model(), base), frame_index(s.model(), tip));
+      }, py::arg("base"), py::arg("tip"));
+  py::enum_<RaceMode>(m, "RaceMode")
+      .value("SPEED", RaceMode::Speed)
+      .value("DISTANCE", RaceMode::Distance)
+      .value("MANIPULABILITY", RaceMode::Manipulability);
+  py::class_<RaceOptions>(m, "RaceOptions")
+      .def(py::init<>())
+      .def_readwrite("mode", &RaceOptions::mode)
+      .def_readwrite("tolerance", &RaceOptions::tolerance)
+      .def_readwrite("time_budget", &RaceOptions::time_budget, "seconds")
+      .def_readwrite("threaded", &RaceOptions::threaded, "False: the single-thread interleaved variant")
+      .def_readwrite("max_restarts", &RaceOptions::max_restarts)
+      .def_readwrite("seed", &RaceOptions::seed);
+  py::class_<RaceResult>(m, "RaceResult")
+      .def_readonly("status", &RaceResult::status)
+      .def_readonly("q", &RaceResult::q)
+      .def_readonly("error", &RaceResult::error)
+      .def_readonly("winner", &RaceResult::winner, "0: LM, 1: SQP, -1: neither converged")
+      .def_readonly("solutions", &RaceResult::solutions)
+      .def_readonly("distance", &RaceResult::distance)
+      .def_readonly("manipulability", &RaceResult::manipulability)
+      .def_readonly("lm_iterations", &RaceResult::lm_iterations)
+      .def_readonly("sqp_iterations", &RaceResult::sqp_iterations)
+      .def_readonly("seconds", &RaceResult::seconds)
+      .def_property_readonly("converged", [](const RaceResult& r) { return r.status == IkStatus::Converged; });
+  py::class_<RacingIkSolver>(m, "RacingIkSolver", "LM with restarts racing SQP (TRAC-IK style), modes Speed / Distance / Manipulability")
+      .def(py::init<const Model&, const RaceOptions&>(), py::arg("model"), py::arg("options") = RaceOptions(),
+           py::keep_alive<1, 2>())
+      .def("solve", [](RacingIkSolver& s, const FrameArg& frame, const SE3& pose, const VectorX& seed) {
+        const IkTarget t = pose_target(s.model(), frame, pose, seed);
+        py::gil_scoped_release release;
+        const RaceResult& r = s.solve(t, seed);
+        if (r.status == IkStatus::InvalidTarget) throw ArgumentError("ik: invalid target (non-finite pose)");
+        return r;
+      }, py::arg("frame"), py::arg("pose"), py::arg("seed"), "a RaceResult (a copy)")
+      .def("set_chain", [](RacingIkSolver& s, const FrameArg& base, const FrameArg& tip) {
+        s.set_chain(frame_index(s.model(), base), frame_index(s.model(), tip));
+      }, py::arg("base"), py::arg("tip"))
+      .def_property("options", &RacingIkSolver::options, &RacingIkSolver::set_options);
 }
 
 }  // namespace
@@ -169,6 +242,7 @@ void bind_ik(py::module_& m) {
   }, py::arg("model"), py::arg("frame"), py::arg("target"), py::arg("seed"),
      "every closed-form solution of a planar 2R / 3R arm within limits, closest to the seed first");
   bind_analytic_6r(m);
+  bind_sqp_and_race(m);
 }
 
 }  // namespace sinew::python

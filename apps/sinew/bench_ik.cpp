@@ -28,7 +28,7 @@ void run(const BenchIkArgs& a) {
   o.solver = a.solver;
   o.timeout = a.timeout_ms * 1e-3;
   const auto stats = bench::run_ik_bench(o);
-  if (stats.empty()) throw ArgumentError("--solver must be all, sinew_lm, sinew_dls, kdl_nr_jl or kdl_lma");
+  if (stats.empty()) throw ArgumentError("--solver must be all, sinew_lm, sinew_dls, sinew_sqp, sinew_race, sinew_race_1t, sinew_analytic (6R arms of those families), kdl_nr_jl or kdl_lma");
   if (a.json) {
     nlohmann::json out = {{"robot", o.urdf_path}, {"base", a.base}, {"tip", a.tip}, {"n", a.n}, {"solvers", nlohmann::json::array()}};
     for (const auto& s : stats)
@@ -40,9 +40,9 @@ void run(const BenchIkArgs& a) {
   std::printf("IK on %s, %s -> %s: %d targets uniform in the limits (mt19937_64 seed 42), seed = middle of the limits,\n"
               "tolerance 1e-5 per pose component, %.1f ms budget; success checked by FK and the limits\n\n",
               o.urdf_path.c_str(), a.base.c_str(), a.tip.c_str(), a.n, a.timeout_ms);
-  std::printf("  %-10s %9s %10s %10s %10s %10s\n", "solver", "success", "mean us", "median us", "p99 us", "max error");
+  std::printf("  %-14s %9s %10s %10s %10s %10s\n", "solver", "success", "mean us", "median us", "p99 us", "max error");
   for (const auto& s : stats)
-    std::printf("  %-10s %8.2f%% %10.1f %10.1f %10.1f %10.1e\n", s.name.c_str(), 100 * s.success_rate, s.mean_us, s.median_us,
+    std::printf("  %-14s %8.2f%% %10.1f %10.1f %10.1f %10.1e\n", s.name.c_str(), 100 * s.success_rate, s.mean_us, s.median_us,
                 s.p99_us, s.max_error);
 #else
   (void)a;
@@ -58,7 +58,7 @@ void add_bench_ik(CLI::App& bench) {
   cmd->add_option("--base", args->base, "first link of the chain")->required();
   cmd->add_option("--tip", args->tip, "last link of the chain")->required();
   cmd->add_option("--n", args->n, "number of targets")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--solver", args->solver, "all, sinew_lm, sinew_dls, kdl_nr_jl or kdl_lma")->capture_default_str();
+  cmd->add_option("--solver", args->solver, "all, sinew_lm, sinew_dls, sinew_sqp, sinew_race (two threads), sinew_race_1t (interleaved), sinew_analytic, kdl_nr_jl or kdl_lma")->capture_default_str();
   cmd->add_option("--timeout-ms", args->timeout_ms, "time budget per solve")->capture_default_str();
   cmd->callback([args] { run(*args); });
 }

@@ -59,8 +59,13 @@ bool shoulder_and_elbow(Analytic6RArm& arm, const Vector3& end) {
   arm.s3 = u.dot(arm.axis[2]) > 0 ? 1.0 : -1.0;
   arm.plane_a = u.unitOrthogonal();
   arm.plane_b = u.cross(arm.plane_a);
-  auto in_plane = [&](const Vector3& v) { return (v - u.dot(v) * u).norm(); };
-  return in_plane(arm.point[2] - arm.point[1]) > 1e-9 && in_plane(end - arm.point[2]) > 1e-9;
+  auto planar = [&](const Vector3& v) { return Eigen::Vector2d(arm.plane_a.dot(v), arm.plane_b.dot(v)); };
+  arm.link2 = planar(arm.point[2] - arm.point[1]);
+  arm.link3 = planar(end - arm.point[2]);
+  arm.elbow_beta = std::atan2(arm.link3.y(), arm.link3.x()) - std::atan2(arm.link2.y(), arm.link2.x());
+  arm.elbow_cos = std::cos(arm.elbow_beta);
+  arm.elbow_sin = std::sin(arm.elbow_beta);
+  return arm.link2.norm() > 1e-9 && arm.link3.norm() > 1e-9;
 }
 
 }  // namespace
@@ -160,34 +165,43 @@ struct Collector {
   }
 };
 
-// Roots of u . Rot(w, t) v = k; a free angle takes `free_value` and flags `singular`.
+// Roots of u . Rot(w, a) v = k; a free angle takes `free_value` and flags `singular`.
 int angle_roots(const Vector3& u, const Vector3& w, const Vector3& v, double k, double free_value, bool& singular,
-                double t[2]) noexcept {
-  const int n = dot_rotation_roots(u, w, v, k, t);
+                Angle a[2]) noexcept {
+  const int n = dot_rotation_roots(u, w, v, k, a);
   if (n >= 0) return n;
   singular = true;
-  t[0] = free_value;
+  a[0] = Angle::of(free_value);
   return 1;
 }
 
-// Joints 2 and 3 of a planar 2R arm bring `from` (at q2 = q3 = 0) to `to` (same u-component):
-// up to 2 (q2, q3) pairs.
-int planar_2r(const Analytic6RArm& arm, const Vector3& from, const Vector3& to, double q2[2], double q3[2]) noexcept {
-  const Vector3 &a = arm.plane_a, &b = arm.plane_b;
-  auto planar = [&](const Vector3& v) { return Eigen::Vector2d(a.dot(v), b.dot(v)); };
-  const Eigen::Vector2d l2 = planar(arm.point[2] - arm.point[1]), l3 = planar(from - arm.point[2]);
-  const Eigen::Vector2d dv = planar(to - arm.point[1]);
-  const double n2 = l2.norm(), n3 = l3.norm();
-  double c = (dv.squaredNorm() - n2 * n2 - n3 * n3) / (2 * n2 * n3);
-  if (std::abs(c) > 1.0 + 1e-9) return 0;
+// Subproblem 1, or the free value (flagging `singular`) when every angle fits.
+Angle angle_or_free(const Vector3& w, const Vector3& p, const Vector3& q, double free_value, bool& singular) noexcept {
+  Angle a;
+  if (subproblem1(w, p, q, a)) return a;
+  singular = true;
+  return Angle::of(free_value);
+}
+
+// Joints 2 and 3 as a planar 2R arm bring the arm's planar end point to `to` (same u-component):
+// up to 2 pairs (q2, phi), phi the angle of joint 3 about +u.
+int planar_2r(const Analytic6RArm& arm, const Vector3& to, Angle q2[2], Angle phi[2]) noexcept {
+  const Vector3 d = to - arm.point[1];
+  const Eigen::Vector2d dv(arm.plane_a.dot(d), arm.plane_b.dot(d));
+  const Eigen::Vector2d &l2 = arm.link2, &l3 = arm.link3;
+  const double n2 = l2.norm(), n3 = l3.norm(), nd = dv.norm();
+  double c = (nd * nd - n2 * n2 - n3 * n3) / (2 * n2 * n3);
+  if (std::abs(c) > 1.0 + 1e-9 || nd < 1e-12) return 0;
   c = std::clamp(c, -1.0, 1.0);
-  const double beta = std::atan2(l3.y(), l3.x()) - std::atan2(l2.y(), l2.x());
-  const double g = std::acos(c);
-  for (int s = 0; s < 2; ++s) {
-    const double phi = (s == 0 ? g : -g) - beta;  // angle of joint 3 about +u
-    const Eigen::Vector2d v = l2 + Eigen::Rotation2Dd(phi) * l3;
-    q2[s] = std::atan2(v.x() * dv.y() - v.y() * dv.x(), v.dot(dv));
-    q3[s] = arm.s3 * phi;
+  const Angle g{std::acos(c), c, std::sqrt(1 - c * c)};
+  const Angle beta{arm.elbow_beta, arm.elbow_cos, arm.elbow_sin};
+  for (int k = 0; k < 2; ++k) {
+    phi[k] = (k == 0 ? g : -g) + (-beta);
+    const Eigen::Vector2d v(l2.x() + phi[k].c * l3.x() - phi[k].s * l3.y(), l2.y() + phi[k].s * l3.x() + phi[k].c * l3.y());
+    const double n = v.norm() * nd;
+    q2[k].c = v.dot(dv) / n;
+    q2[k].s = (v.x() * dv.y() - v.y() * dv.x()) / n;
+    q2[k].t = std::atan2(q2[k].s, q2[k].c);
   }
   return 2;
 }
@@ -198,26 +212,27 @@ void solve_spherical_wrist(const Analytic6RArm& arm, const SE3& target, Collecto
   const Vector3& u = w[1];
   const Vector3 wt = target.act(arm.centre_tip);
   const Matrix3 Rg = target.rotation * arm.tip_zero.rotation.transpose();
-  double t1[2];
+  const Vector3 Rg_n6 = Rg * arm.normal6;
+  Angle t1[2];
   const int n1 = angle_roots(u, w[0], wt - p[0], u.dot(arm.centre - p[0]), -col.seed[0], singular, t1);
   for (int i1 = 0; i1 < n1; ++i1) {
-    const double q1 = -t1[i1];
-    const Vector3 wb = p[0] + rotate(w[0], -q1, wt - p[0]);  // wrist centre with joint 1 undone
-    double q2[2], q3[2];
-    const int n2 = planar_2r(arm, arm.centre, wb, q2, q3);
+    const Angle q1 = -t1[i1];
+    const Vector3 wb = p[0] + rotate(w[0], t1[i1], wt - p[0]);  // wrist centre with joint 1 undone
+    Angle q2[2], phi[2];
+    const int n2 = planar_2r(arm, wb, q2, phi);
     for (int i2 = 0; i2 < n2; ++i2) {
-      const Matrix3 R123 = rotation(w[0], q1) * rotation(w[1], q2[i2]) * rotation(w[2], q3[i2]);
-      const Matrix3 Rw = R123.transpose() * Rg;
-      const Vector3 Rw6 = Rw * w[5];
-      double q5[2];
+      const Matrix3 R123 = rotation(w[0], q1) * rotation(u, q2[i2] + phi[i2]);  // axes 2 and 3 parallel
+      const Vector3 Rw6 = R123.transpose() * (Rg * w[5]), Rw_n6 = R123.transpose() * Rg_n6;
+      Angle q5[2];
       const int n5 = angle_roots(w[3], w[4], w[5], w[3].dot(Rw6), col.seed[4], singular, q5);
       for (int i5 = 0; i5 < n5; ++i5) {
-        double q4 = col.seed[3], q6 = 0;
-        if (!subproblem1(w[3], rotate(w[4], q5[i5], w[5]), Rw6, q4)) singular = true;  // axes 4 and 6 aligned
-        const Matrix3 R6 = (rotation(w[3], q4) * rotation(w[4], q5[i5])).transpose() * Rw;
-        subproblem1(w[5], arm.normal6, R6 * arm.normal6, q6);
+        // q4 from Rot(w4, q4) Rot(w5, q5) w6 = Rw w6 (free when axes 4 and 6 are aligned)
+        const Angle q4 = angle_or_free(w[3], rotate(w[4], q5[i5], w[5]), Rw6, col.seed[3], singular);
+        // q6 from Rot(w6, q6) n6 = R5^T R4^T Rw n6
+        Angle q6;
+        subproblem1(w[5], arm.normal6, rotate(w[4], -q5[i5], rotate(w[3], -q4, Rw_n6)), q6);
         Vector6 q;
-        q << q1, q2[i2], q3[i2], q4, q5[i5], q6;
+        q << q1.t, q2[i2].t, arm.s3 * phi[i2].t, q4.t, q5[i5].t, q6.t;
         col.add(q);
       }
     }
@@ -230,24 +245,26 @@ void solve_ur(const Analytic6RArm& arm, const SE3& target, Collector& col, bool&
   const Vector3& u = w[1];
   const Vector3 qt = target.act(arm.centre_tip);
   const Matrix3 Rg = target.rotation * arm.tip_zero.rotation.transpose();
-  double t1[2];
+  Angle t1[2];
   const int n1 = angle_roots(u, w[0], qt - p[0], u.dot(arm.centre - p[0]), -col.seed[0], singular, t1);
   for (int i1 = 0; i1 < n1; ++i1) {
-    const double q1 = -t1[i1];
-    const Matrix3 N = rotation(w[0], -q1) * Rg;  // Rot(u, q234) R5 R6
-    double q5[2];
+    const Angle q1 = -t1[i1];
+    const Matrix3 N = rotation(w[0], t1[i1]) * Rg;  // R1^T Rg = Rot(u, q234) R5 R6
+    const Vector3 qb = p[0] + rotate(w[0], t1[i1], qt - p[0]);  // Q with joint 1 undone
+    Angle q5[2];
     const int n5 = angle_roots(u, w[4], w[5], u.dot(N * w[5]), col.seed[4], singular, q5);
     for (int i5 = 0; i5 < n5; ++i5) {
-      double q6 = col.seed[5], q234 = 0;
-      if (!subproblem1(w[5], N.transpose() * u, rotate(w[4], -q5[i5], u), q6)) singular = true;  // axes 6 and u aligned
-      const Matrix3 R234 = N * (rotation(w[4], q5[i5]) * rotation(w[5], q6)).transpose();
-      subproblem1(u, arm.plane_a, R234 * arm.plane_a, q234);
-      const Vector3 p4 = p[0] + rotate(w[0], -q1, qt - p[0]) - rotate(u, q234, arm.centre - p[3]);
-      double q2[2], q3[2];
-      const int n2 = planar_2r(arm, p[3], p4, q2, q3);
+      // q6 from Rot(w6, q6) N^T u = R5^T u (free when axis 6 is parallel to u)
+      const Angle q6 = angle_or_free(w[5], N.transpose() * u, rotate(w[4], -q5[i5], u), col.seed[5], singular);
+      // q234 from Rot(u, q234) a = N R6^T R5^T a
+      Angle q234;
+      subproblem1(u, arm.plane_a, N * rotate(w[5], -q6, rotate(w[4], -q5[i5], arm.plane_a)), q234);
+      const Vector3 p4 = qb - rotate(u, q234, arm.centre - p[3]);
+      Angle q2[2], phi[2];
+      const int n2 = planar_2r(arm, p4, q2, phi);
       for (int i2 = 0; i2 < n2; ++i2) {
         Vector6 q;
-        q << q1, q2[i2], q3[i2], arm.s4 * (q234 - q2[i2] - arm.s3 * q3[i2]), q5[i5], q6;
+        q << q1.t, q2[i2].t, arm.s3 * phi[i2].t, arm.s4 * (q234.t - q2[i2].t - phi[i2].t), q5[i5].t, q6.t;
         col.add(q);
       }
     }

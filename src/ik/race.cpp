@@ -30,11 +30,9 @@ SqpIkOptions sqp_options(const RaceOptions& o) {
   return s;
 }
 
-void cpu_relax() {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#endif
-}
+// Waiting loops yield: on a machine with few cores the other thread of the race may share this
+// core, and a pure spin would take its time slice (seen: 200 us stalls on a 2-vCPU VM).
+void cpu_relax() { std::this_thread::yield(); }
 
 }  // namespace
 
@@ -102,6 +100,7 @@ void RacingIkSolver::offer(int id, const IkResult& r) noexcept {
   const double dist = (r.q - seed_).norm();
   const double w = mode == RaceMode::Manipulability ? manipulability(id, r.q) : 0.0;
   std::lock_guard<std::mutex> lk(mutex_);
+  if (mode == RaceMode::Speed && result_.winner >= 0) return;  // lost: the caller may be reading result_
   ++result_.solutions;
   bool better = result_.winner < 0;
   if (!better && mode == RaceMode::Distance) better = dist < best_score_;
@@ -136,6 +135,7 @@ bool RacingIkSolver::advance(S& s, int id) noexcept {
 }
 
 void RacingIkSolver::run_sqp() noexcept {
+  if (stop_.load(std::memory_order_relaxed)) return;  // the LM won before this thread woke up
   sqp_.start(target_, seed_);
   while (!advance(sqp_, 1)) {
   }
@@ -172,6 +172,10 @@ const RaceResult& RacingIkSolver::solve(const IkTarget& t, ConstVectorRef q_seed
     r.q.setZero();
     return r;
   }
+  if (options_.threaded) {
+    // the worker may still be ending the previous job (a Speed race returns as soon as it has won)
+    while (done_job_.load(std::memory_order_acquire) != job_.load(std::memory_order_relaxed)) cpu_relax();
+  }
   target_ = t;
   seed_ = q_seed;
   stop_.store(false);
@@ -185,7 +189,15 @@ const RaceResult& RacingIkSolver::solve(const IkTarget& t, ConstVectorRef q_seed
     lm_.start(target_, seed_);
     while (!advance(lm_, 0)) {
     }
-    if (options_.mode == RaceMode::Speed && r.winner >= 0) stop_.store(true);
+    if (options_.mode == RaceMode::Speed && r.winner == 0) {
+      // the LM won: the worker stops at its next iteration; do not wait for it
+      stop_.store(true);
+      r.status = IkStatus::Converged;
+      r.lm_iterations = lm_.result().iterations;
+      r.sqp_iterations = -1;  // still running
+      r.seconds = elapsed();
+      return r;
+    }
     while (done_job_.load(std::memory_order_acquire) != job) cpu_relax();
   } else {  // interleaved: one iteration of each in turn
     lm_.start(target_, seed_);
@@ -201,11 +213,11 @@ const RaceResult& RacingIkSolver::solve(const IkTarget& t, ConstVectorRef q_seed
   const IkResult& b = sqp_.result();
   r.lm_iterations = a.iterations;
   r.sqp_iterations = b.iterations;
-  if (a.status == IkStatus::InvalidTarget || b.status == IkStatus::InvalidTarget) {
+  if (r.winner >= 0) {  // (the SQP may not have run at all: its result is then stale)
+    r.status = IkStatus::Converged;
+  } else if (a.status == IkStatus::InvalidTarget || b.status == IkStatus::InvalidTarget) {
     r.status = IkStatus::InvalidTarget;
     r.q.setZero();
-  } else if (r.winner >= 0) {
-    r.status = IkStatus::Converged;
   } else {  // neither converged: the better of the two
     const IkResult& best = a.error <= b.error ? a : b;
     r.q = best.q;

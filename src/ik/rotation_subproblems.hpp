@@ -1,6 +1,8 @@
 #pragma once
 // Rotation building blocks of the closed-form 6R solvers (include/sinew/ik/analytic6r.hpp):
 // Rodrigues' formula and the two one-angle subproblems (Paden 1986; Murray, Li, Sastry 1994, 3.2).
+// Angles carry their cosine and sine, obtained algebraically where the subproblem gives them, so
+// the solvers call atan2 once per output angle and never cos / sin.
 #include <algorithm>
 #include <cmath>
 
@@ -8,15 +10,21 @@
 
 namespace sinew::ik_detail {
 
-/// Rot(w, t) v = cos t v + sin t (w x v) + (1 - cos t)(w . v) w   (w unit)
-inline Vector3 rotate(const Vector3& w, double t, const Vector3& v) {
-  const double c = std::cos(t), s = std::sin(t);
-  return c * v + s * w.cross(v) + ((1 - c) * w.dot(v)) * w;
+struct Angle {
+  double t = 0, c = 1, s = 0;  ///< angle, cos, sin
+  static Angle of(double t) { return {t, std::cos(t), std::sin(t)}; }
+  Angle operator-() const { return {-t, c, -s}; }
+  Angle operator+(const Angle& o) const { return {t + o.t, c * o.c - s * o.s, s * o.c + c * o.s}; }
+};
+
+/// Rot(w, a) v = cos a v + sin a (w x v) + (1 - cos a)(w . v) w   (w unit)
+inline Vector3 rotate(const Vector3& w, const Angle& a, const Vector3& v) {
+  return a.c * v + a.s * w.cross(v) + ((1 - a.c) * w.dot(v)) * w;
 }
 
-/// Rot(w, t) = cos t I + sin t [w]x + (1 - cos t) w w^T
-inline Matrix3 rotation(const Vector3& w, double t) {
-  const double c = std::cos(t), s = std::sin(t);
+/// Rot(w, a) = cos a I + sin a [w]x + (1 - cos a) w w^T
+inline Matrix3 rotation(const Vector3& w, const Angle& a) {
+  const double c = a.c, s = a.s;
   Matrix3 R = ((1 - c) * w) * w.transpose();
   R.diagonal().array() += c;
   R(0, 1) -= s * w.z(); R(1, 0) += s * w.z();
@@ -25,30 +33,35 @@ inline Matrix3 rotation(const Vector3& w, double t) {
   return R;
 }
 
-/// Subproblem 1: the angle t with Rot(w, t) p parallel to q in the plane normal to w.
-/// False when p or q is (nearly) along w: every t fits.
-inline bool subproblem1(const Vector3& w, const Vector3& p, const Vector3& q, double& t) {
+/// Subproblem 1: the angle a with Rot(w, a) p parallel to q in the plane normal to w.
+/// False when p or q is (nearly) along w: every angle fits.
+inline bool subproblem1(const Vector3& w, const Vector3& p, const Vector3& q, Angle& a) {
   const Vector3 pp = p - w.dot(p) * w, qq = q - w.dot(q) * w;
+  const double n = pp.norm() * qq.norm();
   if (pp.norm() < 1e-9 || qq.norm() < 1e-9) return false;
-  t = std::atan2(w.dot(pp.cross(qq)), pp.dot(qq));
+  a.c = pp.dot(qq) / n;
+  a.s = w.dot(pp.cross(qq)) / n;
+  a.t = std::atan2(a.s, a.c);
   return true;
 }
 
-/// Roots t of  u . Rot(w, t) v = k, i.e. a cos t + b sin t = k' with
-///   a = u.v - (u.w)(w.v),  b = u.(w x v),  k' = k - (u.w)(w.v).
-/// Returns the number of roots written to t (0 or 2; a double root is written twice), or -1
-/// when the equation holds for every t (a = b = k' = 0).
-inline int dot_rotation_roots(const Vector3& u, const Vector3& w, const Vector3& v, double k, double t[2]) {
+/// Roots a of  u . Rot(w, a) v = k, i.e. A cos a + B sin a = k' with
+///   A = u.v - (u.w)(w.v),  B = u.(w x v),  k' = k - (u.w)(w.v).
+/// Returns the number of roots written (0 or 2; a double root is written twice), or -1 when the
+/// equation holds for every angle (A = B = k' = 0).
+inline int dot_rotation_roots(const Vector3& u, const Vector3& w, const Vector3& v, double k, Angle a[2]) {
   const double uw_wv = u.dot(w) * w.dot(v);
-  const double a = u.dot(v) - uw_wv, b = u.dot(w.cross(v)), kk = k - uw_wv;
-  const double r = std::hypot(a, b);
+  const double A = u.dot(v) - uw_wv, B = u.dot(w.cross(v)), kk = k - uw_wv;
+  const double r = std::hypot(A, B);
   if (r < 1e-10) return std::abs(kk) < 1e-9 ? -1 : 0;
   double c = kk / r;
   if (std::abs(c) > 1.0 + 1e-9) return 0;
   c = std::clamp(c, -1.0, 1.0);
-  const double phi = std::atan2(b, a), g = std::acos(c);
-  t[0] = phi + g;
-  t[1] = phi - g;
+  // a = phi +- g with cos phi = A / r, sin phi = B / r, cos g = c
+  const Angle phi{std::atan2(B, A), A / r, B / r};
+  const Angle g{std::acos(c), c, std::sqrt(1 - c * c)};
+  a[0] = phi + g;
+  a[1] = phi + (-g);
   return 2;
 }
 

@@ -35,7 +35,8 @@
 // angle is then mapped to the 2 pi-equivalent nearest the seed within the joint limits (one
 // representative per branch: a joint with +-2 pi limits does not double the count); solutions
 // beyond the limits are dropped, duplicates merged, and the rest sorted by distance to the seed.
-// Solving is a few hundred flops per solution; analytic_6r_ik() is noexcept and does not allocate.
+// Angles carry their cosine and sine (from the subproblems, algebraically): one atan2 per output
+// angle and no cos / sin. analytic_6r_ik() is noexcept and does not allocate.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -61,6 +62,8 @@ struct Analytic6RArm {
   double s3 = 1, s4 = 1;                ///< w3 = s3 u, w4 = s4 u (UR) with u = w2
   Vector3 plane_a = Vector3::Zero(), plane_b = Vector3::Zero();  ///< basis of the plane normal to u (a x b = u)
   Vector3 normal6 = Vector3::Zero();    ///< a unit vector normal to w6
+  Eigen::Vector2d link2 = Eigen::Vector2d::Zero(), link3 = Eigen::Vector2d::Zero();  ///< planar 2R links (plane_a, plane_b)
+  double elbow_beta = 0, elbow_cos = 1, elbow_sin = 0;  ///< angle from link2 to link3 at q = 0
 };
 
 /// Arms with a spherical wrist (Pieper), or nothing.

@@ -10,8 +10,10 @@
 //
 // Threading. The constructor starts one worker thread that runs the SQP; the calling thread runs
 // the LM. solve() does not create threads or allocate: it publishes the job through an atomic
-// counter (the worker spins for 200 us after a job, then parks on a condition variable), runs
-// its own solver, and waits for the worker. Stopping: a shared std::atomic<bool> that both solvers
+// counter (the worker polls for 200 us after a job, yielding, then parks on a condition
+// variable), runs its own solver and, unless the LM won a Speed race, waits for the worker (when
+// it won, the worker is told to stop and the next solve() waits for it instead; a late worker
+// leaves the answer alone). Stopping: a shared std::atomic<bool> that both solvers
 // read every iteration (set_stop_flag); the first converged solution sets it in Speed mode, and
 // the time budget ends both in the other modes. The answer is copied under a mutex.
 // Modes:
@@ -52,7 +54,7 @@ struct RaceResult {
   int solutions = 0;          ///< converged solutions seen (Distance / Manipulability keep searching)
   double distance = 0;        ///< |q - seed|
   double manipulability = 0;  ///< w at q (Manipulability mode)
-  int lm_iterations = 0, sqp_iterations = 0;
+  int lm_iterations = 0, sqp_iterations = 0;  ///< sqp_iterations -1: the LM won and the SQP was still running
   double seconds = 0;
 };
 
