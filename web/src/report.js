@@ -44,6 +44,7 @@ function phaseBands(phases) {
         ctx.save();
         ctx.font = `${Math.round(11 * devicePixelRatio)}px system-ui, sans-serif`;
         ctx.textBaseline = 'top';
+        ctx.textAlign = 'left';  // uPlot leaves it as its last axis labels had it
         ctx.fillStyle = '#555';
         phases.forEach((p) => {
           const [x0, x1] = xs(u, p);
