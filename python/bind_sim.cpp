@@ -13,20 +13,6 @@ namespace sinew::python {
 namespace {
 using namespace sinew::sim;
 
-contact::SolverType solver_from(const std::string& s) {
-  if (s == "convex") return contact::SolverType::Convex;
-  if (s == "pgs") return contact::SolverType::PGS;
-  if (s == "lemke") return contact::SolverType::Lemke;
-  throw ArgumentError("unknown solver '" + s + "' (convex, pgs, lemke)");
-}
-
-Integrator integrator_from(const std::string& s) {
-  if (s == "euler") return Integrator::Euler;
-  if (s == "rk4") return Integrator::RK4;
-  if (s == "implicit") return Integrator::Implicit;
-  throw ArgumentError("unknown integrator '" + s + "' (euler, rk4, implicit)");
-}
-
 contact::Geom& geom(Scene& s, const std::string& name) {
   const int g = s.find_geom(name);
   if (g < 0) throw ArgumentError("scene '" + s.name + "' has no geom '" + name + "'");
@@ -67,9 +53,9 @@ void bind_sim(py::module_& m) {
       .def_readwrite("v0", &Scene::v0)
       .def_property("dt", [](const Scene& x) { return x.options.dt; }, [](Scene& x, double dt) { x.options.dt = dt; })
       .def_property("solver", [](const Scene& x) { return std::string(contact::solver_type_name(x.options.solver.type)); },
-                    [](Scene& x, const std::string& v) { x.options.solver.type = solver_from(v); })
+                    [](Scene& x, const std::string& v) { x.options.solver.type = solver_from_name(v); })
       .def_property("integrator", [](const Scene& x) { return std::string(integrator_name(x.options.integrator)); },
-                    [](Scene& x, const std::string& v) { x.options.integrator = integrator_from(v); })
+                    [](Scene& x, const std::string& v) { x.options.integrator = integrator_from_name(v); })
       .def_property("contacts_enabled", [](const Scene& x) { return x.options.contacts; },
                     [](Scene& x, bool on) { x.options.contacts = on; })
       .def("apply_keyframe", &Scene::apply_keyframe, py::arg("name"), "sets q0, v0; returns the key's controls")

@@ -97,14 +97,15 @@ sim::Scene load_scene(const SimArgs& a) {
     if (!a.keyframe.empty()) throw ArgumentError("--keyframe: URDF scenes have no keyframes");
   }
   if (a.dt > 0) s.options.dt = a.dt;
-  if (a.solver == "convex") s.options.solver.type = contact::SolverType::Convex;
-  else if (a.solver == "pgs") s.options.solver.type = contact::SolverType::PGS;
-  else if (a.solver == "lemke") s.options.solver.type = contact::SolverType::Lemke;
-  else throw ArgumentError("--solver: unknown solver '" + a.solver + "' (convex, pgs, lemke)");
-  if (a.integrator == "euler") s.options.integrator = sim::Integrator::Euler;
-  else if (a.integrator == "rk4") s.options.integrator = sim::Integrator::RK4;
-  else if (a.integrator == "implicit") s.options.integrator = sim::Integrator::Implicit;
-  else if (!a.integrator.empty()) throw ArgumentError("--integrator: unknown integrator '" + a.integrator + "' (euler, rk4, implicit)");
+  auto option = [](const char* name, auto parse) {  // the parse error, prefixed with the option
+    try {
+      return parse();
+    } catch (const ArgumentError& e) {
+      throw ArgumentError(std::string(name) + ": " + e.what());
+    }
+  };
+  s.options.solver.type = option("--solver", [&] { return sim::solver_from_name(a.solver); });
+  if (!a.integrator.empty()) s.options.integrator = option("--integrator", [&] { return sim::integrator_from_name(a.integrator); });
   for (const auto& spec : a.sets) apply_set(s, spec);
   return s;
 }

@@ -16,6 +16,18 @@ const char* integrator_name(Integrator i) {
   return "?";
 }
 
+Integrator integrator_from_name(const std::string& n) {
+  for (Integrator i : {Integrator::Euler, Integrator::RK4, Integrator::Implicit})
+    if (n == integrator_name(i)) return i;
+  throw ArgumentError("unknown integrator '" + n + "' (euler, rk4, implicit)");
+}
+
+contact::SolverType solver_from_name(const std::string& n) {
+  for (contact::SolverType t : {contact::SolverType::Convex, contact::SolverType::PGS, contact::SolverType::Lemke})
+    if (n == contact::solver_type_name(t)) return t;
+  throw ArgumentError("unknown solver '" + n + "' (convex, pgs, lemke)");
+}
+
 const char* actuator_type_name(Actuator::Type t) {
   switch (t) {
     case Actuator::Type::Torque: return "torque";

@@ -33,6 +33,10 @@ enum class Integrator : std::uint8_t {
   Implicit,
 };
 const char* integrator_name(Integrator i);
+/// "euler", "rk4", "implicit"; throws ArgumentError listing them otherwise.
+Integrator integrator_from_name(const std::string& name);
+/// "convex", "pgs", "lemke" (contact::solver_type_name's names); throws ArgumentError otherwise.
+contact::SolverType solver_from_name(const std::string& name);
 
 /// One actuator on one degree of freedom (MuJoCo joint transmission with a gear g).
 /// Force law (u: the actuator's control, clamped to [ctrl_min, ctrl_max]):
