@@ -241,3 +241,26 @@ TEST(CollisionWorld, DetectDoesNotAllocate) {
   EXPECT_EQ(c.count(), 0);
   EXPECT_GT(n, 10);
 }
+
+TEST(CollisionWorld, SphereInTheCornerOfAFloorAndTwoWalls) {
+  // static floor plane and two static wall boxes (faces at x = 0 and y = 0); a sphere pressed into
+  // the corner touches all three, each along its face normal, with its own depth
+  Geom floor = plane(), wx = box(0.1, 1.0, 1.0), wy = box(1.0, 0.1, 1.0), ball = sphere(0.05);
+  wx.placement = pose(Vector3(-0.1, 0, 1.0));
+  wy.placement = pose(Vector3(0, -0.1, 1.0));
+  ball.body = 1;
+  CollisionWorld w({floor, wx, wy, ball}, {}, 16);
+  std::vector<ContactPoint> out(16);
+  const std::vector<SE3> oMi = {SE3(), pose(Vector3(0.049, 0.048, 0.047))};
+  const int n = w.detect(oMi, out);
+  ASSERT_EQ(n, 3);
+  for (int k = 0; k < n; ++k) {
+    const ContactPoint& c = out[static_cast<std::size_t>(k)];
+    EXPECT_EQ(c.geom_b, 3);  // the sphere is b: normals point into it
+    const double depth[3] = {0.003, 0.001, 0.002};  // floor, wall x, wall y
+    ASSERT_GE(c.geom_a, 0);
+    ASSERT_LT(c.geom_a, 3);
+    EXPECT_NEAR(c.depth, depth[c.geom_a], 1e-12);
+    EXPECT_LT((c.normal - Vector3::Unit((c.geom_a + 2) % 3)).norm(), 1e-12);  // z, x, y
+  }
+}
