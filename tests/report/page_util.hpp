@@ -2,6 +2,7 @@
 // Test helpers: a fake page bundle in a temporary SINEW_WEB_DIR (the pages' structure and data are
 // tested without node; the browser test runs the real bundles), and reading a page's data back.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>

@@ -8,7 +8,7 @@
 // --command names the sinew subcommand that writes the pages (report-example by default; `demo`
 // for the main job's report and replay).
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -57,6 +57,10 @@ await context.route('**/*', (route) => {
 });
 
 async function open(name) {
+  // the file itself: no src or href pointing anywhere (the network guard sees only what is fetched)
+  const html = readFileSync(join(args.out, name), 'utf8');
+  const external = html.match(/\b(src|href)\s*=\s*["']?\s*(https?:)?\/\//gi);
+  check(!external, `${name}: no external src or href${external ? ` (found ${external.join(', ')})` : ''}`);
   const page = await context.newPage();
   // errors, and three.js's warnings (a misused API): Chromium's own GL driver notes are not counted
   page.on('console', (m) => {
