@@ -9,7 +9,6 @@
 #include "sinew/contact/problem.hpp"
 
 #include "rows.hpp"
-#include "sinew/dynamics/cholesky.hpp"
 
 namespace sinew::contact {
 
@@ -58,6 +57,18 @@ void add_body_rows(const Model& model, const Data& data, int body, const Vector3
       if (!seen) dofs[n++] = d;
     }
   }
+}
+
+// x = M^-1 x on the dofs [b, e) of one kinematic tree, x zero outside it (M is block diagonal
+// over trees): the loops of solve_mass_matrix (dynamics/cholesky.cpp) restricted to the tree.
+void solve_tree(const Data& data, int b, int e, double* x) {
+  const MatrixX& U = data.Ltdl;
+  const std::vector<int>& lambda = data.dof_parent;
+  for (int k = e - 1; k >= b; --k)
+    for (int i = lambda[k]; i >= 0; i = lambda[i]) x[i] -= U(i, k) * x[k];
+  for (int k = b; k < e; ++k) x[k] /= U(k, k);
+  for (int k = b; k < e; ++k)
+    for (int i = lambda[k]; i >= 0; i = lambda[i]) x[k] -= U(i, k) * x[i];
 }
 
 // The last step's impulse of the nearest contact with the same geom pair (zero if none).
@@ -135,7 +146,14 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
   ws.nc = nc;
   auto Y = ws.MinvJt.leftCols(m);
   Y = ws.J.topRows(m).transpose();
-  solve_mass_matrix_columns(data, Y);
+  for (int k = 0; k < nc; ++k) {
+    for (int t = 0; t < 2; ++t) {  // each tree the contact touches, once
+      const int tree = t == 0 ? ws.tree_a[k] : ws.tree_b[k];
+      if (tree == 0 || (t == 1 && tree == ws.tree_a[k])) continue;
+      const int b = model.joints[tree].idx_v, e = data.dof_subtree_end[b];
+      for (int r = 3 * k; r < 3 * k + 3; ++r) solve_tree(data, b, e, Y.col(r).data());
+    }
+  }
   ws.A.topLeftCorner(m, m).setZero();
   for (int k = 0; k < nc; ++k) {
     const int* dk = ws.dofs.data() + 2 * ws.nv * k;

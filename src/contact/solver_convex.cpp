@@ -131,7 +131,7 @@ double line_search(ContactWorkspace& ws, double a, double b) {
       d1 -= lam.dot(dy);
       d2 += dy.dot(H * dy);
     }
-    if (std::abs(d1) <= 1e-14 * d0) break;
+    if (std::abs(d1) <= 1e-10 * d0) break;
     (d1 < 0.0 ? lo : hi) = alpha;
     double next = d2 > 0.0 ? alpha - d1 / d2 : INFINITY;
     if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2.0 * alpha;
