@@ -322,6 +322,18 @@ INSTANTIATE_TEST_SUITE_P(Lcp, BouncingBallRestitution,
 
 // ---- 4. resting box and stack ----------------------------------------------------------------
 
+// MuJoCo's own figures of the table on the same files (pyramidal, its defaults), to 1 %.
+TEST(RestingMujoco, MatchesTheTable) {
+  MujocoRunner box(kScenes + "resting_box.xml"), stack(kScenes + "stack5.xml");
+  const double top0 = stack.body(4).p.z();
+  for (int k = 0; k < 10000; ++k) box.step(), stack.step();
+  const double pen = 0.05 - box.body(0).p.z(), bottom = 0.05 - stack.body(0).p.z(), drop = top0 - stack.body(4).p.z();
+  std::printf("[ mujoco ] resting penetration %.4e; stack bottom %.3e, top drop %.3e\n", pen, bottom, drop);
+  EXPECT_NEAR(pen, 1.707e-5, 0.01 * 1.707e-5);
+  EXPECT_NEAR(bottom, 8.46e-5, 0.01 * 8.46e-5);
+  EXPECT_NEAR(drop, 7.58e-4, 0.01 * 7.58e-4);
+}
+
 class RestingBox : public testing::TestWithParam<SolverType> {};
 TEST_P(RestingBox, StaysPut) {
   SinewRunner r(scene_for("resting_box.xml", GetParam()));
