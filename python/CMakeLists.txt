@@ -14,6 +14,7 @@ target_sources(sinew_py PRIVATE bind_control.cpp bind_interaction.cpp)
 target_link_libraries(sinew_py PRIVATE sinew_control)
 target_sources(sinew_py PRIVATE bind_contact.cpp)
 target_link_libraries(sinew_py PRIVATE sinew_contact)
+target_sources(sinew_py PRIVATE bind_contact_solvers.cpp)
 set(SINEW_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)
 set(SINEW_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "")
 execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"

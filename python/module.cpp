@@ -8,6 +8,7 @@ void bind_rt(pybind11::module_& m);  // python/bind_rt.cpp: sinew.rt and sinew.f
 void bind_control(pybind11::module_& m);  // python/bind_control.cpp: sinew.control
 void bind_demo(pybind11::module_& m);  // python/bind_demo.cpp: sinew.demo
 void bind_contact(pybind11::module_& m);  // python/bind_contact.cpp: sinew.contact (collision, friction cones)
+void bind_contact_solvers(pybind11::module_& m);  // python/bind_contact_solvers.cpp: sinew.contact (softness, LCP solvers)
 void bind_report(pybind11::module_& m);  // python/bind_report.cpp: sinew.report
 void bind_sim(pybind11::module_& m);  // python/bind_sim.cpp: sinew.sim
 
@@ -59,6 +60,7 @@ PYBIND11_MODULE(sinew, m) {
   sinew::python::bind_control(m);
   sinew::python::bind_demo(m);
   sinew::python::bind_contact(m);
+  sinew::python::bind_contact_solvers(m);
   sinew::python::bind_report(m);
   sinew::python::bind_sim(m);
 }
