@@ -72,6 +72,7 @@ void write_replay(const PegInHoleConfig& c, const PegInHoleResult& r, const std:
   rep.add_shape(report::Shape::box(Vector3(0.55, 0.45, 0.02), -1, table, "#8d6e63"));
   for (const contact::Geom& g : scene.geoms)
     if (g.body == 0 && g.shape == contact::Shape::Box) rep.add_shape(report::Shape::box(g.size, -1, g.placement, "#607d8b"));
+  for (const PhaseRecord& p : r.phases) rep.add_phase(p.name, p.t_start, p.t_end);
   Data d(m);
   for (Eigen::Index i = 0; i < r.q.rows(); ++i) {
     forward_kinematics(m, d, r.q.row(i).transpose());
