@@ -384,3 +384,48 @@ INSTANTIATE_TEST_SUITE_P(Solvers, Stack5, kAllSolvers, solver_name);
 
 }  // namespace
 }  // namespace sinew::sim
+
+namespace sinew::sim {
+namespace {
+
+// SCENARIOS.md 5c as a behaviour test: the Go2 under PD (kp 100, kd 1) to `home` stands on its four
+// feet for 3 s (MuJoCo: base z = 0.258 in the table, its soft feet (solimp 0.015) sink about 1 cm;
+// the hard-contact solvers do not sink, so the band is wide and the figures are printed).
+class Go2Standing : public testing::TestWithParam<SolverType> {};
+TEST_P(Go2Standing, StandsOnFourFeet) {
+  Scene s = scene_for("go2_collision.xml", GetParam());
+  const VectorX home = s.apply_keyframe("home");
+  for (Actuator& a : s.actuators) {
+    a.type = Actuator::Type::Position, a.kp = 100, a.kd = 1;
+    a.force_min = a.ctrl_min, a.force_max = a.ctrl_max;
+    a.ctrl_min = -std::numeric_limits<double>::infinity(), a.ctrl_max = std::numeric_limits<double>::infinity();
+  }
+  Simulator sim(s);
+  sim.controls() = home;
+  EXPECT_EQ(sim.run(3.0), Status::Running) << sim.status_message();
+  // MuJoCo on the same file with the same PD harness (torque clamped to ctrlrange)
+  MujocoRunner mj(kScenes + "go2_collision.xml");
+  mjModel* m = mj.m;
+  mjData* d = mj.d;
+  mj_resetDataKeyframe(m, d, mj_name2id(m, mjOBJ_KEY, "home"));
+  for (int k = 0; k < 1500; ++k) {
+    for (int u = 0; u < m->nu; ++u) {
+      const int j = m->actuator_trnid[2 * u];
+      const double tau = 100 * (m->key_ctrl[u] - d->qpos[m->jnt_qposadr[j]]) - d->qvel[m->jnt_dofadr[j]];
+      d->ctrl[u] = std::clamp(tau, m->actuator_ctrlrange[2 * u], m->actuator_ctrlrange[2 * u + 1]);
+    }
+    mj_step(m, d);
+  }
+  const double mj_speed = Eigen::Map<const VectorX>(d->qvel, m->nv).norm();
+  std::printf("[ %s ] Go2 base z %.4f, %d contacts, |v| %.1e; MuJoCo z %.4f, %d contacts, |qvel| %.1e\n",
+              contact::solver_type_name(GetParam()), sim.q()[2], sim.ncontacts(), sim.v().norm(), d->qpos[2], d->ncon, mj_speed);
+  EXPECT_NEAR(d->qpos[2], 0.258, 0.01 * 0.258);  // the table's figure
+  EXPECT_EQ(sim.ncontacts(), 4);
+  EXPECT_GT(sim.q()[2], 0.25);
+  EXPECT_LT(sim.q()[2], 0.29);
+  EXPECT_LT(sim.v().norm(), std::max(1e-2, 3 * mj_speed));  // at rest as much as MuJoCo is
+}
+INSTANTIATE_TEST_SUITE_P(Solvers, Go2Standing, kAllSolvers, solver_name);
+
+}  // namespace
+}  // namespace sinew::sim
