@@ -111,6 +111,9 @@ void box_box(const Posed& a, const Posed& b, double margin, Manifold& m) noexcep
     m.normal = -n;
     face_contact(b, j, s, a, n, margin, m);
   }
+  // overlapping, but the incident face clipped away (the deepest corner just outside the reference
+  // face, a near tie with an edge axis): GJK / EPA decides
+  if (m.n == 0) gjk_epa_pair(a, b, margin, m);
 }
 
 }  // namespace sinew::contact::detail
