@@ -8,6 +8,7 @@
 #include "sinew/ik/analytic6r.hpp"
 #include "sinew/ik/numerical.hpp"
 #include "sinew/ik/planar_analytic.hpp"
+#include "sinew/ik/race.hpp"
 #include "sinew/spatial/so3.hpp"
 
 namespace sinew::cli {
@@ -95,9 +96,35 @@ void run(const IkArgs& a) {
     run_all(a, m, t.pose, seed);
     return;
   }
+  if (a.method == "race" || a.method == "race-distance" || a.method == "race-manipulability") {
+    if (t.mode != IkTarget::Mode::Pose) throw ArgumentError("--method race solves full poses only (--mode pose)");
+    RaceOptions ro;
+    ro.mode = a.method == "race" ? RaceMode::Speed : a.method == "race-distance" ? RaceMode::Distance : RaceMode::Manipulability;
+    ro.tolerance = a.tolerance;
+    ro.time_budget = a.budget_ms * 1e-3;
+    RacingIkSolver race(m, ro);
+    const RaceResult& r = race.solve(t, seed);
+    const char* winner = r.winner == 0 ? "lm" : r.winner == 1 ? "sqp" : "none";
+    if (a.json) {
+      const nlohmann::json out = {{"status", ik_status_name(r.status)}, {"converged", r.status == IkStatus::Converged},
+                                  {"q", vector_json(r.q)}, {"error", r.error}, {"winner", winner}, {"solutions", r.solutions},
+                                  {"distance", r.distance}, {"manipulability", r.manipulability}, {"time_us", r.seconds * 1e6}};
+      std::cout << out.dump(2) << "\n";
+    } else {
+      std::printf("IK of '%s' on '%s' (%s): %s, won by %s, %d converged solution(s) seen, %.0f us\n", a.tip.c_str(),
+                  m.name.c_str(), a.method.c_str(), ik_status_name(r.status), winner, r.solutions, r.seconds * 1e6);
+      std::printf("largest error component %.3g (m / rad; tolerance %.3g), distance to the seed %.4g\nq = [", r.error,
+                  a.tolerance, r.distance);
+      for (Eigen::Index i = 0; i < r.q.size(); ++i) std::printf("%s%s", i ? " " : "", fmt(r.q[i], 6).c_str());
+      std::printf("]\n");
+    }
+    if (r.status != IkStatus::Converged) throw Error(std::string("ik: ") + ik_status_name(r.status) + ", best error " + fmt(r.error, 3));
+    return;
+  }
   IkOptions opt;
   opt.method = a.method == "dls" ? IkMethod::DampedLeastSquares : IkMethod::LevenbergMarquardt;
-  if (a.method != "dls" && a.method != "lm") throw ArgumentError("--method must be lm or dls");
+  if (a.method != "dls" && a.method != "lm")
+    throw ArgumentError("--method must be lm, dls, race, race-distance or race-manipulability");
   opt.tolerance = a.tolerance;
   opt.time_budget = a.budget_ms * 1e-3;
   IkSolver solver(m, opt);
@@ -120,7 +147,7 @@ void run(const IkArgs& a) {
 
 void setup_ik(CLI::App& app) {
   auto args = std::make_shared<IkArgs>();
-  CLI::App* cmd = app.add_subcommand("ik", "inverse kinematics of one frame (Levenberg-Marquardt or DLS, joint limits)");
+  CLI::App* cmd = app.add_subcommand("ik", "inverse kinematics of one frame (LM, DLS, LM racing SQP, or every closed-form solution)");
   add_robot_args(*cmd, *args);
   cmd->add_option("--tip", args->tip, "frame to place")->required();
   cmd->add_option("--target", args->target, "goal: x y z qx qy qz qw in the world (x y z with --mode position)")
@@ -128,7 +155,8 @@ void setup_ik(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "initial configuration, nq values (default: middle of the limits)")
       ->delimiter(',')->allow_extra_args();
   cmd->add_option("--mode", args->mode, "pose, position or orientation")->capture_default_str();
-  cmd->add_option("--method", args->method, "lm or dls")->capture_default_str();
+  cmd->add_option("--method", args->method, "lm, dls, race (LM against SQP, first wins), race-distance, race-manipulability")
+      ->capture_default_str();
   cmd->add_option("--tolerance", args->tolerance, "per error component (m, rad)")->capture_default_str();
   cmd->add_option("--budget-ms", args->budget_ms, "time budget in milliseconds")->capture_default_str();
   cmd->add_flag("--all", args->all, "every closed-form solution (6R spherical wrist / UR family, planar 2R / 3R)");

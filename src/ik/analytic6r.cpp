@@ -143,7 +143,8 @@ struct Collector {
     Vector6 q;
     for (int k = 0; k < 6; ++k) {
       // the 2 pi-equivalent nearest the seed, moved inside the limits when one is
-      double a = q_raw[k] + 2 * M_PI * std::round((seed[k] - q_raw[k]) / (2 * M_PI));
+      double a = q_raw[k];
+      if (std::abs(seed[k] - a) > M_PI) a += 2 * M_PI * std::round((seed[k] - a) / (2 * M_PI));
       const double lo = arm.lower[k], hi = arm.upper[k];
       while (a > hi && a - 2 * M_PI >= lo - 1e-12) a -= 2 * M_PI;
       while (a < lo && a + 2 * M_PI <= hi + 1e-12) a += 2 * M_PI;

@@ -52,7 +52,7 @@ inline bool subproblem1(const Vector3& w, const Vector3& p, const Vector3& q, An
 inline int dot_rotation_roots(const Vector3& u, const Vector3& w, const Vector3& v, double k, Angle a[2]) {
   const double uw_wv = u.dot(w) * w.dot(v);
   const double A = u.dot(v) - uw_wv, B = u.dot(w.cross(v)), kk = k - uw_wv;
-  const double r = std::hypot(A, B);
+  const double r = std::sqrt(A * A + B * B);  // A, B = O(1): no overflow
   if (r < 1e-10) return std::abs(kk) < 1e-9 ? -1 : 0;
   double c = kk / r;
   if (std::abs(c) > 1.0 + 1e-9) return 0;

@@ -33,3 +33,17 @@ def test_ik_all_ur5():
     assert "solution(s)" in text
     p = run("ik", "panda", "--tip", "panda_link8", "--all", "--target", "0.4", "0", "0.5", "0", "0", "0", "1", check=False)
     assert p.returncode != 0 and "closed-form" in p.stderr
+
+
+def test_ik_race_modes():
+    q = [0.3, -1.2, 1.4, -0.5, 1.2, 0.2]
+    f = json.loads(run("fk", "ur5", "--frame", "tool0", "--json", "--q", *map(str, q)).stdout)["frames"][0]
+    target = [repr(x) for x in f["translation"] + f["quaternion"]]
+    for method in ("race", "race-distance", "race-manipulability"):
+        out = json.loads(run("ik", "ur5", "--tip", "tool0", "--method", method, "--json", "--budget-ms", "20",
+                             "--target", *target).stdout)
+        assert out["converged"] and out["winner"] in ("lm", "sqp") and out["solutions"] >= 1
+        back = json.loads(run("fk", "ur5", "--frame", "tool0", "--json", "--q", *map(repr, out["q"])).stdout)["frames"][0]
+        np.testing.assert_allclose(back["translation"], f["translation"], atol=1e-5)
+    p = run("ik", "ur5", "--tip", "tool0", "--method", "bogus", "--target", *target, check=False)
+    assert p.returncode != 0 and "race" in p.stderr
