@@ -147,6 +147,19 @@ TEST(Simulator, SpringOscillatesAtItsFrequency) {
   EXPECT_NEAR(sim.q()[0], 0.3 - 0.3 * std::cos(w * 1000 * s.options.dt), 0.3 * 1000 * std::pow(wh, 5) / 120 * 2);
 }
 
+TEST(Simulator, SoftJointLimitHoldsAtItsStaticDeflection) {
+  // the arm falls onto its upper limit 0.5 rad and rests where the limit's spring carries gravity:
+  // M_ii k r = m g l cos(0.5 + r), k = 1 / (tau zeta)^2 (SimOptions), M_ii at q0
+  Scene s = load_mjcf_string(pendulum_xml(R"(limited="true" range="-0.5 0.5" damping="0.5")"));
+  Simulator sim(s);
+  sim.run(4.0);
+  const double I = 2 * 0.25 + 1e-3, k = 1.0 / (0.02 * 0.02), q = sim.q()[0];
+  EXPECT_NEAR(I * k * (q - 0.5), 2 * kG * 0.5 * std::cos(q), 1e-6);
+  EXPECT_GT(q, 0.5);
+  EXPECT_LT(q - 0.5, 0.01);
+  EXPECT_LT(std::abs(sim.v()[0]), 1e-6);
+}
+
 // ---- actuators -------------------------------------------------------------------------------
 
 TEST(Actuators, PositionServoSettlesOnTheTargetAgainstGravity) {
