@@ -12,7 +12,8 @@
 // between (l = (z_n + mu~ |z_t|)^2 / (2 (1 + mu~^2))). f is C1 and piecewise smooth; Newton's
 // method with the generalised Hessian M + J^T D J (dense Cholesky, nv x nv) and an exact line
 // search (1-D Newton on f' along the direction, bracketed) converges in a few iterations to
-// round-off, whatever the conditioning of R (large impratio).
+// round-off, whatever the conditioning of R (large impratio). Pyramidal cones (ConeType) are
+// sums of soft edge inequalities instead (pyramid_eval).
 //
 // Per contact (MuJoCo's parameters, contact/softness.hpp):
 //   c_ref = c + dt a_ref,  a_ref_n = -B c_n - K d(r) r (r = -depth),
@@ -27,6 +28,7 @@
 // spring on r + rest_penetration for a time-constant softness).
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <numbers>
 
 #include "rows.hpp"
 #include "sinew/contact/softness.hpp"
@@ -35,8 +37,34 @@ namespace sinew::contact {
 
 namespace {
 
+// Pyramidal cone with N edges g_j = (1, mu cos a_j, mu sin a_j), a_j = 2 pi j / N (inscribed in
+// the circle): lambda = sum_j f_j g_j with f_j >= 0, each edge a soft inequality of its own,
+// l = sum_j min(g_j . y, 0)^2 / (2 R_j). R_j = N R_n gives the normal direction the elliptic
+// cone's regulariser (the same impacts); friction is then softer (R_t = 2 R_n / mu^2 along an
+// edge, MuJoCo's pyramidal creep), which is why the elliptic cone is the default. With 8 or
+// 16 edges, the soft edges next to the slip direction take part too and the friction falls
+// below mu lambda_n (sliding box: 4.35 m/s^2 instead of 4.905 with 8 edges): Pyramid4 is
+// MuJoCo's pyramid and the one to use here.
+double pyramid_eval(const Vector3& y, double Rn, double mu, int N, Vector3& lambda, Matrix3* Hy) {
+  const double Rj = N * Rn;
+  double cost = 0.0;
+  lambda.setZero();
+  if (Hy) Hy->setZero();
+  for (int j = 0; j < N; ++j) {
+    const double a = 2.0 * std::numbers::pi * j / N;
+    const Vector3 g(1.0, mu * std::cos(a), mu * std::sin(a));
+    const double yj = g.dot(y);
+    if (yj >= 0.0) continue;
+    lambda -= (yj / Rj) * g;
+    cost += 0.5 * yj * yj / Rj;
+    if (Hy) Hy->noalias() += g * g.transpose() / Rj;
+  }
+  return cost;
+}
+
 // lambda, cost l and (optionally) the Hessian d^2 l / dy^2 of one contact at y = J_k v - c_ref.
-double cone_eval(const Vector3& y, const Vector3& R, double mu, Vector3& lambda, Matrix3* Hy) {
+double cone_eval(const Vector3& y, const Vector3& R, double mu, int facets, Vector3& lambda, Matrix3* Hy) {
+  if (facets > 0) return pyramid_eval(y, R[0], mu, facets, lambda, Hy);
   const double sn = 1.0 / std::sqrt(R[0]), st = 1.0 / std::sqrt(R[1]);
   const double mut = mu * std::sqrt(R[1] / R[0]);
   const double zn = -sn * y[0];
@@ -109,7 +137,7 @@ double evaluate(ContactWorkspace& ws, const VectorX& v, bool hessian) {
     const Vector3 y = detail::rows_times(ws, k, v) - s.c_ref.segment<3>(3 * k);
     s.y.segment<3>(3 * k) = y;
     Vector3 lam;
-    f += cone_eval(y, s.R.segment<3>(3 * k), s.mu[k], lam, hessian ? &s.Hy[k] : nullptr);
+    f += cone_eval(y, s.R.segment<3>(3 * k), s.mu[k], s.facets, lam, hessian ? &s.Hy[k] : nullptr);
     s.lambda.segment<3>(3 * k) = lam;
   }
   return f;
@@ -127,7 +155,7 @@ double line_search(ContactWorkspace& ws, double a, double b) {
       const Vector3 y = s.y.segment<3>(3 * k) + alpha * dy;
       Vector3 lam;
       Matrix3 H;
-      cone_eval(y, s.R.segment<3>(3 * k), s.mu[k], lam, &H);
+      cone_eval(y, s.R.segment<3>(3 * k), s.mu[k], s.facets, lam, &H);
       d1 -= lam.dot(dy);
       d2 += dy.dot(H * dy);
     }
@@ -147,6 +175,8 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
   ConvexScratch& s = ws.convex;
   const MatrixX& M = ws.data->M;
   const int nv = ws.nv;
+  s.facets = options.cone == ConeType::Pyramid4 ? 4 : options.cone == ConeType::Pyramid8 ? 8
+           : options.cone == ConeType::Pyramid16 ? 16 : 0;
   prepare(options, ws);
   // start from the better of v_free and the warm start v_free + M^-1 J^T lambda_prev
   s.v = ws.v_free;

@@ -67,6 +67,17 @@ TEST_P(SlidingBox, DeceleratesAtMuGAndStops) {
               r.t_stop01, r.d_stop, r.d_end, r.pitch);
 }
 
+// The convex solver with MuJoCo's pyramid (4 edges): the edge along the slip gives mu.
+TEST(SlidingBoxConvexPyramid, DeceleratesAtMuG) {
+  {
+    const Slide r = slide(with(SolverType::Convex, ConeType::Pyramid4));
+    EXPECT_NEAR(r.decel, 0.5 * kG, 0.01 * 0.5 * kG);
+    EXPECT_NEAR(r.d_stop, 0.40775, 0.01 * 0.40775);
+    EXPECT_LT(r.drift, 1e-6);
+    std::printf("convex pyramid: decel %.5f d_stop %.5f pitch %.2e\n", r.decel, r.d_stop, r.pitch);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Solvers, SlidingBox, ::testing::Values(SolverType::Convex, SolverType::PGS, SolverType::Lemke),
                          [](const auto& info) { return std::string(solver_type_name(info.param)); });
 

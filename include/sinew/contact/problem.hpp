@@ -41,7 +41,9 @@ const char* solver_type_name(SolverType t);
 
 struct SolverOptions {
   SolverType type = SolverType::Convex;
-  ConeType cone = ConeType::Elliptic;  ///< Lemke always uses a pyramid (Pyramid4 if Elliptic)
+  ConeType cone = ConeType::Elliptic;  ///< Lemke always uses a pyramid (Pyramid4 if Elliptic);
+                                       ///< Convex: elliptic (default) or soft pyramid edges (use
+                                       ///< Pyramid4, MuJoCo's; solver_convex.cpp); PGS: elliptic
   int max_iterations = 100;            ///< Newton iterations (Convex); Lemke: 10 n pivots at most
   double tolerance = 1e-10;
   // ---- Convex ----
@@ -85,6 +87,7 @@ struct ConvexScratch {
   VectorX R, c_ref;          ///< 3 max_contacts: regulariser and reference velocity per row
   VectorX mu;                ///< max_contacts: friction coefficient used this step
   std::vector<Matrix3> Hy;   ///< max_contacts: cone Hessians in contact velocity space
+  int facets = 0;            ///< 0: elliptic cone; else the pyramid's edges
 };
 struct PgsScratch {
   VectorX target;            ///< 3 max_contacts: normal velocity target per contact (row 3k)
