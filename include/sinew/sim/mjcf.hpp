@@ -21,9 +21,11 @@
 // - Geoms: plane, sphere, box, capsule, cylinder, mesh (-> Convex with the compiled mesh_vert, in
 //   the geom frame as MuJoCo keeps them); friction = geom_friction[0] (static = kinetic), solref /
 //   solimp / solmix, contype / conaffinity, margin. Exclusions (<exclude>) and the parent filter.
-// - option: timestep, gravity, integrator (Euler / RK4 / implicit), cone (pyramidal -> Pyramid4,
-//   elliptic), contact disable flag. Keyframes (<key>, named or "key<i>"); the initial state is
-//   qpos0 with zero velocity (or the key named by MjcfOptions::keyframe).
+// - option: timestep, gravity, integrator (Euler / RK4 / implicit), the contact, limit, gravity,
+//   passive, frictionloss, actuation, clampctrl and filterparent disable flags. MuJoCo's solver
+//   settings (solver, cone, impratio, iterations, tolerance) are not converted: the scene takes
+//   sinew's SolverOptions defaults (a warning says so). Keyframes (<key>, named or "key<i>"); the
+//   initial state is qpos0 with zero velocity (or the key named by MjcfOptions::keyframe).
 // - Actuators with a joint transmission: motor -> Torque, position -> Position (kp), velocity ->
 //   Velocity (kv), with gear, ctrlrange (ctrllimited) and forcerange (forcelimited).
 // - Quaternions are converted from MuJoCo's (w, x, y, z) to sinew's (x, y, z, w); a free joint's
