@@ -207,6 +207,13 @@ int planar_2r(const Analytic6RArm& arm, const Vector3& to, Angle q2[2], Angle ph
   return 2;
 }
 
+// Roots t1 = -q1 of  u . Rot(w1, -q1)(x_t - p1) = u . (x0 - p1): the point x (at x0 for q = 0, the
+// wrist centre or Q) keeps its u-component under joints 2 to 6.
+int joint1_roots(const Analytic6RArm& arm, const Vector3& xt, double seed_q1, bool& singular, Angle t1[2]) noexcept {
+  const Vector3& u = arm.axis[1];
+  return angle_roots(u, arm.axis[0], xt - arm.point[0], u.dot(arm.centre - arm.point[0]), -seed_q1, singular, t1);
+}
+
 void solve_spherical_wrist(const Analytic6RArm& arm, const SE3& target, Collector& col, bool& singular) noexcept {
   const auto& w = arm.axis;
   const auto& p = arm.point;
@@ -215,7 +222,7 @@ void solve_spherical_wrist(const Analytic6RArm& arm, const SE3& target, Collecto
   const Matrix3 Rg = target.rotation * arm.tip_zero.rotation.transpose();
   const Vector3 Rg_n6 = Rg * arm.normal6;
   Angle t1[2];
-  const int n1 = angle_roots(u, w[0], wt - p[0], u.dot(arm.centre - p[0]), -col.seed[0], singular, t1);
+  const int n1 = joint1_roots(arm, wt, col.seed[0], singular, t1);
   for (int i1 = 0; i1 < n1; ++i1) {
     const Angle q1 = -t1[i1];
     const Vector3 wb = p[0] + rotate(w[0], t1[i1], wt - p[0]);  // wrist centre with joint 1 undone
@@ -247,7 +254,7 @@ void solve_ur(const Analytic6RArm& arm, const SE3& target, Collector& col, bool&
   const Vector3 qt = target.act(arm.centre_tip);
   const Matrix3 Rg = target.rotation * arm.tip_zero.rotation.transpose();
   Angle t1[2];
-  const int n1 = angle_roots(u, w[0], qt - p[0], u.dot(arm.centre - p[0]), -col.seed[0], singular, t1);
+  const int n1 = joint1_roots(arm, qt, col.seed[0], singular, t1);
   for (int i1 = 0; i1 < n1; ++i1) {
     const Angle q1 = -t1[i1];
     const Matrix3 N = rotation(w[0], t1[i1]) * Rg;  // R1^T Rg = Rot(u, q234) R5 R6

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "attempt.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/forward.hpp"
 #include "sinew/kinematics/jacobian.hpp"
@@ -235,18 +236,13 @@ bool IkSolver::step() noexcept {
     }
   }
   ++it_;
-  bool end_attempt = it_ >= options_.max_iterations;
-  if (it_ % 10 == 0) {
-    if (cost_ > (1.0 - 1e-3) * last_check_) end_attempt = true;  // stalled
-    last_check_ = cost_;
-  }
-  const bool stop = (stop_ && stop_->load(std::memory_order_relaxed));
-  const bool out_of_time = (it_ & 7) == 0 && elapsed() > options_.time_budget;
-  if (!end_attempt && !out_of_time && !stop) return false;
+  const ik_detail::AttemptEnd end = ik_detail::end_of_iteration(it_, cost_, last_check_, options_.max_iterations, stop_,
+                                                               options_.time_budget, [this] { return elapsed(); });
+  if (!end.over) return false;
   keep_if_best();
   if (r.error < tol) return finish(IkStatus::Converged);
-  if (stop || !options_.random_restarts || out_of_time || elapsed() > options_.time_budget ||
-      (options_.max_restarts >= 0 && r.restarts >= options_.max_restarts))
+  if (!ik_detail::restart_allowed(end, options_.random_restarts, r.restarts, options_.max_restarts,
+                                  elapsed() > options_.time_budget))
     return finish(IkStatus::NotConverged);
   restart();
   return false;

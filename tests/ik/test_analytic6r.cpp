@@ -84,6 +84,17 @@ double pose_error(const SE3& a, const SE3& b) {
   return std::max((a.translation - b.translation).norm(), log3(a.rotation.transpose() * b.rotation).norm());
 }
 
+// At least one solution, and every one reaches the target (1e-9).
+void expect_all_reach(const Model& m, const Analytic6RArm& arm, const Analytic6RSolutions& sol, const VectorX& seed, int tip,
+                      const SE3& target) {
+  ASSERT_GE(sol.count, 1);
+  VectorX qs = seed;
+  for (int i = 0; i < sol.count; ++i) {
+    set_chain_configuration(arm, sol.q[i], qs);
+    EXPECT_LT(pose_error(fk(m, qs, tip), target), 1e-9) << "solution " << i;
+  }
+}
+
 bool same_angles(const Vector6& a, const Vector6& b, double tol) {
   for (int k = 0; k < 6; ++k)
     if (std::abs(std::remainder(a[k] - b[k], 2 * M_PI)) > tol) return false;
@@ -258,12 +269,7 @@ TEST(Analytic6R, SingularUnreachableInvalid) {
     seed[3] = 0.25;
     analytic_6r_ik(*arm, target, seed, sol);
     EXPECT_EQ(sol.status, Analytic6RStatus::Singular);
-    ASSERT_GE(sol.count, 1);
-    VectorX qs = seed;
-    for (int i = 0; i < sol.count; ++i) {
-      set_chain_configuration(*arm, sol.q[i], qs);
-      EXPECT_LT(pose_error(fk(m, qs, tip), target), 1e-9);
-    }
+    expect_all_reach(m, *arm, sol, seed, tip, target);
   }
   {  // IRB 120 with the wrist centre on axis 1: q1 is free
     const Model m = irb120();
@@ -277,13 +283,8 @@ TEST(Analytic6R, SingularUnreachableInvalid) {
     seed[0] = 0.4;
     analytic_6r_ik(*arm, target, seed, sol);
     EXPECT_EQ(sol.status, Analytic6RStatus::Singular);
-    ASSERT_GE(sol.count, 1);
-    VectorX qs = seed;
-    for (int i = 0; i < sol.count; ++i) {
-      set_chain_configuration(*arm, sol.q[i], qs);
-      EXPECT_LT(pose_error(fk(m, qs, tip), target), 1e-9);
-      EXPECT_NEAR(sol.q[i][0], 0.4, 1e-12);
-    }
+    expect_all_reach(m, *arm, sol, seed, tip, target);
+    for (int i = 0; i < sol.count; ++i) EXPECT_NEAR(sol.q[i][0], 0.4, 1e-12);
   }
   {  // UR5 with q5 = 0: axes 6 and 2-4 parallel
     const Model m = load_urdf(ur5_path());
@@ -294,12 +295,7 @@ TEST(Analytic6R, SingularUnreachableInvalid) {
     const SE3 target = fk(m, q, tip);
     analytic_6r_ik(*arm, target, VectorX::Zero(6), sol);
     EXPECT_EQ(sol.status, Analytic6RStatus::Singular);
-    ASSERT_GE(sol.count, 1);
-    VectorX qs = VectorX::Zero(6);
-    for (int i = 0; i < sol.count; ++i) {
-      set_chain_configuration(*arm, sol.q[i], qs);
-      EXPECT_LT(pose_error(fk(m, qs, tip), target), 1e-9);
-    }
+    expect_all_reach(m, *arm, sol, VectorX::Zero(6), tip, target);
     SE3 far = target;
     far.translation = Vector3(3, 0, 0);
     analytic_6r_ik(*arm, far, VectorX::Zero(6), sol);
