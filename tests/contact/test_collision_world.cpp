@@ -264,3 +264,68 @@ TEST(CollisionWorld, SphereInTheCornerOfAFloorAndTwoWalls) {
     EXPECT_LT((c.normal - Vector3::Unit((c.geom_a + 2) % 3)).norm(), 1e-12);  // z, x, y
   }
 }
+
+TEST(CollisionWorld, StackOfFiveBoxesGivesFourCornersPerInterface) {
+  // five cubes, each sunk 0.1 mm into the one below (and the bottom one into the plane): every
+  // interface is a face contact with the 4 corners, normal +z, the sink as depth
+  std::vector<Geom> geoms = {plane()};
+  std::vector<SE3> oMi = {SE3()};
+  const double h = 0.05, sink = 1e-4;
+  for (int k = 0; k < 5; ++k) {
+    Geom b = box(h, h, h);
+    b.body = k + 1;
+    geoms.push_back(b);
+    oMi.push_back(pose(Vector3(0, 0, h - sink + k * (2 * h - sink))));
+  }
+  CollisionWorld w(geoms, {}, 64);
+  std::vector<ContactPoint> out(64);
+  const int n = w.detect(oMi, out);
+  ASSERT_EQ(n, 20);
+  int per_interface[5] = {};
+  for (int k = 0; k < n; ++k) {
+    const ContactPoint& c = out[static_cast<std::size_t>(k)];
+    EXPECT_EQ(c.geom_b, c.geom_a + 1);  // plane-box0, box0-box1, ...
+    ++per_interface[c.geom_a];
+    EXPECT_NEAR(c.depth, sink, 1e-12);
+    EXPECT_LT((c.normal - Vector3::UnitZ()).norm(), 1e-12);
+    EXPECT_NEAR(std::abs(c.position.x()), h, 1e-12);
+    EXPECT_NEAR(std::abs(c.position.y()), h, 1e-12);
+  }
+  for (const int c : per_interface) EXPECT_EQ(c, 4);
+}
+
+TEST(CollisionWorld, TiltedPegTouchesOppositeWallsOfABoxHole) {
+  // a square hole (half-width 21 mm, 100 mm deep) made of four static boxes; a 20 mm peg centred in
+  // it, tilted by 0.03 rad about y, is caught between the top edge of the +x wall and the bottom edge
+  // of the -x wall (0.02 + 0.05 tan 0.03 > 0.021: 0.5 mm deep)
+  const double w = 0.021, t = 0.05;
+  std::vector<Geom> geoms;
+  for (const auto& [c, s] : {std::pair{Vector3(w + t, 0, 0), Vector3(t, w + 2 * t, 0.05)}, {Vector3(-w - t, 0, 0), Vector3(t, w + 2 * t, 0.05)},
+                             {Vector3(0, w + t, 0), Vector3(w, t, 0.05)}, {Vector3(0, -w - t, 0), Vector3(w, t, 0.05)}}) {
+    Geom g = box(s.x(), s.y(), s.z());
+    g.placement = pose(c);
+    geoms.push_back(g);
+  }
+  Geom peg = box(0.02, 0.02, 0.1);
+  peg.body = 1;
+  geoms.push_back(peg);
+  CollisionWorld world(geoms, {}, 32);
+  std::vector<ContactPoint> out(32);
+  const std::vector<SE3> oMi = {SE3(), pose(Vector3::Zero(), rot(0.03, Vector3::UnitY()))};
+  const int n = world.detect(oMi, out);
+  ASSERT_GE(n, 2);
+  bool plus = false, minus = false;
+  for (int k = 0; k < n; ++k) {
+    const ContactPoint& c = out[static_cast<std::size_t>(k)];
+    ASSERT_EQ(c.geom_b, 4);
+    // the wall's edge (x = +-0.021, z = +-0.05) under the peg's face n = (cos t, 0, -sin t)
+    EXPECT_NEAR(c.depth, 0.02 - (0.021 * std::cos(0.03) - 0.05 * std::sin(0.03)), 1e-9);
+    // the wall's normal points into the hole (towards the peg)
+    ASSERT_TRUE(c.geom_a == 0 || c.geom_a == 1) << c.geom_a;
+    const double side = c.geom_a == 0 ? 1.0 : -1.0;  // +x wall: its normal -x, contact at its top edge
+    (c.geom_a == 0 ? plus : minus) = true;
+    EXPECT_GT(c.normal.dot(-side * Vector3::UnitX()), 0.999);
+    EXPECT_NEAR(c.position.z(), side * 0.05, 0.002);
+  }
+  EXPECT_TRUE(plus && minus);
+}
