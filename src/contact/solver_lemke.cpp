@@ -68,17 +68,30 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
     q.segment(1, N).noalias() = G.block(1, 1, 2, N).transpose().lazyProduct(cf.tail<2>());
     q[N + 1] = 0.0;
   }
-  // e = 1 first; a false ray or a cycle of a degenerate path (M is only copositive, and
-  // degenerate) is retried with other covering vectors, pseudo-random in [1, 2) from a fixed
-  // seed (deterministic)
+  // Degenerate paths (M is only copositive, and degenerate for redundant contacts) can end on a
+  // false ray, cycle or take a wrong pivot in floating point. The attempts, until one gives a
+  // verified solution: e = 1 without, then with the shift; then covering vectors pseudo-random
+  // in [1, 2) from a fixed seed (deterministic), alternately without and with it.
   const int max_pivots = std::max(10 * n, options.max_iterations);
-  SolveStatus status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots, s.lcp.cover.head(0), s.shift.head(n));
+  const auto none = s.lcp.cover.head(0);
+  SolveStatus status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots, none, none);
+  int pivots = s.lcp.pivots;
   std::uint64_t seed = 0x5eed;
-  for (int attempt = 0; attempt < 4 && status != SolveStatus::Converged; ++attempt) {
-    for (int i = 0; i < n; ++i) s.lcp.cover[i] = 1.0 + uniform01(seed);
-    status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots, s.lcp.cover.head(n), s.shift.head(n));
+  for (int attempt = 1; attempt < 8 && status != SolveStatus::Converged; ++attempt) {
+    if (attempt >= 2)
+      for (int i = 0; i < n; ++i) s.lcp.cover[i] = 1.0 + uniform01(seed);
+    const auto cover = attempt >= 2 ? s.lcp.cover.head(n) : none;
+    const auto shift = attempt % 2 == 1 ? s.shift.head(n) : none;
+    status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots, cover, shift);
+    pivots += s.lcp.pivots;
   }
-  ws.iterations = s.lcp.pivots;
+  if (status != SolveStatus::Converged) {
+    // no verified pivoting solution: projected Gauss-Seidel instead, reported as not exact
+    const SolveStatus pgs = solve_pgs(options, ws);
+    ws.iterations = pivots;
+    return pgs == SolveStatus::NumericalFailure ? pgs : SolveStatus::MaxIterations;
+  }
+  ws.iterations = pivots;
   for (int k = 0; k < nc; ++k) ws.lambda.segment<3>(3 * k).noalias() = Gk.lazyProduct(s.z.segment(k * nk, N + 1));
   // residual: largest complementarity product of the LCP
   double res = 0.0;
