@@ -10,7 +10,11 @@
 //   narrow phase  analytic routines for plane-{sphere, box, capsule, cylinder, convex}, sphere-
 //                 sphere, sphere-capsule, sphere-box, capsule-capsule, box-box (separating axes
 //                 and face clipping); GJK + EPA on the shapes' support functions for the rest,
-//                 with a face-clipped manifold when the touching features are faces.
+//                 with a face-clipped manifold when a touching feature is a face (box face,
+//                 cylinder cap, mesh face) and both ends of the overlap for parallel sides.
+//   manifold      at most kMaxPairContacts points per pair: the deepest, the farthest from it,
+//                 and the two that span the largest area (a box on a box keeps its 4 corners).
+// One CollisionWorld per thread: detect() updates the broad-phase order and the geom poses.
 // Conventions (contact/types.hpp): normal from geom a to geom b, depth > 0 penetration, depth < 0
 // a gap below the pair's margin (the larger of the two geoms' margins, as MuJoCo), position
 // midway between the two surfaces, frame columns (normal, t1, t2) right-handed.
