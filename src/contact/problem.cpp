@@ -41,6 +41,14 @@ int tree_of(const Model& model, int body) {
   return body == 0 || model.supports[body].empty() ? 0 : model.supports[body].front();
 }
 
+int block_of(const ContactWorkspace& ws, const Model& model, int tree) {
+  if (tree == 0) return -1;
+  const std::vector<int>& b = ws.convex.block_begin;
+  for (std::size_t t = 0; t + 1 < b.size(); ++t)
+    if (b[t] == model.joints[tree].idx_v) return static_cast<int>(t);
+  return -1;
+}
+
 // Adds sign * F^T J_x(p) to the 3 rows of J at `row`, and appends x's dofs to the list.
 void add_body_rows(const Model& model, const Data& data, int body, const Vector3& p, const Matrix3& F,
                    double sign, int row, ContactWorkspace& ws, int& n) {
@@ -101,6 +109,8 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
       ndofs(max_contacts_, 0),
       tree_a(max_contacts_, 0),
       tree_b(max_contacts_, 0),
+      block_a(max_contacts_, -1),
+      block_b(max_contacts_, -1),
       v_free(VectorX::Zero(model.nv)),
       contacts_prev(max_contacts_),
       lambda_prev(VectorX::Zero(3 * max_contacts_)) {
@@ -110,6 +120,11 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
   convex.y = convex.dy = convex.lambda = convex.R = convex.c_ref = VectorX::Zero(m);
   convex.mu = VectorX::Zero(max_contacts_);
   convex.Hy.assign(max_contacts_, Matrix3::Zero());
+  for (int j = 1; j < model.njoints(); ++j)  // the trees: joints hanging from the world
+    if (model.joints[j].parent == 0) convex.block_begin.push_back(model.joints[j].idx_v);
+  convex.block_begin.push_back(model.nv);
+  const std::size_t nb = convex.block_begin.size() - 1;
+  convex.pattern.assign(nb * nb, 0);
   pgs.target = pgs.c = VectorX::Zero(m);
   pgs.mu_s = pgs.mu_k = VectorX::Zero(max_contacts_);
   const int nl = std::min(max_contacts_, kLemkeMaxContacts) * kLemkeVarsPerContact;
@@ -141,6 +156,8 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
     ws.ndofs[k] = n;
     ws.tree_a[k] = tree_of(model, cp.body_a);
     ws.tree_b[k] = tree_of(model, cp.body_b);
+    ws.block_a[k] = block_of(ws, model, ws.tree_a[k]);
+    ws.block_b[k] = block_of(ws, model, ws.tree_b[k]);
     ws.lambda.segment<3>(3 * k) = warm_start(ws, cp);
   }
   ws.nc = nc;

@@ -10,7 +10,8 @@
 // mu~ = mu sqrt(R_t / R_n)); lambda = R^-1/2 Pi(z) and grad l = -lambda. Each contact is in
 // one of three zones: inside the cone (l quadratic), in its polar (separating, l = 0) or
 // between (l = (z_n + mu~ |z_t|)^2 / (2 (1 + mu~^2))). f is C1 and piecewise smooth; Newton's
-// method with the generalised Hessian M + J^T D J (dense Cholesky, nv x nv) and an exact line
+// method with the generalised Hessian M + J^T D J (Cholesky over the blocks of the kinematic
+// trees, block_cholesky) and an exact line
 // search (1-D Newton on f' along the direction, bracketed) converges in a few iterations to
 // round-off, whatever the conditioning of R (large impratio). Pyramidal cones (ConeType) are
 // sums of soft edge inequalities instead (pyramid_eval).
@@ -27,6 +28,7 @@
 // plus the rest stabilisation of SolverOptions::rest_velocity: c_ref += R lambda_prev (and the
 // spring on r + rest_penetration for a time-constant softness).
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -169,6 +171,65 @@ double line_search(ContactWorkspace& ws, double a, double b) {
   return alpha;
 }
 
+// Cholesky factor of s.H in place over the tree blocks (the lower blocks receive L), skipping
+// the blocks that are structurally zero: M couples no two trees, a contact couples the two it
+// touches, and elimination fills in L_li when L_lj and L_ij are nonzero. One tree: a dense LLT.
+bool block_cholesky(ConvexScratch& s, const ContactWorkspace& ws) {
+  const int nb = static_cast<int>(s.block_begin.size()) - 1;
+  const auto P = [&](int i, int j) -> char& { return s.pattern[static_cast<std::size_t>(i * nb + j)]; };
+  std::fill(s.pattern.begin(), s.pattern.end(), 0);
+  for (int t = 0; t < nb; ++t) P(t, t) = 1;
+  for (int k = 0; k < ws.nc; ++k) {
+    const int a = ws.block_a[k], b = ws.block_b[k];
+    if (a >= 0 && b >= 0 && a != b) P(std::max(a, b), std::min(a, b)) = 1;
+  }
+  for (int j = 0; j < nb; ++j)
+    for (int i = j + 1; i < nb; ++i)
+      if (P(i, j))
+        for (int l = i + 1; l < nb; ++l)
+          if (P(l, j)) P(l, i) = 1;
+  const auto blk = [&](int i, int j) {
+    const int bi = s.block_begin[i], bj = s.block_begin[j];
+    return s.H.block(bi, bj, s.block_begin[i + 1] - bi, s.block_begin[j + 1] - bj);
+  };
+  for (int j = 0; j < nb; ++j) {
+    auto Hjj = blk(j, j);
+    for (int k = 0; k < j; ++k)
+      if (P(j, k)) Hjj.noalias() -= blk(j, k).lazyProduct(blk(j, k).transpose());
+    Eigen::LLT<Eigen::Ref<MatrixX>> llt(Hjj);
+    if (llt.info() != Eigen::Success) return false;
+    for (int i = j + 1; i < nb; ++i) {
+      if (!P(i, j)) continue;
+      auto Hij = blk(i, j);
+      for (int k = 0; k < j; ++k)
+        if (P(i, k) && P(j, k)) Hij.noalias() -= blk(i, k).lazyProduct(blk(j, k).transpose());
+      blk(j, j).triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(Hij);
+    }
+  }
+  return true;
+}
+
+// x = H^-1 x with the factor of block_cholesky.
+void block_solve(ConvexScratch& s, VectorX& x) {
+  const int nb = static_cast<int>(s.block_begin.size()) - 1;
+  const auto P = [&](int i, int j) { return s.pattern[static_cast<std::size_t>(i * nb + j)] != 0; };
+  const auto blk = [&](int i, int j) {
+    const int bi = s.block_begin[i], bj = s.block_begin[j];
+    return s.H.block(bi, bj, s.block_begin[i + 1] - bi, s.block_begin[j + 1] - bj);
+  };
+  const auto seg = [&](int i) { return x.segment(s.block_begin[i], s.block_begin[i + 1] - s.block_begin[i]); };
+  for (int j = 0; j < nb; ++j) {
+    for (int k = 0; k < j; ++k)
+      if (P(j, k)) seg(j).noalias() -= blk(j, k).lazyProduct(seg(k));
+    blk(j, j).triangularView<Eigen::Lower>().solveInPlace(seg(j));
+  }
+  for (int j = nb - 1; j >= 0; --j) {
+    for (int i = j + 1; i < nb; ++i)
+      if (P(i, j)) seg(j).noalias() -= blk(i, j).transpose().lazyProduct(seg(i));
+    blk(j, j).triangularView<Eigen::Lower>().transpose().solveInPlace(seg(j));
+  }
+}
+
 }  // namespace
 
 SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noexcept {
@@ -210,10 +271,9 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
       status = SolveStatus::Converged;
       break;
     }
-    Eigen::LLT<Eigen::Ref<MatrixX>> llt(s.H);
-    if (llt.info() != Eigen::Success) return SolveStatus::NumericalFailure;
+    if (!block_cholesky(s, ws)) return SolveStatus::NumericalFailure;
     s.dir = -s.g;
-    llt.solveInPlace(s.dir);
+    block_solve(s, s.dir);
     s.Mdir.noalias() = M * s.dir;
     for (int k = 0; k < ws.nc; ++k) s.dy.segment<3>(3 * k) = detail::rows_times(ws, k, s.dir);
     const double a = s.Mdir.dot(s.v - ws.v_free), b = s.Mdir.dot(s.dir);

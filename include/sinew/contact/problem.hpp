@@ -88,6 +88,11 @@ struct ConvexScratch {
   VectorX mu;                ///< max_contacts: friction coefficient used this step
   std::vector<Matrix3> Hy;   ///< max_contacts: cone Hessians in contact velocity space
   int facets = 0;            ///< 0: elliptic cone; else the pyramid's edges
+  /// Block structure of H over the kinematic trees (M is block diagonal over them): tree t has
+  /// the dofs [block_begin[t], block_begin[t + 1]); pattern (nb x nb) marks the blocks of the
+  /// Cholesky factor that can be nonzero (contacts between trees, and their fill-in).
+  std::vector<int> block_begin;
+  std::vector<char> pattern;
 };
 struct PgsScratch {
   VectorX target;            ///< 3 max_contacts: normal velocity target per contact (row 3k)
@@ -121,6 +126,7 @@ struct ContactWorkspace {
   std::vector<int> dofs;   ///< per contact k: its supporting dofs (of both bodies) at [2 nv k, ...)
   std::vector<int> ndofs;  ///< per contact: how many
   std::vector<int> tree_a, tree_b;        ///< root joint of each body's tree (0: the world)
+  std::vector<int> block_a, block_b;      ///< index of that tree among the model's trees (-1: world)
   VectorX v_free;                         ///< nv
   // ---- warm start: last step's contacts by geom pair ----
   int nc_prev = 0;
