@@ -50,8 +50,14 @@ Matrix3 contact_frame(const Vector3& n) {
 CollisionWorld::CollisionWorld(std::vector<Geom> geoms, std::vector<ConvexMesh> meshes, int max_contacts)
     : geoms_(std::move(geoms)), meshes_(std::move(meshes)), max_contacts_(max_contacts) {
   if (max_contacts < 1) throw ArgumentError("CollisionWorld: max_contacts must be at least 1, got " + std::to_string(max_contacts));
-  for (std::size_t m = 0; m < meshes_.size(); ++m)
-    if (meshes_[m].vertices.empty()) throw ArgumentError("CollisionWorld: mesh " + std::to_string(m) + " '" + meshes_[m].name + "' has no vertices");
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    std::vector<Vector3>& v = meshes_[m].vertices;
+    if (v.empty()) throw ArgumentError("CollisionWorld: mesh " + std::to_string(m) + " '" + meshes_[m].name + "' has no vertices");
+    // repeated vertices (an STL lists each one once per triangle) only slow the support search
+    auto less = [](const Vector3& a, const Vector3& b) { return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3); };
+    std::sort(v.begin(), v.end(), less);
+    v.erase(std::unique(v.begin(), v.end(), [](const Vector3& a, const Vector3& b) { return a == b; }), v.end());
+  }
   const std::size_t n = geoms_.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Geom& g = geoms_[i];

@@ -124,3 +124,17 @@ TEST(CollisionGjk, ParallelCylindersAndCapsuleTouchAlongALine) {
   ASSERT_EQ(cap.size(), 2u);
   for (const auto& c : cap) EXPECT_NEAR(c.depth, 0.002, 1e-7);
 }
+
+TEST(CollisionGjk, RepeatedMeshVerticesAreMergedOnce) {
+  // a cube given as 12 triangles (36 vertices, as an STL lists them): 8 kept, same contacts
+  ConvexMesh tri;
+  const ConvexMesh cube = box_mesh(Vector3::Constant(0.05));
+  for (int t = 0; t < 36; ++t) tri.vertices.push_back(cube.vertices[static_cast<std::size_t>((t * 5) % 8)]);
+  Geom g = make_geom(Shape::Convex, Vector3::Zero(), 0);
+  g.body = 1;
+  CollisionWorld w({plane(), g}, {tri}, 8);
+  EXPECT_EQ(w.meshes()[0].vertices.size(), 8u);
+  std::vector<ContactPoint> out(8);
+  const std::vector<SE3> oMi = {SE3(), pose(Vector3(0, 0, 0.049))};
+  EXPECT_EQ(w.detect(oMi, out), 4);
+}

@@ -71,6 +71,7 @@ class CollisionWorld {
   int max_contacts() const { return max_contacts_; }
   int ngeoms() const { return static_cast<int>(geoms_.size()); }
   const std::vector<Geom>& geoms() const { return geoms_; }
+  /// The meshes as used: each mesh's vertices sorted, repeated ones removed.
   const std::vector<ConvexMesh>& meshes() const { return meshes_; }
   /// World poses of the geoms at the last detect().
   const std::vector<SE3>& geom_poses() const { return pose_; }
