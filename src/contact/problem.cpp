@@ -117,7 +117,7 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
   const int m = 3 * max_contacts_, n = model.nv;
   convex.H = MatrixX::Zero(n, n);
   convex.v = convex.g = convex.dir = convex.Mdir = convex.tmp = VectorX::Zero(n);
-  convex.y = convex.dy = convex.lambda = convex.R = convex.c_ref = VectorX::Zero(m);
+  convex.y = convex.dy = convex.lambda = convex.R = convex.c_ref = convex.S = VectorX::Zero(m);
   convex.mu = VectorX::Zero(max_contacts_);
   convex.Hy.assign(max_contacts_, Matrix3::Zero());
   for (int j = 1; j < model.njoints(); ++j)  // the trees: joints hanging from the world

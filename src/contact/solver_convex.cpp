@@ -64,11 +64,11 @@ double pyramid_eval(const Vector3& y, double Rn, double mu, int N, Vector3& lamb
   return cost;
 }
 
-// lambda, cost l and (optionally) the Hessian d^2 l / dy^2 of one contact at y = J_k v - c_ref.
-double cone_eval(const Vector3& y, const Vector3& R, double mu, int facets, Vector3& lambda, Matrix3* Hy) {
-  if (facets > 0) return pyramid_eval(y, R[0], mu, facets, lambda, Hy);
-  const double sn = 1.0 / std::sqrt(R[0]), st = 1.0 / std::sqrt(R[1]);
-  const double mut = mu * std::sqrt(R[1] / R[0]);
+// lambda, cost l and (optionally) the Hessian d^2 l / dy^2 of one contact at y = J_k v - c_ref;
+// S = (R_n^-1/2, R_t^-1/2, mu~ = mu sqrt(R_t / R_n)), from prepare().
+double cone_eval(const Vector3& y, const Vector3& S, double mu, int facets, Vector3& lambda, Matrix3* Hy) {
+  if (facets > 0) return pyramid_eval(y, 1.0 / (S[0] * S[0]), mu, facets, lambda, Hy);
+  const double sn = S[0], st = S[1], mut = S[2];
   const double zn = -sn * y[0];
   const Eigen::Vector2d zt(-st * y[1], -st * y[2]);
   const double t = zt.norm();
@@ -91,9 +91,9 @@ double cone_eval(const Vector3& y, const Vector3& R, double mu, int facets, Vect
       Hz.bottomRightCorner<2, 2>() += s * w * mut / t * (Eigen::Matrix2d::Identity() - u * u.transpose());
     }
   }
-  const Vector3 S(sn, st, st);
-  lambda = S.cwiseProduct(ls);
-  if (Hy) *Hy = S.asDiagonal() * Hz * S.asDiagonal();
+  const Vector3 D(sn, st, st);
+  lambda = D.cwiseProduct(ls);
+  if (Hy) *Hy = D.asDiagonal() * Hz * D.asDiagonal();
   return 0.5 * ls.squaredNorm();
 }
 
@@ -111,6 +111,7 @@ void prepare(const SolverOptions& o, ContactWorkspace& ws) {
     s.R.segment<3>(3 * k) << Rn, Rt, Rt;
     // kinetic friction for a contact that was sliding, static otherwise
     s.mu[k] = c.tail<2>().norm() > 1e-3 ? cp.mu_kinetic : cp.mu_static;
+    s.S.segment<3>(3 * k) << 1.0 / std::sqrt(Rn), 1.0 / std::sqrt(Rt), s.mu[k] * std::sqrt(Rt / Rn);
     const Vector3 lp = ws.lambda.segment<3>(3 * k);  // warm start: last step's impulse
     Vector3 ref = c - ws.dt * g.damping * c;
     // friction reference: at least the deceleration Coulomb friction gave last step (see top)
@@ -128,18 +129,26 @@ void prepare(const SolverOptions& o, ContactWorkspace& ws) {
   }
 }
 
+// out = M x, M block diagonal over the trees.
+void mass_times(const ConvexScratch& s, const MatrixX& M, const VectorX& x, VectorX& out) {
+  for (std::size_t t = 0; t + 1 < s.block_begin.size(); ++t) {
+    const int b = s.block_begin[t], n = s.block_begin[t + 1] - b;
+    out.segment(b, n).noalias() = M.block(b, b, n, n) * x.segment(b, n);
+  }
+}
+
 // y = J v - c_ref, lambda(v) and the primal cost f(v) (Hessians into s.Hy when asked).
 double evaluate(ContactWorkspace& ws, const VectorX& v, bool hessian) {
   ConvexScratch& s = ws.convex;
   const MatrixX& M = ws.data->M;
   s.tmp = v - ws.v_free;
-  s.g.noalias() = M * s.tmp;  // g is scratch here: the Newton loop recomputes it
+  mass_times(s, M, s.tmp, s.g);  // g is scratch here: the Newton loop recomputes it
   double f = 0.5 * s.tmp.dot(s.g);
   for (int k = 0; k < ws.nc; ++k) {
     const Vector3 y = detail::rows_times(ws, k, v) - s.c_ref.segment<3>(3 * k);
     s.y.segment<3>(3 * k) = y;
     Vector3 lam;
-    f += cone_eval(y, s.R.segment<3>(3 * k), s.mu[k], s.facets, lam, hessian ? &s.Hy[k] : nullptr);
+    f += cone_eval(y, s.S.segment<3>(3 * k), s.mu[k], s.facets, lam, hessian ? &s.Hy[k] : nullptr);
     s.lambda.segment<3>(3 * k) = lam;
   }
   return f;
@@ -157,7 +166,7 @@ double line_search(ContactWorkspace& ws, double a, double b) {
       const Vector3 y = s.y.segment<3>(3 * k) + alpha * dy;
       Vector3 lam;
       Matrix3 H;
-      cone_eval(y, s.R.segment<3>(3 * k), s.mu[k], s.facets, lam, &H);
+      cone_eval(y, s.S.segment<3>(3 * k), s.mu[k], s.facets, lam, &H);
       d1 -= lam.dot(dy);
       d2 += dy.dot(H * dy);
     }
@@ -247,14 +256,14 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
   const double fw = evaluate(ws, s.dir, true);
   if (fw < f) s.v = s.dir, f = fw;
   else evaluate(ws, s.v, true);
-  s.tmp.noalias() = M * ws.v_free;
+  mass_times(s, M, ws.v_free, s.tmp);
   const double scale = 1.0 + s.tmp.lpNorm<Eigen::Infinity>();
   SolveStatus status = SolveStatus::MaxIterations;
   int it = 0;
   for (; it < options.max_iterations; ++it) {
     // gradient M (v - v_free) - J^T lambda and Hessian M + J^T Hy J
     s.tmp = s.v - ws.v_free;
-    s.g.noalias() = M * s.tmp;
+    mass_times(s, M, s.tmp, s.g);
     s.H = M;
     for (int k = 0; k < ws.nc; ++k) {
       detail::add_rows_transpose(ws, k, -s.lambda.segment<3>(3 * k), s.g);
@@ -274,7 +283,7 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
     if (!block_cholesky(s, ws)) return SolveStatus::NumericalFailure;
     s.dir = -s.g;
     block_solve(s, s.dir);
-    s.Mdir.noalias() = M * s.dir;
+    mass_times(s, M, s.dir, s.Mdir);
     for (int k = 0; k < ws.nc; ++k) s.dy.segment<3>(3 * k) = detail::rows_times(ws, k, s.dir);
     const double a = s.Mdir.dot(s.v - ws.v_free), b = s.Mdir.dot(s.dir);
     const double alpha = line_search(ws, a, b);

@@ -85,6 +85,7 @@ struct ConvexScratch {
   VectorX v, g, dir, Mdir, y, dy, tmp;  ///< nv or 3 max_contacts
   VectorX lambda;            ///< 3 max_contacts
   VectorX R, c_ref;          ///< 3 max_contacts: regulariser and reference velocity per row
+  VectorX S;                 ///< 3 max_contacts: R_n^-1/2, R_t^-1/2, mu sqrt(R_t / R_n) per contact
   VectorX mu;                ///< max_contacts: friction coefficient used this step
   std::vector<Matrix3> Hy;   ///< max_contacts: cone Hessians in contact velocity space
   int facets = 0;            ///< 0: elliptic cone; else the pyramid's edges
