@@ -106,6 +106,9 @@ std::string Simulator::status_message() const {
                 static_cast<double>(failed_step_) * scene_.options.dt);
   std::string s = buf;
   if (status_ == Status::SolverFailure) s += std::string(": ") + contact::solve_status_name(solve_status_);
+  if (status_ == Status::TooManyContacts)
+    s += solve_status_ == contact::SolveStatus::TooManyContacts ? " (beyond the contact solver's capacity)"
+                                                                : " (beyond SimOptions::max_contacts)";
   if (status_ == Status::EnergyGrowth) s += ": a passive scene gained more energy than SimOptions::energy_growth allows";
   return s;
 }
@@ -197,6 +200,7 @@ Status Simulator::step_euler() noexcept {
   solve_mass_matrix(data_, dv_);
   v_free_ = v_ + dv_;
   nc_ = 0;
+  solve_status_ = contact::SolveStatus::Converged;
   if (collide_) {
     nc_ = world_.detect(m, data_, contacts_);
     if (world_.overflowed()) return fail(Status::TooManyContacts);
