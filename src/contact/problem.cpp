@@ -34,7 +34,7 @@ const char* solver_type_name(SolverType t) {
 
 namespace {
 
-constexpr int kLemkeMaxContacts = 32;  // Lemke's dense tableau is sized for this many contacts
+constexpr int kLemkeMaxContacts = 48;  // Lemke's dense tableau is sized for this many contacts
 constexpr int kLemkeVarsPerContact = 6;  // with Pyramid4: normal, 4 facet directions, slack
 
 int tree_of(const Model& model, int body) {

@@ -9,7 +9,7 @@
 //   0 <= beta     _|_ D^T c_t + gamma e >= 0
 //   0 <= gamma    _|_ mu lambda_n - e^T beta >= 0
 // target: Baumgarte and restitution (rows.hpp normal_target). An elliptic cone option means
-// Pyramid4 here. At most lemke.max_vars unknowns (6 per contact for Pyramid4, 32 contacts).
+// Pyramid4 here. At most lemke.max_vars unknowns (6 per contact for Pyramid4, 48 contacts).
 #include <cmath>
 #include <numbers>
 

@@ -101,7 +101,7 @@ struct PgsScratch {
   VectorX mu_s, mu_k;        ///< max_contacts
 };
 struct LemkeScratch {
-  int max_vars = 0;          ///< LCP size capacity: 6 per contact (Pyramid4) for up to 32 contacts
+  int max_vars = 0;          ///< LCP size capacity: 6 per contact (Pyramid4) for up to 48 contacts
   MatrixX M;                 ///< the LCP matrix (w = M z + q)
   VectorX q, z, shift;
   LemkeWorkspace lcp;
