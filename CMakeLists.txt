@@ -26,6 +26,10 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(GNUInstallDirs)
+# Installed binaries find the project's libraries wherever the prefix is: a library next to the
+# others (libsinew needs libsinew_qp), the command from bin/, the Python module from
+# lib/python3/dist-packages.
+set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../..")
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(console_bridge QUIET)
