@@ -162,6 +162,11 @@ void RacingIkSolver::worker() noexcept {
 
 const RaceResult& RacingIkSolver::solve(const IkTarget& t, ConstVectorRef q_seed) noexcept {
   start_ = std::chrono::steady_clock::now();
+  if (options_.threaded) {
+    // the worker may still be ending the previous job (a Speed race returns as soon as it has won);
+    // result_ is reset only after it is done, or its late offer would win this race
+    while (done_job_.load(std::memory_order_acquire) != job_.load(std::memory_order_relaxed)) cpu_relax();
+  }
   RaceResult& r = result_;
   r.winner = -1;
   r.solutions = 0;
@@ -171,10 +176,6 @@ const RaceResult& RacingIkSolver::solve(const IkTarget& t, ConstVectorRef q_seed
     r.status = IkStatus::InvalidTarget;
     r.q.setZero();
     return r;
-  }
-  if (options_.threaded) {
-    // the worker may still be ending the previous job (a Speed race returns as soon as it has won)
-    while (done_job_.load(std::memory_order_acquire) != job_.load(std::memory_order_relaxed)) cpu_relax();
   }
   target_ = t;
   seed_ = q_seed;

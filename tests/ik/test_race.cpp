@@ -3,6 +3,8 @@
 // the loser is stopped, invalid input gives a status, no allocation in solve().
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "alloc_counter.hpp"
@@ -27,6 +29,14 @@ Arm load(const std::string& file, const std::string& base, const std::string& ti
   const int b = m.frame_id(base), t = m.frame_id(tip);
   return {std::move(m), b, t};
 }
+std::vector<int> chain_q(const Arm& a) {
+  std::vector<int> out;
+  const auto& below = a.m.supports[a.m.frames[a.base].parent_joint];
+  for (int j : a.m.supports[a.m.frames[a.tip].parent_joint])
+    if (std::find(below.begin(), below.end(), j) == below.end()) out.push_back(a.m.joints[j].idx_q);
+  return out;
+}
+
 Arm ur5() { return load("ur5_robot.urdf", "base_link", "tool0"); }
 Arm panda() { return load("panda.urdf", "panda_link0", "panda_link8"); }
 
@@ -122,21 +132,31 @@ RaceOptions capped(RaceMode mode, bool threaded) {
 }
 
 TEST(RacingIk, ThreadedSpeedRoundTripsAndStops) {
-  for (const Arm& a : {ur5(), panda()}) {
+  // many solves in a row: a worker still ending the previous race must not touch this one's answer
+  for (const Arm& a : {ur5(), panda(), load("talos_reduced.urdf", "base_link", "left_sole_link")})
+    for (double budget : {1e9, 5e-3}) {
     RaceOptions o;
-    o.time_budget = 1e9;  // no time limit, no restart cap: the loser must be stopped to return
+    o.time_budget = budget;  // 1e9: no time limit, no restart cap, the loser must be stopped to return
     RacingIkSolver race(a.m, o);
     race.set_chain(a.base, a.tip);
     IkTarget t;
     t.frame = a.tip;
-    for (int i = 0; i < 30; ++i) {
-      t.pose = fk(a.m, random_configuration(a.m, 500 + i), a.tip);
+    for (int i = 0; i < 300; ++i) {
+      VectorX q = middle(a.m);  // the chain's joints random, the others at the seed
+      const VectorX qr = random_configuration(a.m, 500 + i);
+      for (int k : chain_q(a)) q[k] = qr[k];
+      t.pose = fk(a.m, q, a.tip);
       const RaceResult& r = race.solve(t, middle(a.m));
       ASSERT_EQ(r.status, IkStatus::Converged) << i;
       EXPECT_TRUE(r.winner == 0 || r.winner == 1);
       expect_solution(a.m, r.q, a.tip, t.pose, 1e-5);
+      // the caller's own work between solves (here 100 us of it): time for a losing SQP thread to
+      // converge late, which must not change the next answer
+      const auto t0 = std::chrono::steady_clock::now();
+      while (std::chrono::steady_clock::now() - t0 < std::chrono::microseconds(100)) {
+      }
     }
-  }
+    }
 }
 
 TEST(RacingIk, ModesKeepTheirPromises) {
