@@ -69,3 +69,11 @@ if(benchmark_FOUND AND TARGET sinew_sim)
   target_link_libraries(bench_sim PRIVATE sinew_sim sinew_contact sinew_mujoco sinew_flags benchmark::benchmark)
   target_compile_definitions(bench_sim PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 endif()
+
+# Contact solvers on one fixed assembled problem (bench_contact_solver.cpp): the 10-box pile's last
+# step after 2 s, each solver at its defaults.
+if(benchmark_FOUND AND TARGET sinew_sim)
+  add_executable(bench_contact_solver bench_contact_solver.cpp)
+  target_link_libraries(bench_contact_solver PRIVATE sinew_sim sinew_contact sinew_flags benchmark::benchmark)
+  target_compile_definitions(bench_contact_solver PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+endif()
