@@ -4,13 +4,14 @@
 // with velocity c_k = c_free_k + sum_l A_kl lambda_l:
 //   normal   0 <= lambda_n  _|_  c_n - target >= 0
 //            lambda_n <- max(0, lambda_n - sor (c_n - target) / A_nn)
-//   friction lambda_t <- lambda_t - c_t / a_t  (a_t = trace A_tt / 2), then projected on the
+//   friction lambda_t <- lambda_t - c_t / a_t  (a_t = largest eigenvalue of A_tt), then projected on the
 //            disk |lambda_t| <= mu lambda_n: kept if inside mu_static lambda_n (sticking), else
 //            projected on the mu_kinetic disk (sliding). At a fixed point a sliding contact has
 //            c_t parallel to -lambda_t (maximal dissipation) and a sticking one c_t = 0.
 // target = erp (depth - slop) / dt or -e c_n- (restitution); see rows.hpp normal_target.
 // Sweeps until the largest velocity change of a sweep, |delta lambda_k| A_kk, is below the
-// tolerance (Converged) or max_sweeps (MaxIterations). Warm-started by assemble.
+// tolerance (Converged) or max_sweeps (MaxIterations). Warm-started by assemble (unless the
+// warm start is worse than zero impulses).
 #include <cmath>
 
 #include "rows.hpp"
@@ -30,6 +31,18 @@ SolveStatus solve_pgs(const SolverOptions& options, ContactWorkspace& ws) noexce
   auto lambda = ws.lambda.head(m);
   s.c.head(m).noalias() = A * lambda;
   s.c.head(m) += ws.c_free.head(m);
+  // keep the warm start only if it is better than lambda = 0 for the LCP's quadratic
+  // 1/2 l.A l + l.(c_free - target) (the kinetic energy gained, for frictionless contacts):
+  // a poor warm start left unconverged after max_sweeps would add energy
+  double f = 0.0;
+  for (int k = 0; k < nc; ++k) {
+    const auto l = lambda.segment<3>(3 * k);
+    f += 0.5 * l.dot(s.c.segment<3>(3 * k) + ws.c_free.segment<3>(3 * k)) - l[0] * s.target[3 * k];
+  }
+  if (f > 0.0) {
+    lambda.setZero();
+    s.c.head(m) = ws.c_free.head(m);
+  }
   SolveStatus status = SolveStatus::MaxIterations;
   int sweep = 0;
   for (; sweep < options.max_sweeps; ++sweep) {
@@ -43,7 +56,9 @@ SolveStatus solve_pgs(const SolverOptions& options, ContactWorkspace& ws) noexce
       l[0] = std::max(0.0, l[0] - options.sor * (s.c[r] - s.target[r]) / Ann);
       // friction with the tangential velocity updated for the new normal impulse
       const Eigen::Vector2d ct = s.c.segment<2>(r + 1) + A.block<2, 1>(r + 1, r) * (l[0] - old[0]);
-      const double at = 0.5 * (A(r + 1, r + 1) + A(r + 2, r + 2));
+      // step 1 / a_t with a_t the largest eigenvalue of the 2x2 tangential block: a descent step
+      const double ha = 0.5 * (A(r + 1, r + 1) + A(r + 2, r + 2)), hd = 0.5 * (A(r + 1, r + 1) - A(r + 2, r + 2));
+      const double at = ha + std::sqrt(hd * hd + A(r + 1, r + 2) * A(r + 1, r + 2));
       Eigen::Vector2d lt = l.tail<2>() - ct / at;
       const double n = lt.norm();
       if (n > s.mu_s[k] * l[0]) lt *= s.mu_k[k] * l[0] / n;
