@@ -226,10 +226,11 @@ int CollisionWorld::narrow(int i, int j, std::span<ContactPoint> out, int n, int
   detail::collide(posed(ga, i), posed(gb, j), std::max(ga.margin, gb.margin), m);
   detail::reduce_manifold(m);
   if (m.n == 0) return n;
-  // combined material of the pair (see the top of collision.hpp)
-  const Material &ma = ga.material, &mb = gb.material;
+  // combined material of the pair (see the top of collision.hpp); a higher priority wins outright
+  const bool a_wins = ga.priority > gb.priority, b_wins = gb.priority > ga.priority;
+  const Material &ma = b_wins ? gb.material : ga.material, &mb = a_wins ? ga.material : gb.material;
   const double wsum = ga.solmix + gb.solmix;
-  const double w = wsum > 0.0 ? ga.solmix / wsum : 0.5;
+  const double w = a_wins ? 1.0 : b_wins ? 0.0 : wsum > 0.0 ? ga.solmix / wsum : 0.5;
   Softness s;
   const Softness &sa = ma.softness, &sb = mb.softness;
   s.time_constant = w * sa.time_constant + (1 - w) * sb.time_constant;

@@ -199,7 +199,8 @@ struct Converter {
       geom.contype = static_cast<std::uint32_t>(m->geom_contype[g]);
       geom.conaffinity = static_cast<std::uint32_t>(m->geom_conaffinity[g]);
       geom.margin = m->geom_margin[g];
-      if (m->geom_priority[g] != 0) warn(element + ": priority ignored (pairs take the larger friction)");
+      geom.priority = m->geom_priority[g];
+      geom.solmix = m->geom_solmix[g];
       if (m->geom_condim[g] != 3) warn(element + ": condim " + std::to_string(m->geom_condim[g]) + " treated as 3");
       scene.geoms.push_back(std::move(geom));
     }

@@ -20,6 +20,7 @@
 #include "sinew/kinematics/forward.hpp"
 #include "sinew/sim/mjcf.hpp"
 #include "sinew/sim/mujoco_state.hpp"
+#include "sinew/sim/simulator.hpp"
 
 namespace sinew::sim {
 namespace {
@@ -168,9 +169,18 @@ TEST(Mjcf, Go2ScenePieces) {
   EXPECT_DOUBLE_EQ(s.geoms[static_cast<std::size_t>(fl)].margin, 0.001);
   EXPECT_EQ(s.geoms[static_cast<std::size_t>(s.find_geom("floor"))].body, 0);
   EXPECT_EQ(s.geoms[static_cast<std::size_t>(s.find_geom("floor"))].shape, contact::Shape::Plane);
-  bool priority_warned = false;
-  for (const auto& w : s.warnings) priority_warned |= w.find("priority") != std::string::npos;
-  EXPECT_TRUE(priority_warned);
+  // geom priority (the feet have 1): a foot-floor contact takes the foot's material, not the mix
+  EXPECT_EQ(s.geoms[static_cast<std::size_t>(fl)].priority, 1);
+  EXPECT_EQ(s.geoms[static_cast<std::size_t>(s.find_geom("floor"))].priority, 0);
+  for (const auto& w : s.warnings) EXPECT_EQ(w.find("priority"), std::string::npos) << w;
+  Simulator sim(s);
+  sim.step();
+  ASSERT_GT(sim.ncontacts(), 0);
+  for (const contact::ContactPoint& c : sim.contacts()) {
+    EXPECT_DOUBLE_EQ(c.mu_static, 0.8);
+    EXPECT_DOUBLE_EQ(c.softness.imp_min, 0.015);
+    EXPECT_DOUBLE_EQ(c.softness.width, 0.031);
+  }
 }
 
 TEST(Mjcf, DoublePendulumOptions) {

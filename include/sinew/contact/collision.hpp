@@ -28,7 +28,8 @@
 //
 // Material mixing of a pair: mu_static, mu_kinetic, restitution: the larger of the two (MuJoCo's
 // rule for friction); softness: the solmix-weighted average of the two geoms' solref and solimp
-// (MuJoCo's rule; equal weights by default).
+// (MuJoCo's rule; equal weights by default). When the two geoms' priorities differ, the material
+// of the higher-priority geom is used as it is (MuJoCo's geom priority).
 #include <cstdint>
 #include <span>
 #include <vector>

@@ -33,6 +33,9 @@ struct Geom {
   std::uint32_t contype = 1, conaffinity = 1;  ///< a pair collides if (ta & cb) || (tb & ca)
   double margin = 0.0;     ///< contacts are reported while the gap is below this
   double solmix = 1.0;     ///< weight of this geom's softness in a pair's average (MuJoCo's solmix)
+  /// MuJoCo's geom priority: in a pair of different priorities the higher one's material
+  /// (friction, restitution, softness) is used as it is, instead of the mix.
+  int priority = 0;
 };
 
 }  // namespace sinew::contact

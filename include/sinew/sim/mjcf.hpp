@@ -37,7 +37,7 @@
 // viscosity), joint stiffness on ball / free joints, the override flag.
 // Ignored with a warning in Scene::warnings (they do not change the dynamics): sites, sensors,
 // cameras, lights, materials and textures; geoms with contype = conaffinity = 0 (visual only);
-// geom priority and condim (sinew's pair rule is MuJoCo's default: max friction, mixed solref);
+// geom condim (treated as 3: sliding friction only); geom priority and solmix are converted;
 // joint-limit solref / solimp (one soft-limit setting per scene, SimOptions).
 #include <string>
 
