@@ -3,6 +3,7 @@
 //             quintic over T_approach
 //   search:   Archimedean spiral r = b theta, b = pitch / (2 pi), swept at constant speed v:
 //             arc length s = b theta^2 / 2 (for r >> b), so theta(t) = sqrt(2 v t / b)
+#include <algorithm>
 #include <cmath>
 
 #include "sinew/control/trajectory.hpp"
@@ -14,10 +15,11 @@ namespace sinew::demo {
 namespace {
 constexpr double kApproachTime = 2.0, kSettleTime = 0.3, kAbove = 0.015, kReach = 0.005;
 constexpr double kDescentSpeed = 0.01, kContactForce = 2.0, kDescentDepth = 0.04;
-constexpr double kPitch = 5e-4, kSearchSpeed = 0.008, kPush = 4.0, kDropped = 0.0015;
+constexpr double kPitch = 0.35e-3, kSearchSpeed = 0.008, kPush = 4.0, kDropped = 0.0015;
 constexpr double kInsertTime = 4.0, kHoldTime = 0.5, kInsertSpeed = 0.02, kInsertPush = 1.0;
 constexpr double kStill = 0.002;       // m/s
 constexpr double kSearchBelow = 0.01;  // m: the search reference below the contact point
+constexpr double kFrictionShare = 0.9;  // of the expected friction fed forward (an over-estimate would lead the spiral)
 const double kPi = std::acos(-1.0);
 
 control::TaskPhase schedule_phase(PegInHoleTask::Phase p) {
@@ -142,7 +144,14 @@ const control::TaskReference& PegInHoleTask::tick(double t, const SE3& tip, doub
       break;
   }
   ref_.wrench.setZero();
-  if (phase_ == Phase::Search) ref_.wrench[2] = -kPush;
+  if (phase_ == Phase::Search) {
+    ref_.wrench[2] = -kPush;
+    // friction feed-forward along the sweep: Coulomb friction mu F_n against the motion would hold
+    // the peg mu F_n / K (about 1 mm) behind the spiral, which then never passes within the
+    // clearance of a hole near its centre
+    const Eigen::Vector2d v = ref_.velocity.head<2>();
+    if (v.norm() > 1e-9) ref_.wrench.head<2>() = kFrictionShare * c_.friction_estimate * std::max(0.0, force.z()) * v.normalized();
+  }
   if (phase_ == Phase::Insert) ref_.wrench[2] = -kInsertPush;
   return ref_;
 }

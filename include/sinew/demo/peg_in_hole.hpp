@@ -19,7 +19,9 @@
 //   search     in contact, the insertion gains of the peg-in-hole example (insertion axis
 //              K = 30 N/m, D = 50 Ns/m; lateral K = 1500 N/m, D = 30 Ns/m; rotations K = 5 Nm/rad,
 //              D = 1 Nms/rad), pressed down by a 4 N feed-forward force, the reference sweeping an
-//              Archimedean spiral (pitch 0.5 mm, 8 mm/s) around the estimate    (MakingContact)
+//              Archimedean spiral (pitch 0.35 mm, 8 mm/s) around the estimate, with a feed-forward
+//              of 0.9 of the expected friction (friction_estimate times the measured normal force)
+//              along the sweep so the peg does not lag the spiral             (MakingContact)
 //   insert     the tip dropped 1.5 mm below the top face: the lateral reference stays where the
 //              peg is, and it is pushed down until insertion_depth >= required_depth (SteadyContact)
 //   hold       0.5 s at depth, then done                                          (SteadyContact)
@@ -52,7 +54,8 @@ struct PegInHoleConfig {
   double clearance = 3e-4;         ///< m per side
   double block_height = 0.04;      ///< m
   double required_depth = 0.025;   ///< m below the top face
-  double max_search_radius = 0.004;///< m
+  double max_search_radius = 0.0035;  ///< m (the offsets reach 2.83 mm; the spiral to here takes 14 s)
+  double friction_estimate = 0.3;  ///< the robot's estimate of the peg-block friction (search feed-forward)
   contact::SolverType solver = contact::SolverType::Convex;
   int record_every = 1;            ///< ticks between recorded samples
 };
