@@ -42,6 +42,7 @@ py::dict solve_delassus(const MatrixX& A, const VectorX& c_free, const VectorX& 
     c.depth = depth[k];
   }
   ws.A.topLeftCorner(3 * nc, 3 * nc) = A;
+  ws.delassus_ready = true;
   ws.c_free.head(3 * nc) = c_free;
   ws.c.head(3 * nc) = c_free;
   const SolveStatus st = solve(o, ws);
@@ -73,10 +74,10 @@ void bind_contact_solvers(py::module_& m) {
                std::to_string(s.width) + "))";
       });
   c.def("softness_from_spring", &softness_from_spring, py::arg("k"), py::arg("c"), py::arg("m"), py::arg("d") = 0.01,
-        "softness of a contact acting as spring k (N/m) and damper c (N s/m) on an effective mass m (kg)");
+        "softness of a contact acting as spring k (N/m) and damper c (N s/m) on the contact mass m (kg; a free body's mass)");
   c.def("softness_from_penetration", &softness_from_penetration, py::arg("load"), py::arg("penetration"),
         py::arg("damping_ratio"), py::arg("m"), py::arg("d") = 0.01,
-        "softness that sinks `penetration` (m) under `load` (N), with the damping ratio, effective mass m");
+        "softness that sinks `penetration` (m) under `load` (N), with the damping ratio, contact mass m (kg)");
   c.def("impedance", &impedance, py::arg("softness"), py::arg("r"), "MuJoCo's impedance d(|r|) of solimp");
   c.def("reference_gains", [](const Softness& s, double dt) {
     const ReferenceGains g = reference_gains(s, dt);

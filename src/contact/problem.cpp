@@ -9,6 +9,9 @@
 #include "sinew/contact/problem.hpp"
 
 #include "rows.hpp"
+#include "sinew/dynamics/cholesky.hpp"
+#include "sinew/dynamics/crba.hpp"
+#include "sinew/kinematics/jacobian.hpp"
 
 namespace sinew::contact {
 
@@ -107,6 +110,7 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
       contacts(max_contacts_),
       dofs(2 * model.nv * max_contacts_, 0),
       ndofs(max_contacts_, 0),
+      Jc(6 * static_cast<std::size_t>(model.nv) * max_contacts_, 0.0),
       tree_a(max_contacts_, 0),
       tree_b(max_contacts_, 0),
       block_a(max_contacts_, -1),
@@ -116,10 +120,12 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
       lambda_prev(VectorX::Zero(3 * max_contacts_)) {
   const int m = 3 * max_contacts_, n = model.nv;
   convex.H = MatrixX::Zero(n, n);
+  convex.HJ = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, 2 * n);
   convex.v = convex.g = convex.dir = convex.Mdir = convex.tmp = VectorX::Zero(n);
   convex.y = convex.dy = convex.lambda = convex.R = convex.c_ref = convex.S = VectorX::Zero(m);
   convex.mu = VectorX::Zero(max_contacts_);
   convex.Hy.assign(max_contacts_, Matrix3::Zero());
+  convex.line.assign(max_contacts_, ConvexScratch::Line{});
   for (int j = 1; j < model.njoints(); ++j)  // the trees: joints hanging from the world
     if (model.joints[j].parent == 0) convex.block_begin.push_back(model.joints[j].idx_v);
   convex.block_begin.push_back(model.nv);
@@ -132,21 +138,53 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
   lemke.M = MatrixX::Zero(nl, nl);
   lemke.q = lemke.z = lemke.shift = VectorX::Zero(nl);
   lemke.lcp = LemkeWorkspace(nl);
+  set_reference_configuration(model, neutral(model), *this);
+}
+
+// MuJoCo's body_invweight0 (engine_setconst.c): A = J_c M^-1 J_c^T for the body's centre of
+// mass c (world-aligned, translation rows; J_c = J_lin - c x J_ang from the world joint
+// Jacobians), w = trace(A) / 3; a body with no dofs has 0.
+void set_reference_configuration(const Model& model, ConstVectorRef q, ContactWorkspace& ws) {
+  model.check_q(q.size());
+  Data data(model);
+  compute_joint_jacobians(model, data, q);
+  crba(model, data, q);
+  ws.body_weight.assign(static_cast<std::size_t>(model.njoints()), 0.0);
+  if (model.nv == 0 || !factorize_mass_matrix(model, data)) return;
+  MatrixX Jc(model.nv, 3), X(model.nv, 3);
+  for (int b = 1; b < model.njoints(); ++b) {
+    const Vector3 c = data.oMi[b].act(model.inertias[b].lever);
+    Jc.setZero();
+    for (int j : model.supports[b])
+      for (int d = model.joints[j].idx_v; d < model.joints[j].idx_v + model.joints[j].nv; ++d) {
+        const auto col = data.J.col(d);
+        Jc.row(d) = (col.head<3>() - c.cross(col.tail<3>())).transpose();
+      }
+    X = Jc;
+    solve_mass_matrix_columns(data, X);
+    ws.body_weight[b] = (Jc.transpose() * X).trace() / 3.0;
+  }
 }
 
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
                      ConstVectorRef v, ConstVectorRef v_free, double dt, ContactWorkspace& ws) noexcept {
+  // clear the last step's entries of J (only its contacts' supporting dofs were written)
+  for (int k = 0; k < ws.nc; ++k) {
+    const int* dk = ws.dofs.data() + 2 * ws.nv * k;
+    for (int i = 0; i < ws.ndofs[k]; ++i) ws.J.block<3, 1>(3 * k, dk[i]).setZero();
+  }
   // keep the last step's impulses for the warm start
   for (int k = 0; k < ws.nc; ++k) ws.contacts_prev[k] = ws.contacts[k];
   ws.lambda_prev.head(3 * ws.nc) = ws.lambda.head(3 * ws.nc);
   ws.nc_prev = ws.nc;
   ws.nc = 0;
   ws.dt = dt;
+  ws.model = &model;
   ws.data = &data;
+  ws.delassus_ready = false;
   ws.v_free = v_free;
   if (static_cast<int>(contacts.size()) > ws.max_contacts) return SolveStatus::TooManyContacts;
-  const int nc = static_cast<int>(contacts.size()), m = 3 * nc;
-  ws.J.topRows(m).setZero();
+  const int nc = static_cast<int>(contacts.size());
   for (int k = 0; k < nc; ++k) {
     const ContactPoint& cp = contacts[k];
     ws.contacts[k] = cp;
@@ -154,6 +192,9 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
     add_body_rows(model, data, cp.body_b, cp.position, cp.frame, 1.0, 3 * k, ws, n);
     add_body_rows(model, data, cp.body_a, cp.position, cp.frame, -1.0, 3 * k, ws, n);
     ws.ndofs[k] = n;
+    const int* dk = ws.dofs.data() + 2 * ws.nv * k;
+    double* jc = ws.Jc.data() + 6 * ws.nv * k;
+    for (int i = 0; i < n; ++i) Eigen::Map<Vector3>(jc + 3 * i) = ws.J.block<3, 1>(3 * k, dk[i]);
     ws.tree_a[k] = tree_of(model, cp.body_a);
     ws.tree_b[k] = tree_of(model, cp.body_b);
     ws.block_a[k] = block_of(ws, model, ws.tree_a[k]);
@@ -161,9 +202,27 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
     ws.lambda.segment<3>(3 * k) = warm_start(ws, cp);
   }
   ws.nc = nc;
-  auto Y = ws.MinvJt.leftCols(m);
-  Y = ws.J.topRows(m).transpose();
+  ws.dv = v;  // scratch: the pre-step velocity as a VectorX
   for (int k = 0; k < nc; ++k) {
+    ws.c_free.segment<3>(3 * k) = detail::rows_times(ws, k, ws.v_free);
+    ws.c.segment<3>(3 * k) = detail::rows_times(ws, k, ws.dv);
+  }
+  ws.dv.setZero();
+  return SolveStatus::Converged;
+}
+
+void compute_delassus(ContactWorkspace& ws) noexcept {
+  if (ws.delassus_ready) return;
+  ws.delassus_ready = true;
+  const int nc = ws.nc, m = 3 * nc;
+  if (nc == 0 || ws.model == nullptr || ws.data == nullptr) return;
+  const Model& model = *ws.model;
+  const Data& data = *ws.data;
+  auto Y = ws.MinvJt.leftCols(m);
+  Y.setZero();
+  for (int k = 0; k < nc; ++k) {
+    const int* dk = ws.dofs.data() + 2 * ws.nv * k;
+    for (int i = 0; i < ws.ndofs[k]; ++i) Y.block<1, 3>(dk[i], 3 * k) = ws.J.block<3, 1>(3 * k, dk[i]).transpose();
     for (int t = 0; t < 2; ++t) {  // each tree the contact touches, once
       const int tree = t == 0 ? ws.tree_a[k] : ws.tree_b[k];
       if (tree == 0 || (t == 1 && tree == ws.tree_a[k])) continue;
@@ -188,13 +247,6 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
       if (l != k) ws.A.block<3, 3>(3 * l, 3 * k) = Akl.transpose();
     }
   }
-  ws.dv = v;  // scratch: the pre-step velocity as a VectorX
-  for (int k = 0; k < nc; ++k) {
-    ws.c_free.segment<3>(3 * k) = detail::rows_times(ws, k, ws.v_free);
-    ws.c.segment<3>(3 * k) = detail::rows_times(ws, k, ws.dv);
-  }
-  ws.dv.setZero();
-  return SolveStatus::Converged;
 }
 
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,

@@ -4,27 +4,42 @@
 #include <algorithm>
 
 #include "sinew/contact/problem.hpp"
+#include "sinew/dynamics/cholesky.hpp"
 
 namespace sinew::contact::detail {
+
+/// Contact k's rows of J on its dofs (ws.Jc): column i belongs to dof ws.dofs[2 nv k + i].
+inline Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> compact_rows(const ContactWorkspace& ws, int k) {
+  return {ws.Jc.data() + 6 * ws.nv * k, 3, ws.ndofs[k]};
+}
 
 /// J_k x (3 rows of contact k).
 inline Vector3 rows_times(const ContactWorkspace& ws, int k, const VectorX& x) {
   const int* d = ws.dofs.data() + 2 * ws.nv * k;
+  const double* j = ws.Jc.data() + 6 * ws.nv * k;
   Vector3 r = Vector3::Zero();
-  for (int i = 0; i < ws.ndofs[k]; ++i) r += ws.J.block<3, 1>(3 * k, d[i]) * x[d[i]];
+  for (int i = 0; i < ws.ndofs[k]; ++i) r += Eigen::Map<const Vector3>(j + 3 * i) * x[d[i]];
   return r;
 }
 
 /// out += J_k^T f.
 inline void add_rows_transpose(const ContactWorkspace& ws, int k, const Vector3& f, VectorX& out) {
   const int* d = ws.dofs.data() + 2 * ws.nv * k;
-  for (int i = 0; i < ws.ndofs[k]; ++i) out[d[i]] += ws.J.block<3, 1>(3 * k, d[i]).dot(f);
+  const double* j = ws.Jc.data() + 6 * ws.nv * k;
+  for (int i = 0; i < ws.ndofs[k]; ++i) out[d[i]] += Eigen::Map<const Vector3>(j + 3 * i).dot(f);
 }
 
-/// ws.dv = M^-1 J^T lambda for the nc contacts.
+/// ws.dv = M^-1 J^T lambda for the nc contacts (with MinvJt if it was formed, else one solve
+/// with the factor of M in ws.data).
 inline void impulse_to_velocity(ContactWorkspace& ws) {
   const int m = 3 * ws.nc;
-  ws.dv.noalias() = ws.MinvJt.leftCols(m) * ws.lambda.head(m);
+  if (ws.delassus_ready || ws.data == nullptr) {
+    ws.dv.noalias() = ws.MinvJt.leftCols(m) * ws.lambda.head(m);
+    return;
+  }
+  ws.dv.setZero();
+  for (int k = 0; k < ws.nc; ++k) add_rows_transpose(ws, k, ws.lambda.segment<3>(3 * k), ws.dv);
+  solve_mass_matrix(*ws.data, ws.dv);
 }
 
 /// Friction coefficient of contact k this step: kinetic if it was sliding (|c_t| > 1 mm/s at

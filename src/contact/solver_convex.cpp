@@ -18,13 +18,17 @@
 //
 // Per contact (MuJoCo's parameters, contact/softness.hpp):
 //   c_ref = c + dt a_ref,  a_ref_n = -B c_n - K d(r) r (r = -depth),
-//   a_ref_t = -max(B |c_t|, min(|c_t| / dt, mu lambda_n,prev A_tt / dt)) c_t / |c_t|
+//   a_ref_t = -max(B |c_t|, min(|c_t| / dt, mu lambda_n,prev w / dt)) c_t / |c_t|
 // MuJoCo's friction reference is -B c_t: below |c_t| = mu g / B (5 cm/s at solref 0.02) it asks
 // for less than Coulomb's deceleration, so the end of a slide decays exponentially (MuJoCo's
 // t(v < 1e-3) is 5.8 % late, SCENARIOS.md 1). Ours asks at least for the deceleration that
 // Coulomb friction produced in the last step (lambda_prev from the warm start), without
 // stopping past zero: the slide ends at mu g, and a fast slide is MuJoCo's.
-//   R_n = (1 - d) / d A_nn,  R_t = R_n / impratio
+//   R_n = (1 - d) / d w,  R_t = R_n / impratio
+// with w MuJoCo's diagApprox, the bodies' inverse weights at the reference configuration
+// (constant; SolverOptions::exact_regularizer uses A_nn), so the solver never forms A = J M^-1 J^T:
+// its cost per Newton iteration is the Hessian's blocks, their Cholesky factor and the line
+// search, O(contacts * dofs^2) on the trees the contacts touch.
 // plus the rest stabilisation of SolverOptions::rest_velocity: c_ref += R lambda_prev (and the
 // spring on r + rest_penetration for a time-constant softness).
 #include <Eigen/Cholesky>
@@ -97,17 +101,30 @@ double cone_eval(const Vector3& y, const Vector3& S, double mu, int facets, Vect
   return 0.5 * ls.squaredNorm();
 }
 
+// The scale w of R_n = (1 - d) / d w (SolverOptions::exact_regularizer): MuJoCo's diagApprox
+// of an elliptic contact, the sum of the two bodies' body_invweight0 (translation), or A_nn.
+double regularizer_scale(const SolverOptions& o, const ContactWorkspace& ws, int k) {
+  const ContactPoint& cp = ws.contacts[k];
+  const auto nb = static_cast<int>(ws.body_weight.size());
+  if (o.exact_regularizer || cp.body_a >= nb || cp.body_b >= nb) return std::max(ws.A(3 * k, 3 * k), 1e-12);
+  return std::max(ws.body_weight[cp.body_a] + ws.body_weight[cp.body_b], 1e-12);
+}
+
 // Per-contact parameters of this step: mu, R, c_ref.
 void prepare(const SolverOptions& o, ContactWorkspace& ws) {
   ConvexScratch& s = ws.convex;
+  const auto nb = static_cast<int>(ws.body_weight.size());
+  bool exact = o.exact_regularizer;
+  for (int k = 0; k < ws.nc && !exact; ++k) exact = ws.contacts[k].body_a >= nb || ws.contacts[k].body_b >= nb;
+  if (exact) compute_delassus(ws);
   for (int k = 0; k < ws.nc; ++k) {
     const ContactPoint& cp = ws.contacts[k];
     const Vector3 c = ws.c.segment<3>(3 * k);
     const double r = -cp.depth;
     const double d = impedance(cp.softness, r);
     const ReferenceGains g = reference_gains(cp.softness, ws.dt);
-    const double Ann = std::max(ws.A(3 * k, 3 * k), 1e-12);
-    const double Rn = (1.0 - d) / d * Ann, Rt = Rn / std::max(o.impratio, 1e-12);
+    const double w = regularizer_scale(o, ws, k);
+    const double Rn = (1.0 - d) / d * w, Rt = Rn / std::max(o.impratio, 1e-12);
     s.R.segment<3>(3 * k) << Rn, Rt, Rt;
     // kinetic friction for a contact that was sliding, static otherwise
     s.mu[k] = c.tail<2>().norm() > 1e-3 ? cp.mu_kinetic : cp.mu_static;
@@ -116,11 +133,11 @@ void prepare(const SolverOptions& o, ContactWorkspace& ws) {
     Vector3 ref = c - ws.dt * g.damping * c;
     // friction reference: at least the deceleration Coulomb friction gave last step (see top)
     const double ct = c.tail<2>().norm();
-    const double att = 0.5 * (ws.A(3 * k + 1, 3 * k + 1) + ws.A(3 * k + 2, 3 * k + 2));
+    const double att = o.exact_regularizer ? 0.5 * (ws.A(3 * k + 1, 3 * k + 1) + ws.A(3 * k + 2, 3 * k + 2)) : w;
     const double decel = std::min(ct / ws.dt, s.mu[k] * std::max(0.0, lp[0]) * att / ws.dt);
     if (ct > 0.0 && decel > g.damping * ct) ref.tail<2>() = c.tail<2>() * (1.0 - ws.dt * decel / ct);
     // rest stabilisation (problem.hpp): the regulariser centred on lambda_prev
-    const bool rest = c.norm() < o.rest_velocity;
+    const bool rest = c.norm() < o.rest_velocity && d >= o.rest_min_impedance;
     const bool rest_normal = rest && cp.softness.time_constant > 0.0;
     ref[0] -= ws.dt * g.stiffness * d * (rest_normal ? r + o.rest_penetration : r);
     if (rest_normal) ref[0] += Rn * lp[0];
@@ -154,21 +171,56 @@ double evaluate(ContactWorkspace& ws, const VectorX& v, bool hessian) {
   return f;
 }
 
-// Exact line search: the root of f'(alpha) along dir, from f'(alpha) = a + alpha b - sum lambda_k . dy_k.
+// One contact along the line y(alpha) = y + alpha dy, elliptic cone, in scaled coordinates
+// z = -D y: z_n(alpha) = zn + alpha dzn, |z_t(alpha)|^2 = uu + 2 alpha uv + alpha^2 vv. The cost
+// l = 1/2 |Pi(z)|^2 has dl/dalpha = Pi(z) . dz; on the cone's surface (w = z_n + mu~ t,
+// s = 1 / (1 + mu~^2)) l = s w^2 / 2, so with t' = dt/dalpha and t'' = (vv - t'^2) / t:
+//   dl/dalpha = s w (dzn + mu~ t'),  d2l/dalpha2 = s ((dzn + mu~ t')^2 + w mu~ t'').
+using LineContact = ConvexScratch::Line;
+
+void line_terms(const LineContact& c, double alpha, double& d1, double& d2) {
+  const double zn = c.zn + alpha * c.dzn;
+  const double tt = std::max(0.0, c.uu + alpha * (2.0 * c.uv + alpha * c.vv));
+  const double t = std::sqrt(tt);
+  if (t <= c.mut * zn) {  // inside: l = |z|^2 / 2
+    d1 += zn * c.dzn + c.uv + alpha * c.vv;
+    d2 += c.dzn * c.dzn + c.vv;
+  } else if (c.mut * t > -zn && t > 0.0) {  // on the surface (else polar: l = 0)
+    const double s = 1.0 / (1.0 + c.mut * c.mut), w = zn + c.mut * t;
+    const double tp = (c.uv + alpha * c.vv) / t, g = c.dzn + c.mut * tp;
+    d1 += s * w * g;
+    d2 += s * (g * g + w * c.mut * std::max(0.0, c.vv - tp * tp) / t);
+  }
+}
+
+// Exact line search: the root of f'(alpha) = a + alpha b + sum_k dl_k/dalpha along dir, by
+// Newton's method safeguarded by bisection on the bracket. The elliptic contacts' line
+// coefficients are formed once (LineContact), so an iteration costs ~30 flops per contact.
 double line_search(ContactWorkspace& ws, double a, double b) {
   ConvexScratch& s = ws.convex;
+  LineContact* lc = s.line.data();
+  if (s.facets == 0)
+    for (int k = 0; k < ws.nc; ++k) {
+      const Vector3 S = s.S.segment<3>(3 * k), y = s.y.segment<3>(3 * k), dy = s.dy.segment<3>(3 * k);
+      const Eigen::Vector2d zt = -S[1] * y.tail<2>(), dzt = -S[1] * dy.tail<2>();
+      lc[k] = {-S[0] * y[0], -S[0] * dy[0], zt.squaredNorm(), zt.dot(dzt), dzt.squaredNorm(), S[2]};
+    }
   double lo = 0.0, hi = INFINITY, alpha = 1.0;
   const double d0 = std::abs(a);
   for (int it = 0; it < 60; ++it) {
     double d1 = a + alpha * b, d2 = b;
-    for (int k = 0; k < ws.nc; ++k) {
-      const Vector3 dy = s.dy.segment<3>(3 * k);
-      const Vector3 y = s.y.segment<3>(3 * k) + alpha * dy;
-      Vector3 lam;
-      Matrix3 H;
-      cone_eval(y, s.S.segment<3>(3 * k), s.mu[k], s.facets, lam, &H);
-      d1 -= lam.dot(dy);
-      d2 += dy.dot(H * dy);
+    if (s.facets == 0) {
+      for (int k = 0; k < ws.nc; ++k) line_terms(lc[k], alpha, d1, d2);
+    } else {
+      for (int k = 0; k < ws.nc; ++k) {
+        const Vector3 dy = s.dy.segment<3>(3 * k);
+        const Vector3 y = s.y.segment<3>(3 * k) + alpha * dy;
+        Vector3 lam;
+        Matrix3 H;
+        cone_eval(y, s.S.segment<3>(3 * k), s.mu[k], s.facets, lam, &H);
+        d1 -= lam.dot(dy);
+        d2 += dy.dot(H * dy);
+      }
     }
     if (std::abs(d1) <= 1e-10 * d0) break;
     (d1 < 0.0 ? lo : hi) = alpha;
@@ -180,10 +232,10 @@ double line_search(ContactWorkspace& ws, double a, double b) {
   return alpha;
 }
 
-// Cholesky factor of s.H in place over the tree blocks (the lower blocks receive L), skipping
-// the blocks that are structurally zero: M couples no two trees, a contact couples the two it
-// touches, and elimination fills in L_li when L_lj and L_ij are nonzero. One tree: a dense LLT.
-bool block_cholesky(ConvexScratch& s, const ContactWorkspace& ws) {
+// The blocks of the Cholesky factor of H over the trees that can be nonzero (s.pattern, lower
+// triangle): M couples no two trees, a contact couples the two it touches, and elimination fills
+// in L_li when L_lj and L_ij are nonzero. Fixed for a solve (the contacts do not change).
+void factor_pattern(ConvexScratch& s, const ContactWorkspace& ws) {
   const int nb = static_cast<int>(s.block_begin.size()) - 1;
   const auto P = [&](int i, int j) -> char& { return s.pattern[static_cast<std::size_t>(i * nb + j)]; };
   std::fill(s.pattern.begin(), s.pattern.end(), 0);
@@ -197,6 +249,39 @@ bool block_cholesky(ConvexScratch& s, const ContactWorkspace& ws) {
       if (P(i, j))
         for (int l = i + 1; l < nb; ++l)
           if (P(l, j)) P(l, i) = 1;
+}
+
+// H = M + sum_k J_k^T Hy_k J_k on the lower triangle of the pattern's blocks (all that the
+// factorisation reads).
+void newton_matrix(ConvexScratch& s, const ContactWorkspace& ws, const MatrixX& M) {
+  const int nb = static_cast<int>(s.block_begin.size()) - 1;
+  for (int j = 0; j < nb; ++j)
+    for (int i = j; i < nb; ++i) {
+      if (!s.pattern[static_cast<std::size_t>(i * nb + j)]) continue;
+      const int bi = s.block_begin[i], bj = s.block_begin[j];
+      auto Hij = s.H.block(bi, bj, s.block_begin[i + 1] - bi, s.block_begin[j + 1] - bj);
+      if (i == j) Hij = M.block(bi, bj, Hij.rows(), Hij.cols());
+      else Hij.setZero();
+    }
+  for (int k = 0; k < ws.nc; ++k) {
+    const Matrix3& Hk = s.Hy[k];
+    if (Hk.isZero(0.0)) continue;
+    const int* d = ws.dofs.data() + 2 * ws.nv * k;
+    const int n = ws.ndofs[k];
+    const auto Jk = detail::compact_rows(ws, k);
+    auto HJk = s.HJ.leftCols(n);
+    HJk.noalias() = Hk * Jk;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        if (d[i] >= d[j]) s.H(d[i], d[j]) += Jk.col(i).dot(HJk.col(j));
+  }
+}
+
+// Cholesky factor of s.H in place over the tree blocks of the pattern (the lower blocks receive
+// L). One tree: a dense LLT.
+bool block_cholesky(ConvexScratch& s) {
+  const int nb = static_cast<int>(s.block_begin.size()) - 1;
+  const auto P = [&](int i, int j) { return s.pattern[static_cast<std::size_t>(i * nb + j)] != 0; };
   const auto blk = [&](int i, int j) {
     const int bi = s.block_begin[i], bj = s.block_begin[j];
     return s.H.block(bi, bj, s.block_begin[i + 1] - bi, s.block_begin[j + 1] - bj);
@@ -244,7 +329,6 @@ void block_solve(ConvexScratch& s, VectorX& x) {
 SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noexcept {
   ConvexScratch& s = ws.convex;
   const MatrixX& M = ws.data->M;
-  const int nv = ws.nv;
   s.facets = options.cone == ConeType::Pyramid4 ? 4 : options.cone == ConeType::Pyramid8 ? 8
            : options.cone == ConeType::Pyramid16 ? 16 : 0;
   prepare(options, ws);
@@ -256,6 +340,7 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
   const double fw = evaluate(ws, s.dir, true);
   if (fw < f) s.v = s.dir, f = fw;
   else evaluate(ws, s.v, true);
+  factor_pattern(s, ws);
   mass_times(s, M, ws.v_free, s.tmp);
   const double scale = 1.0 + s.tmp.lpNorm<Eigen::Infinity>();
   SolveStatus status = SolveStatus::MaxIterations;
@@ -264,23 +349,14 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
     // gradient M (v - v_free) - J^T lambda and Hessian M + J^T Hy J
     s.tmp = s.v - ws.v_free;
     mass_times(s, M, s.tmp, s.g);
-    s.H = M;
-    for (int k = 0; k < ws.nc; ++k) {
-      detail::add_rows_transpose(ws, k, -s.lambda.segment<3>(3 * k), s.g);
-      const int* d = ws.dofs.data() + 2 * nv * k;
-      const Matrix3& Hk = s.Hy[k];
-      if (Hk.isZero(0.0)) continue;
-      for (int j = 0; j < ws.ndofs[k]; ++j) {
-        const Vector3 HJ = Hk * ws.J.block<3, 1>(3 * k, d[j]);
-        for (int i = 0; i < ws.ndofs[k]; ++i) s.H(d[i], d[j]) += ws.J.block<3, 1>(3 * k, d[i]).dot(HJ);
-      }
-    }
+    for (int k = 0; k < ws.nc; ++k) detail::add_rows_transpose(ws, k, -s.lambda.segment<3>(3 * k), s.g);
     ws.residual = s.g.lpNorm<Eigen::Infinity>() / scale;
     if (ws.residual <= options.tolerance) {
       status = SolveStatus::Converged;
       break;
     }
-    if (!block_cholesky(s, ws)) return SolveStatus::NumericalFailure;
+    newton_matrix(s, ws, M);
+    if (!block_cholesky(s)) return SolveStatus::NumericalFailure;
     s.dir = -s.g;
     block_solve(s, s.dir);
     mass_times(s, M, s.dir, s.Mdir);

@@ -34,6 +34,7 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
   LemkeScratch& s = ws.lemke;
   const int N = facets(options.cone), nk = N + 2, nc = ws.nc, n = nc * nk;
   if (n > s.max_vars) return SolveStatus::TooManyContacts;
+  compute_delassus(ws);
   // G (3 x (N + 1)): (lambda_n, beta) -> (lambda_n, lambda_t1, lambda_t2)
   Eigen::Matrix<double, 3, 17> G = Eigen::Matrix<double, 3, 17>::Zero();
   G(0, 0) = 1.0;

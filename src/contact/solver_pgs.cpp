@@ -21,6 +21,7 @@ namespace sinew::contact {
 SolveStatus solve_pgs(const SolverOptions& options, ContactWorkspace& ws) noexcept {
   PgsScratch& s = ws.pgs;
   const int nc = ws.nc, m = 3 * nc;
+  compute_delassus(ws);
   for (int k = 0; k < nc; ++k) {
     s.target[3 * k] = detail::normal_target(options, ws, k);
     s.mu_s[k] = ws.contacts[k].mu_static, s.mu_k[k] = ws.contacts[k].mu_kinetic;

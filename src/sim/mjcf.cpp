@@ -305,6 +305,7 @@ struct Converter {
     }
     scene.q0.resize(model.nq);
     q_from_mujoco(model, m->qpos0, scene.q0);
+    scene.q_ref = scene.q0;  // MuJoCo's qpos0, where it computes body_invweight0
     scene.v0 = VectorX::Zero(model.nv);
     scene.model = std::move(model);
   }

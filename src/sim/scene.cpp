@@ -98,6 +98,8 @@ void Scene::validate() const {
   const std::string src = source.empty() ? name : source;
   if (q0.size() != model.nq) throw ModelError(src, "initial state", "q0 has " + std::to_string(q0.size()) + " entries, nq is " + std::to_string(model.nq));
   if (v0.size() != model.nv) throw ModelError(src, "initial state", "v0 has " + std::to_string(v0.size()) + " entries, nv is " + std::to_string(model.nv));
+  if (q_ref.size() != 0 && q_ref.size() != model.nq)
+    throw ModelError(src, "q_ref", "has " + std::to_string(q_ref.size()) + " entries, nq is " + std::to_string(model.nq));
   if (!q0.allFinite() || !v0.allFinite()) throw ModelError(src, "initial state", "q0 or v0 is not finite");
   if (stiffness.size() != model.nv || q_spring.size() != model.nq) throw ModelError(src, "joint springs", "sizes differ from nv / nq");
   if (!(options.dt > 0) || !std::isfinite(options.dt)) throw ModelError(src, "options", "the time step must be positive");

@@ -42,6 +42,7 @@ Simulator::Simulator(Scene scene)
       ws_(scene_.model, scene_.options.max_contacts) {
   const Model& m = scene_.model;
   for (const auto& [a, b] : scene_.excluded_bodies) world_.exclude_body_pair(a, b);
+  if (scene_.q_ref.size() == m.nq) contact::set_reference_configuration(m, scene_.q_ref, ws_);
   if (scene_.options.contacts)
     for (int i = 0; i < world_.ngeoms() && !collide_; ++i)
       for (int j = i + 1; j < world_.ngeoms() && !collide_; ++j) collide_ = world_.may_collide(i, j);

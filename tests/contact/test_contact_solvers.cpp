@@ -69,7 +69,9 @@ TEST(ContactProblem, JacobianGivesThePointVelocities) {
     EXPECT_LT((c.segment<3>(3 * k) - expected).norm(), 1e-12) << "contact " << k;
     EXPECT_LT((ws.c.segment<3>(3 * k) - expected).norm(), 1e-12);
   }
-  // A = J M^-1 J^T, dense, and c_free = J v_free
+  // A = J M^-1 J^T, dense (formed on demand: the convex solver does not need it), c_free = J v_free
+  EXPECT_FALSE(ws.delassus_ready);
+  compute_delassus(ws);
   const int m = 3 * ws.nc;
   const MatrixX Jd = ws.J.topRows(m);
   const MatrixX A = Jd * sim.data.M.inverse() * Jd.transpose();
@@ -143,7 +145,9 @@ TEST(ContactSolvers, ConvexSolutionIsTheDualOptimum) {
   Sim sim = tumbling(o);
   prepare(sim);
   ASSERT_EQ(solve(o, sim.ws), SolveStatus::Converged);
-  const ContactWorkspace& ws = sim.ws;
+  ContactWorkspace& ws = sim.ws;
+  const VectorX dv = ws.dv;  // M^-1 J^T lambda by a solve with M's factor
+  compute_delassus(ws);
   const int m = 3 * ws.nc;
   const VectorX g = (ws.A.topLeftCorner(m, m) + MatrixX(ws.convex.R.head(m).asDiagonal())) * ws.lambda.head(m) +
                     ws.c_free.head(m) - ws.convex.c_ref.head(m);
@@ -159,7 +163,7 @@ TEST(ContactSolvers, ConvexSolutionIsTheDualOptimum) {
   }
   EXPECT_GT(active, 2);
   // and v+ = v_free + M^-1 J^T lambda
-  EXPECT_LT((ws.dv - ws.MinvJt.leftCols(m) * ws.lambda.head(m)).norm(), 1e-14);
+  EXPECT_LT((dv - ws.MinvJt.leftCols(m) * ws.lambda.head(m)).norm(), 1e-14);
   EXPECT_LE(ws.iterations, 20);
 }
 
@@ -251,8 +255,9 @@ TEST(Softness, RestingBodySinksLoadOverStiffness) {
       Scene sc;
       sc.kind = kind, sc.mass = 2.0;
       const int n = kind == Scene::Kind::Box ? 4 : 1;  // contacts sharing the load
-      // critically damped: c = 2 sqrt(k m) per contact, on the contact's share of the mass
-      sc.material.softness = softness_from_spring(k / n, 2.0 * std::sqrt(k / n * sc.mass / n), sc.mass / n);
+      // contact mass m = 1 / w = the free body's mass whatever the contact count (softness.hpp);
+      // damping c = 2 sqrt(k m / n) per contact, critical on the contact's share of the mass
+      sc.material.softness = softness_from_spring(k / n, 2.0 * std::sqrt(k / n * sc.mass / n), sc.mass);
       Sim sim(sc, SolverOptions{});
       for (int s = 0; s < 3000; ++s) ASSERT_EQ(sim.step(), SolveStatus::Converged);
       const double pen = sc.half - sim.position(0).z(), expected = sc.mass * kG / k;

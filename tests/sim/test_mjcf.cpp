@@ -111,6 +111,48 @@ TEST(MjcfOracle, Pile) { expect_matches_mujoco(kScenes + "pile10.xml", 50); }
 
 // A body with a slide, a hinge and a ball (MuJoCo wants the ball last) with a non-zero reference angle (qpos0 via `ref`), and a
 // welded child: the pose and dynamics oracle covers every joint type and the anchor offsets.
+// The convex solver's regulariser scale per body (ContactWorkspace::body_weight, computed by
+// sinew from its own M at the scene's q_ref) is MuJoCo's body_invweight0 (translation), which
+// mj_setConst computes at qpos0. A body welded to the world has 0. Bodies that MuJoCo treats as
+// "simple" get 1 / mass there, which equals the general formula when the body's frame is at its
+// centre of mass (the pile's boxes). A jointless body welded to a moving parent (the humanoid's
+// head and hands) is part of its parent's sinew body, whose weight is taken at the merged centre
+// of mass, where MuJoCo takes the child's own (head: 0.058 against 0.119): such bodies and their
+// parents are not compared.
+void expect_weights_match_mujoco(const std::string& path) {
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not installed (libmujoco-samples)";
+  const Scene scene = load_mjcf(path);
+  auto m = mj_load(path);
+  ASSERT_TRUE(m);
+  const Simulator sim(scene);
+  const std::vector<double>& w = sim.contact_workspace().body_weight;
+  ASSERT_EQ(static_cast<int>(w.size()), scene.model.njoints());
+  double err = 0.0;
+  int moving = 0;
+  for (std::size_t b = 0; b < scene.body_names.size(); ++b) {
+    const int mb = static_cast<int>(b) + 1;
+    const int j = scene.model.frames[static_cast<std::size_t>(scene.body_frames[b])].parent_joint;
+    const double ref = m->body_invweight0[2 * mb];
+    bool merged = m->body_jntnum[mb] == 0 && ref > 0.0;  // welded to its parent: merged in sinew (see above)
+    for (int c = mb + 1; c < m->nbody; ++c) merged |= m->body_parentid[c] == mb && m->body_jntnum[c] == 0;
+    if (merged) continue;
+    err = std::max(err, std::abs(w[static_cast<std::size_t>(j)] - ref) / std::max(ref, 1e-300));
+    if (ref == 0.0) {
+      EXPECT_EQ(w[static_cast<std::size_t>(j)], 0.0) << scene.body_names[b];
+    }
+    moving += ref > 0.0;
+  }
+  std::printf("[ oracle ] %s: body_invweight0 of %d moving bodies, max relative error %.2e\n", scene.name.c_str(),
+              moving, err);
+  EXPECT_GT(moving, 0);
+  EXPECT_LE(err, 1e-9);
+}
+TEST(MjcfOracle, ContactWeightsAreMujocosInvweight0) {
+  expect_weights_match_mujoco(kHumanoid);
+  expect_weights_match_mujoco(kScenes + "go2_collision.xml");
+  expect_weights_match_mujoco(kScenes + "pile10.xml");
+}
+
 TEST(MjcfOracle, EveryJointType) {
   const std::string xml = R"(<mujoco><worldbody>
     <body name="a" pos="0.1 0.2 1" euler="0.3 0.2 0.1">

@@ -393,13 +393,10 @@ namespace {
 // the hard-contact solvers do not sink, so the band is wide and the figures are printed).
 class Go2Standing : public testing::TestWithParam<SolverType> {};
 TEST_P(Go2Standing, StandsOnFourFeet) {
-  // Known defect, reported as a skip so every run shows it (issue 7 stays open for it): with the
-  // menagerie's very soft feet (solimp 0.015 1 0.031) the convex solver keeps the Go2 swaying at
-  // |v| ~ 0.1-0.3 m/s for as long as it runs (40 s tried), with MuJoCo's own settings too (impratio
-  // 1, no rest stabilisation); MuJoCo sits at 4e-3. Not the contact count, the Newton convergence
-  // (1-10 iterations, residual 1e-15) nor the foot-floor material (the feet's own, as MuJoCo's geom
-  // priority would pick, gives MuJoCo's height 0.257 and the same sway).
-  if (GetParam() == SolverType::Convex) GTEST_SKIP() << "known defect: the convex solver sways the Go2 on its soft feet";
+  // The convex solver once swayed here at |v| 0.1-0.5 m/s (a 5 Hz limit cycle): the feet are very
+  // soft (solimp 0.015 1 0.031) and the rest stabilisation switched them between the soft sink and
+  // the hard equilibrium; it now leaves contacts that soft to MuJoCo's model
+  // (SolverOptions::rest_min_impedance). This asserts it stands as still as MuJoCo does.
   Scene s = scene_for("go2_collision.xml", GetParam());
   const VectorX home = s.apply_keyframe("home");
   for (Actuator& a : s.actuators) {

@@ -14,8 +14,10 @@
 // Calling sequence of the simulator, per step, after ContactWorkspace ws(model, max_contacts):
 //   forward_kinematics(q), compute_joint_jacobians, crba + factorize_mass_matrix   (into data)
 //   v_free = v + dt M^-1 (tau - h)
-//   assemble(model, data, contacts, v, v_free, dt, ws)    J, A, c, c_free, per-contact parameters
+//   assemble(model, data, contacts, v, v_free, dt, ws)    J, c, c_free, warm start
 //   status = solve(options, ws)                           ws.lambda, ws.dv = M^-1 J^T lambda
+// The Delassus operator A (and M^-1 J^T) is formed only by the solvers that need it, PGS and
+// Lemke (compute_delassus); the convex solver works on M and J alone, as MuJoCo's Newton does.
 //   v+ = v_free + ws.dv
 // The pre-step velocity v is needed by the convex solver: its reference acceleration
 // a_ref = -b c - k r damps the contact velocity c = J v at the start of the step (as MuJoCo).
@@ -49,8 +51,19 @@ struct SolverOptions {
   // ---- Convex ----
   /// Ratio of the normal to the friction regulariser, R_t = R_n / impratio (MuJoCo's impratio,
   /// default 1 there). Soft friction creeps at v = R_t f_t / b when it should stick (SCENARIOS.md
-  /// section 2); 1000 brings the 25-degree creep of a box to ~1e-6 m/s (MuJoCo: 5e-3 m/s).
-  double impratio = 1000.0;
+  /// section 2); here the rest stabilisation below removes the creep of a resting contact at any
+  /// impratio (25 degrees: drift 1.6e-8 m in 5 s). 10 keeps a sliding box's deceleration at
+  /// MuJoCo elliptic's (4.883 against mu g = 4.905; 4.836 at 1). Larger values make friction
+  /// harder in transients but thin the scaled cone (mu~ = mu / sqrt(impratio)), and Newton then
+  /// needs more iterations in impacts (pile10, mean per step: 1.9, 2.5, 3.5, 4.3 at impratio 1,
+  /// 10, 100, 1000).
+  double impratio = 10.0;
+  /// Scale w of the regulariser R_n = (1 - d) / d * w. false (default, MuJoCo's choice): w is
+  /// the sum of the two bodies' translational inverse weights at the reference configuration
+  /// (MuJoCo's body_invweight0, ContactWorkspace::body_weight), a constant per body pair: the
+  /// softness of a contact does not change with the configuration, and no Delassus operator
+  /// is formed. true: w = A_nn, the exact normal inverse inertia at the contact this step.
+  bool exact_regularizer = false;
   /// Rest stabilisation. MuJoCo's soft contact leaks a fraction (1 - d) of the unconstrained
   /// acceleration, so a resting body sinks until the reference spring carries the leak, and the
   /// loads of a stack add up (MuJoCo elliptic: 3.7 mm at the top of five boxes, SCENARIOS.md 4).
@@ -62,6 +75,14 @@ struct SolverOptions {
   /// from physical units, softness.hpp) keeps its static deflection. 0 turns it off (MuJoCo's
   /// model exactly).
   double rest_velocity = 1e-2;  ///< m/s
+  /// Rest stabilisation acts only on contacts whose impedance d is at least this (MuJoCo's
+  /// default solimp 0.9 0.95 always is). It moves a resting contact's equilibrium from the soft
+  /// model's sink to the hard contact's; on a soft contact the two are far apart (the menagerie
+  /// Go2's feet, solimp 0.015 1 0.031, d ~ 0.6 at rest: a 17 mm sink), and a contact whose speed
+  /// crosses rest_velocity switches between them: the Go2 then limit-cycles at 5 Hz (|v| 0.1-0.5
+  /// m/s; MuJoCo 2e-3). Such a contact sinks because its model asks for it: it keeps MuJoCo's
+  /// formulation.
+  double rest_min_impedance = 0.9;
   /// The penetration a rest-stabilised contact settles at (its spring acts on depth minus
   /// this): kept above zero so that a resting contact does not flicker out of detection.
   double rest_penetration = 1e-5;  ///< m
@@ -82,12 +103,18 @@ struct SolverOptions {
 /// Scratch space of the solvers, sized by ContactWorkspace (one struct per solver).
 struct ConvexScratch {
   MatrixX H;                 ///< nv x nv Newton matrix M + J^T D J, factorised in place
+  Eigen::Matrix<double, 3, Eigen::Dynamic> HJ;  ///< 3 x 2 nv: Hy_k J_k of one contact
   VectorX v, g, dir, Mdir, y, dy, tmp;  ///< nv or 3 max_contacts
   VectorX lambda;            ///< 3 max_contacts
   VectorX R, c_ref;          ///< 3 max_contacts: regulariser and reference velocity per row
   VectorX S;                 ///< 3 max_contacts: R_n^-1/2, R_t^-1/2, mu sqrt(R_t / R_n) per contact
   VectorX mu;                ///< max_contacts: friction coefficient used this step
   std::vector<Matrix3> Hy;   ///< max_contacts: cone Hessians in contact velocity space
+  /// max_contacts: the line search's coefficients of each contact (solver_convex.cpp)
+  struct Line {
+    double zn, dzn, uu, uv, vv, mut;
+  };
+  std::vector<Line> line;
   int facets = 0;            ///< 0: elliptic cone; else the pyramid's edges
   /// Block structure of H over the kinematic trees (M is block diagonal over them): tree t has
   /// the dofs [block_begin[t], block_begin[t + 1]); pattern (nb x nb) marks the blocks of the
@@ -122,10 +149,18 @@ struct ContactWorkspace {
   std::vector<ContactPoint> contacts;  ///< copy of the step's contacts (capacity max_contacts)
   int iterations = 0;      ///< of the last solve
   double residual = 0.0;   ///< of the last solve, solver-specific measure
+  /// Per sinew joint (body): MuJoCo's body_invweight0[translation], the mean of the diagonal of
+  /// J_c M^-1 J_c^T for the body's centre of mass at the reference configuration (0 for the
+  /// world). Computed at the neutral configuration by the constructor;
+  /// set_reference_configuration changes it (the simulator uses the scene's q_ref).
+  std::vector<double> body_weight;
   // ---- filled by assemble ----
+  const Model* model = nullptr;  ///< the Model of the last assemble
   const Data* data = nullptr;  ///< the Data of the last assemble (Convex uses data.M)
+  bool delassus_ready = false;  ///< MinvJt and A hold this step's M^-1 J^T and J M^-1 J^T
   std::vector<int> dofs;   ///< per contact k: its supporting dofs (of both bodies) at [2 nv k, ...)
   std::vector<int> ndofs;  ///< per contact: how many
+  std::vector<double> Jc;  ///< per contact k: J_k on those dofs, 3 x ndofs column-major at [6 nv k, ...)
   std::vector<int> tree_a, tree_b;        ///< root joint of each body's tree (0: the world)
   std::vector<int> block_a, block_b;      ///< index of that tree among the model's trees (-1: world)
   VectorX v_free;                         ///< nv
@@ -139,8 +174,8 @@ struct ContactWorkspace {
   LemkeScratch lemke;
 };
 
-/// Fills J, MinvJt, A, c and c_free for the contacts (data must hold the joint Jacobians at q,
-/// data.M and its factor at q) and the warm start lambda (the last step's impulse of the
+/// Fills J, c and c_free for the contacts (data must hold the joint Jacobians at q, data.M
+/// and its factor at q; both must outlive the solve) and the warm start lambda (the last step's impulse of the
 /// nearest contact of the same geom pair, zero for new contacts). Returns TooManyContacts (and
 /// leaves nc = 0) when they do not fit.
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
@@ -148,6 +183,14 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
 /// Same with v = v_free (see the top of this file: not for the convex solver).
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
                      ConstVectorRef v_free, double dt, ContactWorkspace& ws) noexcept;
+
+/// Forms MinvJt = M^-1 J^T and A = J M^-1 J^T of the assembled contacts (block sparse: A_kl is
+/// zero unless contacts k and l touch the same tree) and sets delassus_ready. The LCP solvers
+/// call it when delassus_ready is false; a caller that fills A itself sets delassus_ready.
+void compute_delassus(ContactWorkspace& ws) noexcept;
+
+/// Recomputes ws.body_weight at the configuration q (MuJoCo computes it at qpos0).
+void set_reference_configuration(const Model& model, ConstVectorRef q, ContactWorkspace& ws);
 
 /// Solves the assembled problem with the chosen solver; fills ws.lambda and ws.dv.
 SolveStatus solve(const SolverOptions& options, ContactWorkspace& ws) noexcept;

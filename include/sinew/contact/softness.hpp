@@ -7,19 +7,23 @@
 //   time-constant form (solref > 0):  B = 2 / (d_max tau),  K = 1 / (d_max^2 tau^2 zeta^2),
 //                                     tau clamped to >= 2 dt (MuJoCo's refsafe)
 //   stiffness form (solref < 0):      B = -damping / d_max,  K = -stiffness / d_max^2
-// and the regulariser R = (1 - d) / d A_nn, so that one contact on its own moves as
+// and the regulariser R = (1 - d) / d w, w the contact's scale (SolverOptions::exact_regularizer):
+// by default MuJoCo's diagApprox, the sum of the two bodies' inverse weights at the reference
+// configuration (ContactWorkspace::body_weight: 1 / mass for a free body), else A_nn. One
+// contact on its own with A_nn = w moves as
 //   a = d a_ref + (1 - d) a0 = -d B c - d^2 K r + (1 - d) a0          (a0: unconstrained)
 // (MuJoCo documentation, "Computation: soft constraints"; Todorov 2014).
 //
-// Physical units. Take a constant impedance d (solimp d_min = d_max = d) and a contact of
-// effective mass m = 1 / A_nn (a body of mass M resting on n symmetric contacts: m = M / n for
-// the corners of a box). Then the motion above is a = (1 - d) (a0 - (k / m) r - (c / m) c_n),
-// the physical spring-damper m a = m a0 - k r - c c_n with every acceleration scaled by (1 - d),
-// if d^2 K = (1 - d) k / m and d B = (1 - d) c / m, i.e. in the stiffness form
+// Physical units. Take a constant impedance d (solimp d_min = d_max = d) and the contact mass
+// m = 1 / w. In the stiffness form
 //   solref = (-(1 - d) k / m, -(1 - d) c / m),   solimp = (d, d, ...)
-// The static deflection under a load F is then exactly F / k (a resting box of mass M on four
-// contacts of stiffness k / 4 sinks M g / k), and the contact's natural frequency is
-// sqrt((1 - d) k / m): 0.5 % below the spring's at the default d = 0.01.
+// the reference spring is d^2 K r = (1 - d) k r / m, and at rest (c = 0, contact acceleration 0)
+// the soft constraint's force f = R^-1 a_ref satisfies R f = -d K r: f = -k r. The static
+// deflection under a load F is exactly F / k, whatever the number of contacts sharing a body:
+// a box of mass M resting on four corners of stiffness k / 4 (m = M, its free body's weight)
+// sinks M g / k. In motion, for a contact with A_nn = w, the contact is the spring-damper
+// m a = m a0 - k r - c c_n with every acceleration scaled by (1 - d): its natural frequency is
+// sqrt((1 - d) k / m), 0.5 % below the spring's at the default d = 0.01.
 #include "sinew/contact/types.hpp"
 
 namespace sinew::contact {
@@ -34,8 +38,8 @@ struct ReferenceGains {
 };
 ReferenceGains reference_gains(const Softness& s, double dt) noexcept;
 
-/// Softness of a contact behaving as a spring k (N/m) and damper c (N s/m) on an effective mass
-/// m (kg), with the constant impedance d (see the top of this file). Throws ArgumentError for
+/// Softness of a contact behaving as a spring k (N/m) and damper c (N s/m) on the contact mass
+/// m = 1 / w (kg; the body's mass for a free body on the ground, 1 / body_weight for a link), with the constant impedance d (see the top of this file). Throws ArgumentError for
 /// k <= 0, c < 0, m <= 0 or d outside (0, 1).
 Softness softness_from_spring(double k, double c, double m, double d = 0.01);
 /// Same from the penetration under a given load (k = load / penetration) and a damping ratio

@@ -98,6 +98,9 @@ struct Scene {
   std::vector<int> body_frames;
   SimOptions options;
   VectorX q0, v0;  ///< initial state
+  /// Reference configuration of the convex solver's contact weights (ContactWorkspace::
+  /// body_weight; MuJoCo's qpos0, where it computes body_invweight0). Empty: the neutral one.
+  VectorX q_ref;
   std::vector<std::string> warnings;  ///< ignored features of the description
 
   int find_geom(const std::string& name) const;  ///< -1 when absent
