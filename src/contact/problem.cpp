@@ -133,6 +133,8 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
   convex.pattern.assign(nb * nb, 0);
   pgs.target = pgs.c = VectorX::Zero(m);
   pgs.mu_s = pgs.mu_k = VectorX::Zero(max_contacts_);
+  pgs.nbr.assign(static_cast<std::size_t>(max_contacts_) * max_contacts_, 0);
+  pgs.nbr_begin.assign(static_cast<std::size_t>(max_contacts_) + 1, 0);
   const int nl = std::min(max_contacts_, kLemkeMaxContacts) * kLemkeVarsPerContact;
   lemke.max_vars = nl;
   lemke.M = MatrixX::Zero(nl, nl);
@@ -234,10 +236,7 @@ void compute_delassus(ContactWorkspace& ws) noexcept {
   for (int k = 0; k < nc; ++k) {
     const int* dk = ws.dofs.data() + 2 * ws.nv * k;
     for (int l = k; l < nc; ++l) {
-      const int ta = ws.tree_a[l], tb = ws.tree_b[l];
-      const bool shared = (ws.tree_a[k] != 0 && (ws.tree_a[k] == ta || ws.tree_a[k] == tb)) ||
-                          (ws.tree_b[k] != 0 && (ws.tree_b[k] == ta || ws.tree_b[k] == tb));
-      if (!shared) continue;
+      if (!detail::share_tree(ws, k, l)) continue;
       Matrix3 Akl = Matrix3::Zero();
       for (int i = 0; i < ws.ndofs[k]; ++i) {
         const int d = dk[i];

@@ -13,6 +13,12 @@ inline Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> compact_rows(c
   return {ws.Jc.data() + 6 * ws.nv * k, 3, ws.ndofs[k]};
 }
 
+/// Whether contacts k and l touch a common kinematic tree (else their block of A is zero).
+inline bool share_tree(const ContactWorkspace& ws, int k, int l) {
+  const int a = ws.tree_a[k], b = ws.tree_b[k];
+  return (a != 0 && (a == ws.tree_a[l] || a == ws.tree_b[l])) || (b != 0 && (b == ws.tree_a[l] || b == ws.tree_b[l]));
+}
+
 /// J_k x (3 rows of contact k).
 inline Vector3 rows_times(const ContactWorkspace& ws, int k, const VectorX& x) {
   const int* d = ws.dofs.data() + 2 * ws.nv * k;

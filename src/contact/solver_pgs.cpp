@@ -9,7 +9,8 @@
 //            projected on the mu_kinetic disk (sliding). At a fixed point a sliding contact has
 //            c_t parallel to -lambda_t (maximal dissipation) and a sticking one c_t = 0.
 // target = erp (depth - slop) / dt or -e c_n- (restitution); see rows.hpp normal_target.
-// Sweeps until the largest velocity change of a sweep, |delta lambda_k| A_kk, is below the
+// A contact's update changes the velocities of the contacts that share a tree with it only (A is
+// block sparse), so a sweep costs O(contacts x neighbours). Sweeps until the largest velocity change of a sweep, |delta lambda_k| A_kk, is below the
 // tolerance (Converged) or max_sweeps (MaxIterations). Warm-started by assemble (unless the
 // warm start is worse than zero impulses).
 #include <cmath>
@@ -30,6 +31,16 @@ SolveStatus solve_pgs(const SolverOptions& options, ContactWorkspace& ws) noexce
   }
   auto A = ws.A.topLeftCorner(m, m);
   auto lambda = ws.lambda.head(m);
+  // neighbours: the contacts whose A block with k can be nonzero (they share a tree with k);
+  // all of them when the caller filled A (no assembled model)
+  const bool dense = ws.model == nullptr;
+  int nn = 0;
+  for (int k = 0; k < nc; ++k) {
+    s.nbr_begin[k] = nn;
+    for (int l = 0; l < nc; ++l)
+      if (dense || l == k || detail::share_tree(ws, k, l)) s.nbr[nn++] = l;
+  }
+  s.nbr_begin[nc] = nn;
   s.c.head(m).noalias() = A * lambda;
   s.c.head(m) += ws.c_free.head(m);
   // keep the warm start only if it is better than lambda = 0 for the LCP's quadratic
@@ -67,7 +78,10 @@ SolveStatus solve_pgs(const SolverOptions& options, ContactWorkspace& ws) noexce
       const Vector3 delta = l - old;
       if (delta.isZero(0.0)) continue;
       lambda.segment<3>(r) = l;
-      s.c.head(m).noalias() += A.middleCols<3>(r) * delta;
+      for (int i = s.nbr_begin[k]; i < s.nbr_begin[k + 1]; ++i) {
+        const int l = s.nbr[i];
+        s.c.segment<3>(3 * l).noalias() += A.block<3, 3>(3 * l, r) * delta;
+      }
       change = std::max(change, delta.cwiseAbs().maxCoeff() * Ann);
     }
     ws.residual = change;

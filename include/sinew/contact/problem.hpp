@@ -126,6 +126,7 @@ struct PgsScratch {
   VectorX target;            ///< 3 max_contacts: normal velocity target per contact (row 3k)
   VectorX c;                 ///< 3 max_contacts: c_free + A lambda during the sweeps
   VectorX mu_s, mu_k;        ///< max_contacts
+  std::vector<int> nbr, nbr_begin;  ///< per contact k: the contacts sharing a tree with it, nbr[nbr_begin[k] ...)
 };
 struct LemkeScratch {
   int max_vars = 0;          ///< LCP size capacity: 6 per contact (Pyramid4) for up to 48 contacts
