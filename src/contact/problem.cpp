@@ -8,6 +8,9 @@
 // is nonzero only on k's supporting dofs, so each block costs 9 |dofs(k)| products.
 #include "sinew/contact/problem.hpp"
 
+#include <algorithm>
+#include <functional>
+
 #include "rows.hpp"
 #include "sinew/dynamics/cholesky.hpp"
 #include "sinew/dynamics/crba.hpp"
@@ -70,18 +73,6 @@ void add_body_rows(const Model& model, const Data& data, int body, const Vector3
   }
 }
 
-// x = M^-1 x on the dofs [b, e) of one kinematic tree, x zero outside it (M is block diagonal
-// over trees): the loops of solve_mass_matrix (dynamics/cholesky.cpp) restricted to the tree.
-void solve_tree(const Data& data, int b, int e, double* x) {
-  const MatrixX& U = data.Ltdl;
-  const std::vector<int>& lambda = data.dof_parent;
-  for (int k = e - 1; k >= b; --k)
-    for (int i = lambda[k]; i >= 0; i = lambda[i]) x[i] -= U(i, k) * x[k];
-  for (int k = b; k < e; ++k) x[k] /= U(k, k);
-  for (int k = b; k < e; ++k)
-    for (int i = lambda[k]; i >= 0; i = lambda[i]) x[k] -= U(i, k) * x[i];
-}
-
 // The last step's impulse of the nearest contact with the same geom pair (zero if none).
 Vector3 warm_start(const ContactWorkspace& ws, const ContactPoint& c) {
   Vector3 best = Vector3::Zero();
@@ -101,7 +92,6 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
     : nv(model.nv),
       max_contacts(max_contacts_),
       J(MatrixX::Zero(3 * max_contacts_, model.nv)),
-      MinvJt(MatrixX::Zero(model.nv, 3 * max_contacts_)),
       A(MatrixX::Zero(3 * max_contacts_, 3 * max_contacts_)),
       c(VectorX::Zero(3 * max_contacts_)),
       c_free(VectorX::Zero(3 * max_contacts_)),
@@ -111,6 +101,8 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
       dofs(2 * model.nv * max_contacts_, 0),
       ndofs(max_contacts_, 0),
       Jc(6 * static_cast<std::size_t>(model.nv) * max_contacts_, 0.0),
+      Y(3 * static_cast<std::size_t>(model.nv) * max_contacts_, 0.0),
+      order(2 * static_cast<std::size_t>(model.nv), 0),
       tree_a(max_contacts_, 0),
       tree_b(max_contacts_, 0),
       block_a(max_contacts_, -1),
@@ -213,34 +205,44 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
   return SolveStatus::Converged;
 }
 
+// A = J M^-1 J^T with M = U^T D U (data.Ltdl: U unit upper triangular over the tree, D its
+// diagonal): A = Y^T D^-1 Y, Y = U^-T J^T. The solve with U^T runs from the leaves to the root,
+// so a column supported on the contact bodies' root paths P stays on P (Featherstone 2008,
+// section 6.5; MuJoCo's backsubM2): per contact, O(|P| depth), and A_kl sums over P_k only.
 void compute_delassus(ContactWorkspace& ws) noexcept {
   if (ws.delassus_ready) return;
   ws.delassus_ready = true;
-  const int nc = ws.nc, m = 3 * nc;
+  const int nc = ws.nc, m = 3 * nc, nv = ws.nv;
   if (nc == 0 || ws.model == nullptr || ws.data == nullptr) return;
-  const Model& model = *ws.model;
   const Data& data = *ws.data;
-  auto Y = ws.MinvJt.leftCols(m);
-  Y.setZero();
+  const MatrixX& U = data.Ltdl;
+  std::fill(ws.Y.begin(), ws.Y.begin() + static_cast<std::ptrdiff_t>(3) * nv * nc, 0.0);
   for (int k = 0; k < nc; ++k) {
-    const int* dk = ws.dofs.data() + 2 * ws.nv * k;
-    for (int i = 0; i < ws.ndofs[k]; ++i) Y.block<1, 3>(dk[i], 3 * k) = ws.J.block<3, 1>(3 * k, dk[i]).transpose();
-    for (int t = 0; t < 2; ++t) {  // each tree the contact touches, once
-      const int tree = t == 0 ? ws.tree_a[k] : ws.tree_b[k];
-      if (tree == 0 || (t == 1 && tree == ws.tree_a[k])) continue;
-      const int b = model.joints[tree].idx_v, e = data.dof_subtree_end[b];
-      for (int r = 3 * k; r < 3 * k + 3; ++r) solve_tree(data, b, e, Y.col(r).data());
+    const int n = ws.ndofs[k];
+    const int* dk = ws.dofs.data() + 2 * nv * k;
+    int* order = ws.order.data();
+    for (int i = 0; i < n; ++i) order[i] = dk[i];
+    std::sort(order, order + n, std::greater<int>());  // leaves first
+    double* y = ws.Y.data() + 3 * nv * k;
+    const double* jc = ws.Jc.data() + 6 * nv * k;
+    for (int i = 0; i < n; ++i) Eigen::Map<Vector3>(y + 3 * dk[i]) = Eigen::Map<const Vector3>(jc + 3 * i);
+    for (int i = 0; i < n; ++i) {
+      const int d = order[i];
+      const Vector3 yd = Eigen::Map<const Vector3>(y + 3 * d);
+      for (int a = data.dof_parent[d]; a >= 0; a = data.dof_parent[a]) Eigen::Map<Vector3>(y + 3 * a) -= U(a, d) * yd;
     }
   }
   ws.A.topLeftCorner(m, m).setZero();
   for (int k = 0; k < nc; ++k) {
-    const int* dk = ws.dofs.data() + 2 * ws.nv * k;
+    const int* dk = ws.dofs.data() + 2 * nv * k;
+    const double* yk = ws.Y.data() + 3 * nv * k;
     for (int l = k; l < nc; ++l) {
       if (!detail::share_tree(ws, k, l)) continue;
+      const double* yl = ws.Y.data() + 3 * nv * l;
       Matrix3 Akl = Matrix3::Zero();
       for (int i = 0; i < ws.ndofs[k]; ++i) {
         const int d = dk[i];
-        Akl.noalias() += ws.J.block<3, 1>(3 * k, d) * ws.MinvJt.block<1, 3>(d, 3 * l);
+        Akl.noalias() += Eigen::Map<const Vector3>(yk + 3 * d) * (Eigen::Map<const Vector3>(yl + 3 * d).transpose() / U(d, d));
       }
       ws.A.block<3, 3>(3 * k, 3 * l) = Akl;
       if (l != k) ws.A.block<3, 3>(3 * l, 3 * k) = Akl.transpose();

@@ -35,15 +35,10 @@ inline void add_rows_transpose(const ContactWorkspace& ws, int k, const Vector3&
   for (int i = 0; i < ws.ndofs[k]; ++i) out[d[i]] += Eigen::Map<const Vector3>(j + 3 * i).dot(f);
 }
 
-/// ws.dv = M^-1 J^T lambda for the nc contacts (with MinvJt if it was formed, else one solve
-/// with the factor of M in ws.data).
+/// ws.dv = M^-1 J^T lambda for the nc contacts (one solve with the factor of M in ws.data).
 inline void impulse_to_velocity(ContactWorkspace& ws) {
-  const int m = 3 * ws.nc;
-  if (ws.delassus_ready || ws.data == nullptr) {
-    ws.dv.noalias() = ws.MinvJt.leftCols(m) * ws.lambda.head(m);
-    return;
-  }
   ws.dv.setZero();
+  if (ws.data == nullptr) return;  // A given by the caller: no velocities
   for (int k = 0; k < ws.nc; ++k) add_rows_transpose(ws, k, ws.lambda.segment<3>(3 * k), ws.dv);
   solve_mass_matrix(*ws.data, ws.dv);
 }

@@ -163,7 +163,8 @@ TEST(ContactSolvers, ConvexSolutionIsTheDualOptimum) {
   }
   EXPECT_GT(active, 2);
   // and v+ = v_free + M^-1 J^T lambda
-  EXPECT_LT((dv - ws.MinvJt.leftCols(m) * ws.lambda.head(m)).norm(), 1e-14);
+  const VectorX dv_dense = sim.data.M.ldlt().solve(ws.J.topRows(m).transpose() * ws.lambda.head(m));
+  EXPECT_LT((dv - dv_dense).norm(), 1e-12 * (1.0 + dv_dense.norm()));
   EXPECT_LE(ws.iterations, 20);
 }
 
@@ -190,7 +191,6 @@ TEST(ContactSolvers, LemkeAndPgsAgreeOnRandomLcps) {
     for (ContactWorkspace* ws : {&a, &b}) {
       ws->A.topLeftCorner(3 * nc, 3 * nc) = A;
       ws->c_free.head(3 * nc) = cf;
-      ws->MinvJt.setZero();
     }
     SolverOptions pgs;
     pgs.type = SolverType::PGS, pgs.tolerance = 1e-14, pgs.max_sweeps = 200000;

@@ -141,7 +141,6 @@ struct ContactWorkspace {
   int nc = 0;              ///< contacts of the current step
   double dt = 0.0;
   MatrixX J;               ///< 3 max_contacts x nv; the first 3 nc rows are used
-  MatrixX MinvJt;          ///< nv x 3 max_contacts: M^-1 J^T
   MatrixX A;               ///< 3 max_contacts square: Delassus operator J M^-1 J^T
   VectorX c;               ///< J v, the contact velocity at the start of the step
   VectorX c_free;          ///< J v_free
@@ -158,10 +157,12 @@ struct ContactWorkspace {
   // ---- filled by assemble ----
   const Model* model = nullptr;  ///< the Model of the last assemble
   const Data* data = nullptr;  ///< the Data of the last assemble (Convex uses data.M)
-  bool delassus_ready = false;  ///< MinvJt and A hold this step's M^-1 J^T and J M^-1 J^T
+  bool delassus_ready = false;  ///< A holds this step's J M^-1 J^T (compute_delassus)
   std::vector<int> dofs;   ///< per contact k: its supporting dofs (of both bodies) at [2 nv k, ...)
   std::vector<int> ndofs;  ///< per contact: how many
   std::vector<double> Jc;  ///< per contact k: J_k on those dofs, 3 x ndofs column-major at [6 nv k, ...)
+  std::vector<double> Y;   ///< per contact k: U^-T J_k^T (compute_delassus), 3 x nv column-major at [3 nv k, ...)
+  std::vector<int> order;  ///< 2 nv: scratch
   std::vector<int> tree_a, tree_b;        ///< root joint of each body's tree (0: the world)
   std::vector<int> block_a, block_b;      ///< index of that tree among the model's trees (-1: world)
   VectorX v_free;                         ///< nv
@@ -185,7 +186,7 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
                      ConstVectorRef v_free, double dt, ContactWorkspace& ws) noexcept;
 
-/// Forms MinvJt = M^-1 J^T and A = J M^-1 J^T of the assembled contacts (block sparse: A_kl is
+/// Forms A = J M^-1 J^T of the assembled contacts (block sparse: A_kl is
 /// zero unless contacts k and l touch the same tree) and sets delassus_ready. The LCP solvers
 /// call it when delassus_ready is false; a caller that fills A itself sets delassus_ready.
 void compute_delassus(ContactWorkspace& ws) noexcept;
