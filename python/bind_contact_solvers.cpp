@@ -97,7 +97,8 @@ void bind_contact_solvers(py::module_& m) {
       .def_readwrite("max_correction_velocity", &SolverOptions::max_correction_velocity)
       .def_readwrite("restitution_threshold", &SolverOptions::restitution_threshold)
       .def_readwrite("sor", &SolverOptions::sor)
-      .def_readwrite("max_sweeps", &SolverOptions::max_sweeps);
+      .def_readwrite("max_sweeps", &SolverOptions::max_sweeps)
+      .def_readwrite("pgs_tolerance", &SolverOptions::pgs_tolerance);
   c.def("lemke", [](const MatrixX& M, const VectorX& q) {
     if (M.rows() != q.size() || M.cols() != q.size())
       throw ArgumentError("lemke: M must be n x n with n = len(q) = " + std::to_string(q.size()));

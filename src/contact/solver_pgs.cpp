@@ -10,8 +10,8 @@
 //            c_t parallel to -lambda_t (maximal dissipation) and a sticking one c_t = 0.
 // target = erp (depth - slop) / dt or -e c_n- (restitution); see rows.hpp normal_target.
 // A contact's update changes the velocities of the contacts that share a tree with it only (A is
-// block sparse), so a sweep costs O(contacts x neighbours). Sweeps until the largest velocity change of a sweep, |delta lambda_k| A_kk, is below the
-// tolerance (Converged) or max_sweeps (MaxIterations). Warm-started by assemble (unless the
+// block sparse), so a sweep costs O(contacts x neighbours). Sweeps until the largest velocity
+// change of a sweep, |delta lambda_k| A_kk, is below SolverOptions::pgs_tolerance (Converged) or max_sweeps (MaxIterations). Warm-started by assemble (unless the
 // warm start is worse than zero impulses).
 #include <cmath>
 
@@ -85,7 +85,7 @@ SolveStatus solve_pgs(const SolverOptions& options, ContactWorkspace& ws) noexce
       change = std::max(change, delta.cwiseAbs().maxCoeff() * Ann);
     }
     ws.residual = change;
-    if (change <= options.tolerance) {
+    if (change <= options.pgs_tolerance) {
       status = SolveStatus::Converged;
       ++sweep;
       break;

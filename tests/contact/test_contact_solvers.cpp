@@ -121,7 +121,7 @@ TEST(ContactSolvers, PgsSolutionIsComplementary) {
   SolverOptions o;
   o.type = SolverType::PGS;
   o.max_sweeps = 100000;
-  o.tolerance = 1e-13;
+  o.pgs_tolerance = 1e-13;
   Sim sim = tumbling(o);
   prepare(sim);
   ASSERT_EQ(solve(o, sim.ws), SolveStatus::Converged);
@@ -193,7 +193,7 @@ TEST(ContactSolvers, LemkeAndPgsAgreeOnRandomLcps) {
       ws->c_free.head(3 * nc) = cf;
     }
     SolverOptions pgs;
-    pgs.type = SolverType::PGS, pgs.tolerance = 1e-14, pgs.max_sweeps = 200000;
+    pgs.type = SolverType::PGS, pgs.pgs_tolerance = 1e-14, pgs.max_sweeps = 200000;
     SolverOptions lemke;
     lemke.type = SolverType::Lemke;
     ASSERT_EQ(solve(pgs, a), SolveStatus::Converged) << trial;

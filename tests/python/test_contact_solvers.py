@@ -82,7 +82,7 @@ def test_pgs_and_lemke_agree_on_frictionless_contacts():
     A = G @ G.T / (3 * nc) + 0.05 * np.eye(3 * nc)
     c_free = rng.normal(size=3 * nc)
     opts = c.SolverOptions()
-    opts.tolerance = 1e-14
+    opts.pgs_tolerance = 1e-14
     opts.max_sweeps = 200000
     a = c.solve_delassus(A, c_free, np.zeros(nc), np.zeros(nc), "pgs", opts)
     b = c.solve_delassus(A, c_free, np.zeros(nc), np.zeros(nc), "lemke")

@@ -47,7 +47,7 @@ struct SolverOptions {
                                        ///< Convex: elliptic (default) or soft pyramid edges (use
                                        ///< Pyramid4, MuJoCo's; solver_convex.cpp); PGS: elliptic
   int max_iterations = 100;            ///< Newton iterations (Convex); Lemke: 10 n pivots at most
-  double tolerance = 1e-10;
+  double tolerance = 1e-10;            ///< Convex: Newton's scaled gradient; Lemke: the check (PGS: pgs_tolerance)
   // ---- Convex ----
   /// Ratio of the normal to the friction regulariser, R_t = R_n / impratio (MuJoCo's impratio,
   /// default 1 there). Soft friction creeps at v = R_t f_t / b when it should stick (SCENARIOS.md
@@ -98,6 +98,11 @@ struct SolverOptions {
   double restitution_threshold = 0.05;  ///< m/s
   double sor = 1.0;                     ///< PGS over-relaxation factor in (0, 2)
   int max_sweeps = 2000;                ///< PGS: Gauss-Seidel sweeps at most
+  /// PGS stops when a sweep changes no contact velocity by more than this (m/s). Gauss-Seidel
+  /// converges linearly: an impact into a pile of boxes needs ~1000 sweeps to reach 1e-10 and
+  /// ~40 for 1e-8 (pile10 mean over 10 s: 114 sweeps at 1e-10, 42 at 1e-8, 17 at 1e-7). 1e-8 m/s
+  /// leaves the sliding and incline scenarios exact to the time discretisation.
+  double pgs_tolerance = 1e-8;
 };
 
 /// Scratch space of the solvers, sized by ContactWorkspace (one struct per solver).
