@@ -132,6 +132,9 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
   lemke.M = MatrixX::Zero(nl, nl);
   lemke.q = lemke.z = lemke.shift = VectorX::Zero(nl);
   lemke.lcp = LemkeWorkspace(nl);
+  lemke.tree_root.assign(static_cast<std::size_t>(model.njoints()), 0);
+  lemke.key.assign(max_contacts_, 0), lemke.placed.assign(max_contacts_, 0), lemke.perm.assign(max_contacts_, 0);
+  lemke.island_begin.assign(static_cast<std::size_t>(max_contacts_) + 1, 0);
   set_reference_configuration(model, neutral(model), *this);
 }
 

@@ -28,6 +28,56 @@ int facets(ConeType c) {
   }
 }
 
+// Groups the contacts into islands, the sets connected through the trees they touch (A couples
+// no two islands, so the LCP splits into one per island): s.perm lists the contacts island by
+// island, island i is s.perm[s.island_begin[i] ... s.island_begin[i + 1]). Returns the count.
+int islands(const ContactWorkspace& ws, LemkeScratch& s) {
+  const int nc = ws.nc;
+  const bool dense = ws.model == nullptr || s.tree_root.empty();  // A given by the caller: one island
+  const auto find = [&](int x) {
+    while (s.tree_root[x] != x) x = s.tree_root[x] = s.tree_root[s.tree_root[x]];
+    return x;
+  };
+  if (!dense) {
+    for (std::size_t j = 0; j < s.tree_root.size(); ++j) s.tree_root[j] = static_cast<int>(j);
+    for (int k = 0; k < nc; ++k)
+      if (ws.tree_a[k] != 0 && ws.tree_b[k] != 0) s.tree_root[find(ws.tree_a[k])] = find(ws.tree_b[k]);
+  }
+  for (int k = 0; k < nc; ++k) s.key[k] = dense ? 0 : find(ws.tree_a[k] != 0 ? ws.tree_a[k] : ws.tree_b[k]), s.placed[k] = 0;
+  int np = 0, ni = 0;
+  for (int k = 0; k < nc; ++k) {
+    if (s.placed[k]) continue;
+    s.island_begin[ni++] = np;
+    for (int l = k; l < nc; ++l)
+      if (!s.placed[l] && s.key[l] == s.key[k]) s.perm[np++] = l, s.placed[l] = 1;
+  }
+  s.island_begin[ni] = np;
+  return ni;
+}
+
+// Lemke on one island's LCP (M, q, z: its diagonal block and segments). Degenerate paths (M is
+// only copositive, and degenerate for redundant contacts) can end on a false ray, cycle or take
+// a wrong pivot in floating point. The attempts, until one gives a verified solution: e = 1
+// without, then with the shift; then covering vectors pseudo-random in [1, 2) from a fixed seed
+// (deterministic), alternately without and with it.
+SolveStatus lemke_island(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
+                         const Eigen::Ref<const VectorX>& shift_n, int max_pivots, LemkeWorkspace& lcp, int& pivots) {
+  const int n = static_cast<int>(q.size());
+  const auto none = lcp.cover.head(0);
+  SolveStatus status = lemke(M, q, z, lcp, max_pivots, none, none);
+  pivots += lcp.pivots;
+  std::uint64_t seed = 0x5eed;
+  for (int attempt = 1; attempt < 8 && status != SolveStatus::Converged; ++attempt) {
+    if (attempt >= 2)
+      for (int i = 0; i < n; ++i) lcp.cover[i] = 1.0 + uniform01(seed);
+    const auto cover = attempt >= 2 ? lcp.cover.head(n) : none;
+    const auto shift = attempt % 2 == 1 ? shift_n : none;
+    status = lemke(M, q, z, lcp, max_pivots, cover, shift);
+    pivots += lcp.pivots;
+  }
+  return status;
+}
+
 }  // namespace
 
 SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noexcept {
@@ -35,6 +85,7 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
   const int N = facets(options.cone), nk = N + 2, nc = ws.nc, n = nc * nk;
   if (n > s.max_vars) return SolveStatus::TooManyContacts;
   compute_delassus(ws);
+  const int ni = islands(ws, s);
   // G (3 x (N + 1)): (lambda_n, beta) -> (lambda_n, lambda_t1, lambda_t2)
   Eigen::Matrix<double, 3, 17> G = Eigen::Matrix<double, 3, 17>::Zero();
   G(0, 0) = 1.0;
@@ -44,47 +95,44 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
   }
   const auto Gk = G.leftCols(N + 1);
   Eigen::Matrix<double, 3, 17> AG;
-  auto M = s.M.topLeftCorner(n, n);
-  M.setZero();
+  auto M = s.M.topLeftCorner(n, n);  // only the islands' diagonal blocks are formed and read
+  for (int isl = 0; isl < ni; ++isl) {
+    const int b = s.island_begin[isl] * nk, len = (s.island_begin[isl + 1] - s.island_begin[isl]) * nk;
+    M.block(b, b, len, len).setZero();
+  }
   // A contact set with more contacts than the bodies have dofs (a box on four corners) makes
   // A singular and the LCP degenerate. Lemke pivots with a compliance eps on the (lambda_n,
   // beta) rows, 1e-10 of A's largest diagonal entry, which makes that block positive definite;
   // the final basis's solution is recomputed without it when that basis allows (lcp.hpp).
+  // Rows and columns are in island order: position i holds contact s.perm[i].
   const double eps = 1e-10 * ws.A.diagonal().head(3 * nc).maxCoeff();
-  for (int k = 0; k < nc; ++k) {
-    for (int l = 0; l < nc; ++l) {
-      const Matrix3 Akl = ws.A.block<3, 3>(3 * k, 3 * l);
-      if (Akl.isZero(0.0)) continue;
-      AG.leftCols(N + 1).noalias() = Akl.lazyProduct(Gk);
-      M.block(k * nk, l * nk, N + 1, N + 1).noalias() = Gk.transpose().lazyProduct(AG.leftCols(N + 1));
+  for (int isl = 0; isl < ni; ++isl) {
+    for (int i = s.island_begin[isl]; i < s.island_begin[isl + 1]; ++i) {
+      const int k = s.perm[i];
+      for (int j = s.island_begin[isl]; j < s.island_begin[isl + 1]; ++j) {
+        const Matrix3 Akl = ws.A.block<3, 3>(3 * k, 3 * s.perm[j]);
+        if (Akl.isZero(0.0)) continue;
+        AG.leftCols(N + 1).noalias() = Akl.lazyProduct(Gk);
+        M.block(i * nk, j * nk, N + 1, N + 1).noalias() = Gk.transpose().lazyProduct(AG.leftCols(N + 1));
+      }
+      const int g = i * nk + N + 1;
+      for (int r = 0; r < N; ++r) M(i * nk + 1 + r, g) = 1.0, M(g, i * nk + 1 + r) = -1.0;
+      M(g, i * nk) = detail::friction_coefficient(ws, k);
+      s.shift.segment(i * nk, N + 1).setConstant(eps);
+      s.shift[i * nk + N + 1] = 0.0;
+      auto q = s.q.segment(i * nk, nk);
+      const Vector3 cf = ws.c_free.segment<3>(3 * k);
+      q[0] = cf[0] - detail::normal_target(options, ws, k);
+      q.segment(1, N).noalias() = G.block(1, 1, 2, N).transpose().lazyProduct(cf.tail<2>());
+      q[N + 1] = 0.0;
     }
-    const int g = k * nk + N + 1;
-    for (int i = 0; i < N; ++i) M(k * nk + 1 + i, g) = 1.0, M(g, k * nk + 1 + i) = -1.0;
-    M(g, k * nk) = detail::friction_coefficient(ws, k);
-    s.shift.segment(k * nk, N + 1).setConstant(eps);
-    s.shift[k * nk + N + 1] = 0.0;
-    auto q = s.q.segment(k * nk, nk);
-    const Vector3 cf = ws.c_free.segment<3>(3 * k);
-    q[0] = cf[0] - detail::normal_target(options, ws, k);
-    q.segment(1, N).noalias() = G.block(1, 1, 2, N).transpose().lazyProduct(cf.tail<2>());
-    q[N + 1] = 0.0;
   }
-  // Degenerate paths (M is only copositive, and degenerate for redundant contacts) can end on a
-  // false ray, cycle or take a wrong pivot in floating point. The attempts, until one gives a
-  // verified solution: e = 1 without, then with the shift; then covering vectors pseudo-random
-  // in [1, 2) from a fixed seed (deterministic), alternately without and with it.
-  const int max_pivots = std::max(10 * n, options.max_iterations);
-  const auto none = s.lcp.cover.head(0);
-  SolveStatus status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots, none, none);
-  int pivots = s.lcp.pivots;
-  std::uint64_t seed = 0x5eed;
-  for (int attempt = 1; attempt < 8 && status != SolveStatus::Converged; ++attempt) {
-    if (attempt >= 2)
-      for (int i = 0; i < n; ++i) s.lcp.cover[i] = 1.0 + uniform01(seed);
-    const auto cover = attempt >= 2 ? s.lcp.cover.head(n) : none;
-    const auto shift = attempt % 2 == 1 ? s.shift.head(n) : none;
-    status = lemke(M, s.q.head(n), s.z.head(n), s.lcp, max_pivots, cover, shift);
-    pivots += s.lcp.pivots;
+  int pivots = 0;
+  SolveStatus status = SolveStatus::Converged;
+  for (int isl = 0; isl < ni && status == SolveStatus::Converged; ++isl) {
+    const int b = s.island_begin[isl] * nk, len = (s.island_begin[isl + 1] - s.island_begin[isl]) * nk;
+    status = lemke_island(M.block(b, b, len, len), s.q.segment(b, len), s.z.segment(b, len), s.shift.segment(b, len),
+                          std::max(10 * len, options.max_iterations), s.lcp, pivots);
   }
   if (status != SolveStatus::Converged) {
     // no verified pivoting solution: projected Gauss-Seidel instead, reported as not exact
@@ -93,10 +141,14 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
     return pgs == SolveStatus::NumericalFailure ? pgs : SolveStatus::MaxIterations;
   }
   ws.iterations = pivots;
-  for (int k = 0; k < nc; ++k) ws.lambda.segment<3>(3 * k).noalias() = Gk.lazyProduct(s.z.segment(k * nk, N + 1));
+  for (int i = 0; i < nc; ++i) ws.lambda.segment<3>(3 * s.perm[i]).noalias() = Gk.lazyProduct(s.z.segment(i * nk, N + 1));
   // residual: largest complementarity product of the LCP
   double res = 0.0;
-  for (int i = 0; i < n; ++i) res = std::max(res, std::abs(s.z[i] * (M.row(i).dot(s.z.head(n)) + s.q[i])));
+  for (int isl = 0; isl < ni; ++isl) {
+    const int b = s.island_begin[isl] * nk, len = (s.island_begin[isl + 1] - s.island_begin[isl]) * nk;
+    for (int i = b; i < b + len; ++i)
+      res = std::max(res, std::abs(s.z[i] * (M.row(i).segment(b, len).dot(s.z.segment(b, len)) + s.q[i])));
+  }
   ws.residual = res;
   detail::impulse_to_velocity(ws);
   return status;

@@ -138,6 +138,8 @@ struct LemkeScratch {
   MatrixX M;                 ///< the LCP matrix (w = M z + q)
   VectorX q, z, shift;
   LemkeWorkspace lcp;
+  /// islands (solver_lemke.cpp): union-find over the joints, contacts in island order
+  std::vector<int> tree_root, key, placed, perm, island_begin;
 };
 
 struct ContactWorkspace {
