@@ -73,6 +73,28 @@ bool basic_solution(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const V
   return true;
 }
 
+// The final tableau's own solution (z of the basic rows, the right-hand side), accepted when it
+// solves the LCP of M itself to 1e-11 of |q| (w >= 0, z >= 0, w_i z_i = 0): the O(n^2) check
+// that spares the O(n^3) recomputation of basic_solution on well-conditioned paths.
+bool tableau_solution(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
+                      const LemkeWorkspace& ws) {
+  const int n = static_cast<int>(q.size()), rhs = 2 * n + 1;
+  const double tol = 1e-11 * (1.0 + q.lpNorm<Eigen::Infinity>());
+  z.setZero();
+  for (int i = 0; i < n; ++i) {
+    const int b = ws.basis[i];
+    if (b < n || b >= 2 * n) continue;
+    const double v = ws.T(i, rhs);
+    if (!(v >= -tol)) return false;
+    z[b - n] = std::max(0.0, v);
+  }
+  for (int i = 0; i < n; ++i) {
+    const double w = M.row(i).dot(z) + q[i];
+    if (w < -tol || std::abs(w) * z[i] > tol * (1.0 + z[i])) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const VectorX>& q, Eigen::Ref<VectorX> z,
@@ -135,8 +157,10 @@ SolveStatus lemke(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<const Vec
     ws.basis[row] = entering;
     if (leaving == z0) break;
   }
-  // The tableau has accumulated the round-off of every pivot: recompute the final basis's
-  // solution, from M itself first (the shift only steered the path), and check it.
+  // The tableau has accumulated the round-off of every pivot: keep its solution if it checks,
+  // else recompute the final basis's solution, from M itself first (the shift only steered the
+  // path), and check it.
+  if (tableau_solution(M, q, z, ws)) return SolveStatus::Converged;
   if (shift.size() && basic_solution(M, ws.cover.head(0), q, z, ws)) return SolveStatus::Converged;
   if (basic_solution(M, shift, q, z, ws)) return SolveStatus::Converged;
   z.setZero();
