@@ -273,6 +273,30 @@ TEST(Softness, RestingBodySinksLoadOverStiffness) {
   EXPECT_NEAR(sc.half - sim.position(0).z(), 2e-3, 2e-5);
 }
 
+TEST(ContactSolvers, ConvexRegulariserScale) {
+  // R_n = (1 - d) / d w with w the bodies' inverse weights (MuJoCo's diagApprox; a free cube:
+  // 1 / mass, world 0) by default, and w = A_nn with exact_regularizer; R_t = R_n / impratio.
+  for (const bool exact : {false, true}) {
+    SolverOptions o;
+    o.exact_regularizer = exact;
+    Sim sim = tumbling(o);
+    prepare(sim);
+    ContactWorkspace& ws = sim.ws;
+    ASSERT_EQ(solve(o, ws), SolveStatus::Converged);
+    EXPECT_EQ(ws.delassus_ready, exact);  // the default never forms A
+    EXPECT_NEAR(ws.body_weight[1], 1.0 / sim.scene.mass, 1e-12);
+    EXPECT_EQ(ws.body_weight[0], 0.0);
+    compute_delassus(ws);
+    for (int k = 0; k < ws.nc; ++k) {
+      const ContactPoint& cp = ws.contacts[k];
+      const double d = impedance(cp.softness, -cp.depth);
+      const double w = exact ? ws.A(3 * k, 3 * k) : ws.body_weight[cp.body_a] + ws.body_weight[cp.body_b];
+      EXPECT_NEAR(ws.convex.R[3 * k], (1 - d) / d * w, 1e-12 * ws.convex.R[3 * k]) << k;
+      EXPECT_NEAR(ws.convex.R[3 * k + 1], ws.convex.R[3 * k] / o.impratio, 1e-12 * ws.convex.R[3 * k]);
+    }
+  }
+}
+
 TEST(ContactSolvers, AssembleAndSolveDoNotAllocate) {
   for (const SolverType type : {SolverType::Convex, SolverType::PGS, SolverType::Lemke}) {
     SolverOptions o;
