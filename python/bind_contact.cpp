@@ -15,7 +15,7 @@ py::dict contact_dict(const ContactPoint& c) {
   py::dict d;
   d["geom_a"] = c.geom_a, d["geom_b"] = c.geom_b, d["body_a"] = c.body_a, d["body_b"] = c.body_b;
   d["position"] = Vector3(c.position), d["normal"] = Vector3(c.normal), d["frame"] = Matrix3(c.frame);
-  d["depth"] = c.depth, d["mu_static"] = c.mu_static, d["mu_kinetic"] = c.mu_kinetic, d["restitution"] = c.restitution;
+  d["depth"] = c.depth, d["margin"] = c.margin, d["mu_static"] = c.mu_static, d["mu_kinetic"] = c.mu_kinetic, d["restitution"] = c.restitution;
   return d;
 }
 
@@ -73,7 +73,8 @@ void bind_contact(py::module_& m) {
       .def_readwrite("material", &Geom::material)
       .def_readwrite("contype", &Geom::contype)
       .def_readwrite("conaffinity", &Geom::conaffinity)
-      .def_readwrite("margin", &Geom::margin);
+      .def_readwrite("margin", &Geom::margin)
+      .def_readwrite("gap", &Geom::gap);
   py::class_<CollisionWorld>(c, "CollisionWorld")
       .def(py::init<std::vector<Geom>, std::vector<ConvexMesh>, int>(), py::arg("geoms"), py::arg("meshes") = std::vector<ConvexMesh>{},
            py::arg("max_contacts") = 256)

@@ -68,6 +68,9 @@ CollisionWorld::CollisionWorld(std::vector<Geom> geoms, std::vector<ConvexMesh> 
     if (g.shape == Shape::Convex && (g.mesh < 0 || g.mesh >= static_cast<int>(meshes_.size())))
       throw ArgumentError("CollisionWorld: " + geom_label(g, i) + ": mesh index " + std::to_string(g.mesh) + " is not one of the " + std::to_string(meshes_.size()) + " meshes");
     if (!(g.margin >= 0.0)) throw ArgumentError("CollisionWorld: " + geom_label(g, i) + ": margin must be >= 0");
+    if (!(g.gap >= 0.0 && g.gap <= g.margin))
+      throw ArgumentError("CollisionWorld: " + geom_label(g, i) + ": gap must be in [0, margin] (got gap " + std::to_string(g.gap) +
+                          ", margin " + std::to_string(g.margin) + ")");
     max_body_ = std::max(max_body_, g.body);
     radius_.push_back(bounding_radius_of(g, meshes_));
     (g.shape == Shape::Plane ? planes_ : movable_).push_back(static_cast<int>(i));
@@ -249,6 +252,7 @@ int CollisionWorld::narrow(int i, int j, std::span<ContactPoint> out, int n, int
     ContactPoint& c = out[static_cast<std::size_t>(n++)];
     c.geom_a = i, c.geom_b = j, c.body_a = ga.body, c.body_b = gb.body;
     c.position = m.pos[k], c.normal = m.normal, c.frame = F, c.depth = m.depth[k];
+    c.margin = std::max(ga.margin, gb.margin) - std::max(ga.gap, gb.gap);
     c.mu_static = std::max(ma.mu_static, mb.mu_static);
     c.mu_kinetic = std::max(ma.mu_kinetic, mb.mu_kinetic);
     c.restitution = std::max(ma.restitution, mb.restitution);

@@ -57,8 +57,9 @@ inline double friction_coefficient(const ContactWorkspace& ws, int k) {
 ///   speed -c_n- (at the start of the step) exceeds restitution_threshold.
 inline double normal_target(const SolverOptions& o, const ContactWorkspace& ws, int k) {
   const ContactPoint& cp = ws.contacts[k];
-  double t = cp.depth > o.slop ? std::min(o.erp * (cp.depth - o.slop) / ws.dt, o.max_correction_velocity)
-                               : (cp.depth < 0.0 ? cp.depth / ws.dt : 0.0);
+  const double depth = cp.depth + cp.margin;  // the contact surface sits at a gap of `margin`
+  double t = depth > o.slop ? std::min(o.erp * (depth - o.slop) / ws.dt, o.max_correction_velocity)
+                            : (depth < 0.0 ? depth / ws.dt : 0.0);
   const double cn = ws.c[3 * k];
   if (cp.restitution > 0.0 && -cn > o.restitution_threshold) t = std::max(t, -cp.restitution * cn);
   return t;

@@ -17,7 +17,7 @@
 // sums of soft edge inequalities instead (pyramid_eval).
 //
 // Per contact (MuJoCo's parameters, contact/softness.hpp):
-//   c_ref = c + dt a_ref,  a_ref_n = -B c_n - K d(r) r (r = -depth),
+//   c_ref = c + dt a_ref,  a_ref_n = -B c_n - K d(r) r (r = -(depth + margin), MuJoCo's pos - margin),
 //   a_ref_t = -max(B |c_t|, min(|c_t| / dt, mu lambda_n,prev w / dt)) c_t / |c_t|
 // MuJoCo's friction reference is -B c_t: below |c_t| = mu g / B (5 cm/s at solref 0.02) it asks
 // for less than Coulomb's deceleration, so the end of a slide decays exponentially (MuJoCo's
@@ -120,7 +120,7 @@ void prepare(const SolverOptions& o, ContactWorkspace& ws) {
   for (int k = 0; k < ws.nc; ++k) {
     const ContactPoint& cp = ws.contacts[k];
     const Vector3 c = ws.c.segment<3>(3 * k);
-    const double r = -cp.depth;
+    const double r = -(cp.depth + cp.margin);  // MuJoCo: distance - includemargin
     const double d = impedance(cp.softness, r);
     const ReferenceGains g = reference_gains(cp.softness, ws.dt);
     const double w = regularizer_scale(o, ws, k);

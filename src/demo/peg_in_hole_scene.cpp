@@ -52,7 +52,7 @@ sim::Scene make_scene(const PegInHoleConfig& c, Vector3* true_hole) {
   s.geoms.push_back(ground);
   contact::Geom p = box("peg", Vector3::Zero(), Vector3(kPegHalf, kPegHalf, kPegHalfLength), m.frames[peg].parent_joint);
   p.placement = m.frames[peg].placement;
-  p.margin = 5e-4;
+  p.margin = p.gap = 5e-4;  // reported within 0.5 mm, acting at contact (see peg_in_hole.hpp)
   s.geoms.push_back(p);
   const double h = kPegHalf + c.clearance, H = c.block_height, wall = 0.5 * (kBlockHalf - h), mid = 0.5 * (kBlockHalf + h);
   s.geoms.push_back(box("block_px", hole + Vector3(mid, 0, 0.5 * H), Vector3(wall, kBlockHalf, 0.5 * H)));

@@ -199,6 +199,7 @@ struct Converter {
       geom.contype = static_cast<std::uint32_t>(m->geom_contype[g]);
       geom.conaffinity = static_cast<std::uint32_t>(m->geom_conaffinity[g]);
       geom.margin = m->geom_margin[g];
+      geom.gap = m->geom_gap[g];
       geom.priority = m->geom_priority[g];
       geom.solmix = m->geom_solmix[g];
       if (m->geom_condim[g] != 3) warn(element + ": condim " + std::to_string(m->geom_condim[g]) + " treated as 3");

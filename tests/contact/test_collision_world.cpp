@@ -154,6 +154,9 @@ TEST(CollisionWorld, ParentFilterSkipsJointsWithoutGeoms) {
   EXPECT_THROW(CollisionWorld(model, {bad}, {}, 8), ArgumentError);
   EXPECT_THROW(CollisionWorld({box(-1, 1, 1)}, {}, 8), ArgumentError);
   EXPECT_THROW(CollisionWorld({make_geom(Shape::Convex, Vector3::Zero(), 3)}, {}, 8), ArgumentError);
+  Geom wide = box(0.1, 0.1, 0.1);
+  wide.margin = 1e-3, wide.gap = 2e-3;  // gap beyond the margin
+  EXPECT_THROW(CollisionWorld({wide}, {}, 8), ArgumentError);
   // detect through Data: the box of joint 1 at q's position sits on the plane
   Data data(model);
   VectorX q = neutral(model);

@@ -356,6 +356,36 @@ TEST_P(RestingBox, StaysPut) {
 }
 INSTANTIATE_TEST_SUITE_P(Solvers, RestingBox, kAllSolvers, solver_name);
 
+// MuJoCo's margin and gap: a contact is reported within `margin` and acts at a gap of
+// margin - gap (its impedance and reference use distance - margin). The resting box with a 2 mm
+// margin floats about 2 mm above the floor, as in MuJoCo on the same file (the convex solver to
+// 2e-5 m of MuJoCo's height; the hard solvers at margin within their 1e-5 slop); with gap = margin
+// it rests on the floor again.
+class RestingMargin : public testing::TestWithParam<SolverType> {};
+TEST_P(RestingMargin, FloatsAtTheMargin) {
+  for (const double gap : {0.0, 2e-3}) {
+    const double margin = 2e-3;
+    Scene s = scene_for("resting_box.xml", GetParam());
+    for (contact::Geom& g : s.geoms) g.margin = margin, g.gap = gap;
+    SinewRunner r(std::move(s));
+    MujocoRunner mj(kScenes + "resting_box.xml", [&](mjModel* m) {
+      for (int g = 0; g < m->ngeom; ++g) m->geom_margin[g] = margin, m->geom_gap[g] = gap;
+    });
+    for (int k = 0; k < 3000; ++k) r.step(), mj.step();
+    const double z = r.body(0).p.z(), z_mj = mj.body(0).p.z();
+    std::printf("[ %s ] margin %.0e gap %.0e: box z - 0.05 = %.4e (MuJoCo %.4e)\n", contact::solver_type_name(GetParam()),
+                margin, gap, z - 0.05, z_mj - 0.05);
+    const double lift = margin - gap;  // the contact surface's offset
+    if (GetParam() == SolverType::Convex) {
+      EXPECT_NEAR(z, z_mj, 2e-5) << "gap " << gap;
+    } else {
+      EXPECT_NEAR(z - 0.05, lift, 2e-5) << "gap " << gap;
+    }
+    EXPECT_NEAR(z_mj - 0.05, lift, 5e-5);
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Solvers, RestingMargin, kAllSolvers, solver_name);
+
 class Stack5 : public testing::TestWithParam<SolverType> {};
 TEST_P(Stack5, Holds) {
   SinewRunner r(scene_for("stack5.xml", GetParam()));

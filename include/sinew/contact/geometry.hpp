@@ -32,6 +32,9 @@ struct Geom {
   Material material;
   std::uint32_t contype = 1, conaffinity = 1;  ///< a pair collides if (ta & cb) || (tb & ca)
   double margin = 0.0;     ///< contacts are reported while the gap is below this
+  /// MuJoCo's gap: of the margin, the outer `gap` only reports the contact; the solvers' contact
+  /// surface is at margin - gap (ContactPoint::margin). gap = margin: detection only.
+  double gap = 0.0;
   double solmix = 1.0;     ///< weight of this geom's softness in a pair's average (MuJoCo's solmix)
   /// MuJoCo's geom priority: in a pair of different priorities the higher one's material
   /// (friction, restitution, softness) is used as it is, instead of the mix.

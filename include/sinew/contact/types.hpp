@@ -43,6 +43,10 @@ struct ContactPoint {
   Vector3 normal = Vector3::UnitZ();   ///< world frame, unit, from a to b
   Matrix3 frame = Matrix3::Identity(); ///< columns: normal, tangent1, tangent2
   double depth = 0.0;                  ///< penetration (> 0) or gap (< 0)
+  /// MuJoCo's includemargin, the pair's margin - gap (max of each over the two geoms): every
+  /// solver treats the contact as touching at a gap of `margin`, i.e. acts on depth + margin
+  /// (MuJoCo: distance - margin in the impedance and the reference).
+  double margin = 0.0;
   double mu_static = 0.5, mu_kinetic = 0.5, restitution = 0.0;  ///< combined pair values
   Softness softness;                                           ///< combined pair values
 };
