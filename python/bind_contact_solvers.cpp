@@ -94,6 +94,7 @@ void bind_contact_solvers(py::module_& m) {
       .def_readwrite("rest_penetration", &SolverOptions::rest_penetration)
       .def_readwrite("rest_min_impedance", &SolverOptions::rest_min_impedance)
       .def_readwrite("exact_regularizer", &SolverOptions::exact_regularizer)
+      .def_readwrite("joint_friction", &SolverOptions::joint_friction)
       .def_readwrite("erp", &SolverOptions::erp)
       .def_readwrite("slop", &SolverOptions::slop)
       .def_readwrite("max_correction_velocity", &SolverOptions::max_correction_velocity)

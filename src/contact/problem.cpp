@@ -116,6 +116,12 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
   convex.v = convex.g = convex.dir = convex.Mdir = convex.tmp = VectorX::Zero(n);
   convex.y = convex.dy = convex.lambda = convex.R = convex.c_ref = convex.S = VectorX::Zero(m);
   convex.mu = VectorX::Zero(max_contacts_);
+  for (int d = 0; d < model.nv; ++d)
+    if (model.friction.size() == model.nv && model.friction[d] > 0.0) friction_dofs.push_back(d);
+  const auto nf = static_cast<Eigen::Index>(friction_dofs.size());
+  friction_torque = friction_weight = friction_lambda = friction_v = VectorX::Zero(nf);
+  for (Eigen::Index i = 0; i < nf; ++i) friction_torque[i] = model.friction[friction_dofs[static_cast<std::size_t>(i)]];
+  convex.fR = convex.fref = convex.fy = convex.fdy = convex.flambda = VectorX::Zero(nf);
   convex.Hy.assign(max_contacts_, Matrix3::Zero());
   convex.line.assign(max_contacts_, ConvexScratch::Line{});
   for (int j = 1; j < model.njoints(); ++j)  // the trees: joints hanging from the world
@@ -161,6 +167,15 @@ void set_reference_configuration(const Model& model, ConstVectorRef q, ContactWo
     solve_mass_matrix_columns(data, X);
     ws.body_weight[b] = (Jc.transpose() * X).trace() / 3.0;
   }
+  // dof_invweight0: (M^-1)_dd, averaged over the translations and over the rotations of a
+  // free-flyer (and over a spherical joint's three), as MuJoCo
+  const MatrixX Minv = data.M.inverse();
+  VectorX w = Minv.diagonal();
+  for (int j = 1; j < model.njoints(); ++j) {
+    const JointModel& jm = model.joints[j];
+    for (int b = 0; b + 2 < jm.nv; b += 3) w.segment<3>(jm.idx_v + b).setConstant(w.segment<3>(jm.idx_v + b).mean());
+  }
+  for (std::size_t i = 0; i < ws.friction_dofs.size(); ++i) ws.friction_weight[static_cast<Eigen::Index>(i)] = w[ws.friction_dofs[i]];
 }
 
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
@@ -200,6 +215,7 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
   }
   ws.nc = nc;
   ws.dv = v;  // scratch: the pre-step velocity as a VectorX
+  for (std::size_t i = 0; i < ws.friction_dofs.size(); ++i) ws.friction_v[static_cast<Eigen::Index>(i)] = ws.dv[ws.friction_dofs[i]];
   for (int k = 0; k < nc; ++k) {
     ws.c_free.segment<3>(3 * k) = detail::rows_times(ws, k, ws.v_free);
     ws.c.segment<3>(3 * k) = detail::rows_times(ws, k, ws.dv);
@@ -259,7 +275,7 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
 }
 
 SolveStatus solve(const SolverOptions& options, ContactWorkspace& ws) noexcept {
-  if (ws.nc == 0) {
+  if (ws.nc == 0 && !(options.type == SolverType::Convex && options.joint_friction && !ws.friction_dofs.empty())) {
     ws.dv.setZero();
     ws.iterations = 0;
     ws.residual = 0.0;

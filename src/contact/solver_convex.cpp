@@ -144,6 +144,27 @@ void prepare(const SolverOptions& o, ContactWorkspace& ws) {
     if (rest) ref.tail<2>() += Rt * lp.tail<2>();
     s.c_ref.segment<3>(3 * k) = ref;
   }
+  // joint friction rows (SolverOptions::joint_friction): MuJoCo's frictionloss constraint, K = 0,
+  // at the default softness and its impedance at r = 0
+  const Softness soft{};
+  const double d = impedance(soft, 0.0), B = reference_gains(soft, ws.dt).damping;
+  for (Eigen::Index i = 0; i < s.fR.size(); ++i) {
+    const double v = ws.friction_v[i];
+    s.fR[i] = std::max((1.0 - d) / d * ws.friction_weight[i], 1e-12);
+    s.fref[i] = v - ws.dt * B * v;
+    if (std::abs(v) < o.rest_velocity && d >= o.rest_min_impedance) s.fref[i] += s.fR[i] * ws.friction_lambda[i];
+  }
+}
+
+// One friction row: impulse in [-F, F] with regulariser R, y = v_d - reference;
+// l(y) = y^2 / (2 R) for |y| <= R F (sticking), F |y| - R F^2 / 2 beyond (sliding); dl/dy = -lambda.
+double friction_row(double y, double R, double F, double& lambda) {
+  if (std::abs(y) <= R * F) {
+    lambda = -y / R;
+    return 0.5 * y * y / R;
+  }
+  lambda = y > 0.0 ? -F : F;
+  return F * std::abs(y) - 0.5 * R * F * F;
 }
 
 // out = M x, M block diagonal over the trees.
@@ -168,6 +189,11 @@ double evaluate(ContactWorkspace& ws, const VectorX& v, bool hessian) {
     f += cone_eval(y, s.S.segment<3>(3 * k), s.mu[k], s.facets, lam, hessian ? &s.Hy[k] : nullptr);
     s.lambda.segment<3>(3 * k) = lam;
   }
+  if (s.rows_friction)
+    for (Eigen::Index i = 0; i < s.fR.size(); ++i) {
+      s.fy[i] = v[ws.friction_dofs[static_cast<std::size_t>(i)]] - s.fref[i];
+      f += friction_row(s.fy[i], s.fR[i], ws.friction_torque[i] * ws.dt, s.flambda[i]);
+    }
   return f;
 }
 
@@ -209,6 +235,12 @@ double line_search(ContactWorkspace& ws, double a, double b) {
   const double d0 = std::abs(a);
   for (int it = 0; it < 60; ++it) {
     double d1 = a + alpha * b, d2 = b;
+    if (s.rows_friction)
+      for (Eigen::Index i = 0; i < s.fR.size(); ++i) {
+        const double y = s.fy[i] + alpha * s.fdy[i], R = s.fR[i], F = ws.friction_torque[i] * ws.dt;
+        if (std::abs(y) <= R * F) d1 += y * s.fdy[i] / R, d2 += s.fdy[i] * s.fdy[i] / R;
+        else d1 += (y > 0.0 ? F : -F) * s.fdy[i];
+      }
     if (s.facets == 0) {
       for (int k = 0; k < ws.nc; ++k) line_terms(lc[k], alpha, d1, d2);
     } else {
@@ -275,6 +307,12 @@ void newton_matrix(ConvexScratch& s, const ContactWorkspace& ws, const MatrixX& 
       for (int i = 0; i < n; ++i)
         if (d[i] >= d[j]) s.H(d[i], d[j]) += Jk.col(i).dot(HJk.col(j));
   }
+  if (s.rows_friction)
+    for (Eigen::Index i = 0; i < s.fR.size(); ++i)
+      if (std::abs(s.fy[i]) <= s.fR[i] * ws.friction_torque[i] * ws.dt) {
+        const int dof = ws.friction_dofs[static_cast<std::size_t>(i)];
+        s.H(dof, dof) += 1.0 / s.fR[i];
+      }
 }
 
 // Cholesky factor of s.H in place over the tree blocks of the pattern (the lower blocks receive
@@ -331,6 +369,7 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
   const MatrixX& M = ws.data->M;
   s.facets = options.cone == ConeType::Pyramid4 ? 4 : options.cone == ConeType::Pyramid8 ? 8
            : options.cone == ConeType::Pyramid16 ? 16 : 0;
+  s.rows_friction = options.joint_friction && s.fR.size() > 0;
   prepare(options, ws);
   // start from the better of v_free and the warm start v_free + M^-1 J^T lambda_prev
   s.v = ws.v_free;
@@ -350,6 +389,8 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
     s.tmp = s.v - ws.v_free;
     mass_times(s, M, s.tmp, s.g);
     for (int k = 0; k < ws.nc; ++k) detail::add_rows_transpose(ws, k, -s.lambda.segment<3>(3 * k), s.g);
+    if (s.rows_friction)
+      for (Eigen::Index i = 0; i < s.fR.size(); ++i) s.g[ws.friction_dofs[static_cast<std::size_t>(i)]] -= s.flambda[i];
     ws.residual = s.g.lpNorm<Eigen::Infinity>() / scale;
     if (ws.residual <= options.tolerance) {
       status = SolveStatus::Converged;
@@ -361,6 +402,8 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
     block_solve(s, s.dir);
     mass_times(s, M, s.dir, s.Mdir);
     for (int k = 0; k < ws.nc; ++k) s.dy.segment<3>(3 * k) = detail::rows_times(ws, k, s.dir);
+    if (s.rows_friction)
+      for (Eigen::Index i = 0; i < s.fR.size(); ++i) s.fdy[i] = s.dir[ws.friction_dofs[static_cast<std::size_t>(i)]];
     const double a = s.Mdir.dot(s.v - ws.v_free), b = s.Mdir.dot(s.dir);
     const double alpha = line_search(ws, a, b);
     s.v += alpha * s.dir;
@@ -369,7 +412,8 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
   }
   ws.iterations = it;
   ws.lambda.head(3 * ws.nc) = s.lambda.head(3 * ws.nc);
-  detail::impulse_to_velocity(ws);
+  if (s.rows_friction) ws.friction_lambda = s.flambda;
+  ws.dv = s.v - ws.v_free;  // the primal solution: M^-1 (J^T lambda + friction impulses) at the optimum
   return status;
 }
 

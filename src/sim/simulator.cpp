@@ -43,6 +43,12 @@ Simulator::Simulator(Scene scene)
   const Model& m = scene_.model;
   for (const auto& [a, b] : scene_.excluded_bodies) world_.exclude_body_pair(a, b);
   if (scene_.q_ref.size() == m.nq) contact::set_reference_configuration(m, scene_.q_ref, ws_);
+#ifdef SINEW_SIM_HAVE_SOLVERS
+  // joint dry friction as constraints of the convex solver (SolverOptions::joint_friction)
+  const contact::SolverOptions& so = scene_.options.solver;
+  solver_friction_ = scene_.options.integrator == Integrator::Euler && so.type == contact::SolverType::Convex &&
+                     so.joint_friction && !ws_.friction_dofs.empty();
+#endif
   if (scene_.options.contacts)
     for (int i = 0; i < world_.ngeoms() && !collide_; ++i)
       for (int j = i + 1; j < world_.ngeoms() && !collide_; ++j) collide_ = world_.may_collide(i, j);
@@ -125,7 +131,7 @@ void Simulator::applied_forces(ConstVectorRef q, ConstVectorRef v) noexcept {
   const double vs = o.friction_smoothing;
   for (int i = 0; i < m.nv; ++i) {
     const double fc = m.friction[i];
-    if (fc == 0.0) continue;
+    if (fc == 0.0 || solver_friction_) continue;  // else the convex solver's friction rows
     const double th = std::tanh(v[i] / vs);
     f_[i] -= fc * th;
     D_[i] += fc / vs * (1.0 - th * th);
@@ -208,7 +214,7 @@ Status Simulator::step_euler() noexcept {
     total_contacts_ += nc_;
     for (int k = 0; k < nc_; ++k) max_penetration_ = std::max(max_penetration_, contacts_[static_cast<std::size_t>(k)].depth);
   }
-  if (nc_ > 0) {
+  if (nc_ > 0 || solver_friction_) {
 #ifdef SINEW_SIM_HAVE_SOLVERS
     const std::span<const contact::ContactPoint> cs(contacts_.data(), static_cast<std::size_t>(nc_));
     contact::SolveStatus st = contact::assemble(m, data_, cs, v_, v_free_, dt, ws_);

@@ -92,3 +92,11 @@ def test_pgs_and_lemke_agree_on_frictionless_contacts():
         c.solve_delassus(A, c_free, np.zeros(nc), np.zeros(nc), "convex")
     with pytest.raises(ValueError, match="unknown contact solver"):
         c.solve_delassus(A, c_free, np.zeros(nc), np.zeros(nc), "dantzig")
+
+
+def test_solver_options_expose_the_convex_and_pgs_settings():
+    o = c.SolverOptions()
+    assert o.impratio == 10.0 and o.rest_min_impedance == 0.9 and o.pgs_tolerance == 1e-8
+    assert o.joint_friction and not o.exact_regularizer
+    o.exact_regularizer, o.joint_friction = True, False
+    assert o.exact_regularizer and not o.joint_friction

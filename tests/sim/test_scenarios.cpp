@@ -8,6 +8,7 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
 
 #include "sinew/sim/mjcf.hpp"
@@ -460,6 +461,63 @@ TEST_P(Go2Standing, StandsOnFourFeet) {
   EXPECT_LT(sim.v().norm(), std::max(1e-2, 3 * mj_speed));  // at rest as much as MuJoCo is
 }
 INSTANTIATE_TEST_SUITE_P(Solvers, Go2Standing, kAllSolvers, solver_name);
+
+}  // namespace
+}  // namespace sinew::sim
+
+namespace sinew::sim {
+namespace {
+
+// Joint dry friction (MJCF frictionloss) with the convex solver is MuJoCo's friction-loss
+// constraint: a 1 kg pendulum (l = 0.5 m, frictionloss 0.5 Nm) released at 0.6 rad swings down
+// and sticks where gravity's torque falls below the friction. With MuJoCo's model exactly
+// (rest_velocity = 0) the angle follows MuJoCo's to 1e-6 rad over 3 s; at the defaults (rest
+// stabilisation) the stuck joint holds still, where MuJoCo's soft friction creeps and the LCP
+// solvers' smoothed law tanh(v / v_s) creeps faster.
+TEST(JointFriction, ConvexIsMujocosFrictionLoss) {
+  const std::string path = testing::TempDir() + "sinew_frictionloss.xml";
+  std::ofstream(path) << R"(<mujoco model="frictionloss">
+  <option timestep="0.001"/>
+  <worldbody>
+    <body name="arm">
+      <joint name="hinge" type="hinge" axis="0 1 0" frictionloss="0.5"/>
+      <geom type="sphere" size="0.05" pos="0 0 -0.5" mass="1" contype="0" conaffinity="0"/>
+    </body>
+  </worldbody>
+  <keyframe><key name="start" qpos="0.6"/></keyframe>
+</mujoco>)";
+  MujocoRunner mj(path);
+  mj_resetDataKeyframe(mj.m, mj.d, 0);
+  const auto run = [&](SolverType type, double rest_velocity, std::vector<double>& q) {
+    Scene s = load_mjcf(path);
+    s.apply_keyframe("start");
+    s.options.solver.type = type;
+    s.options.solver.rest_velocity = rest_velocity;
+    Simulator sim(s);
+    for (int k = 0; k < 3000; ++k) {
+      EXPECT_EQ(sim.step(), Status::Running);
+      q.push_back(sim.q()[0]);
+    }
+    return std::abs(sim.v()[0]);
+  };
+  std::vector<double> q_exact, q_rest, q_pgs, q_mj;
+  run(SolverType::Convex, 0.0, q_exact);
+  const double v_rest = run(SolverType::Convex, 1e-2, q_rest), v_pgs = run(SolverType::PGS, 1e-2, q_pgs);
+  double err = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    mj.step();
+    q_mj.push_back(mj.d->qpos[0]);
+    err = std::max(err, std::abs(q_exact[static_cast<std::size_t>(k)] - q_mj.back()));
+  }
+  const double creep_mj = std::abs(mj.d->qvel[0]);
+  std::printf("[ frictionloss ] stuck at %.4f rad (MuJoCo %.4f), max |q - q_mujoco| %.1e; end |v|: convex %.1e, "
+              "MuJoCo %.1e, PGS (tanh law) %.1e\n", q_rest.back(), q_mj.back(), err, v_rest, creep_mj, v_pgs);
+  EXPECT_LT(err, 1e-6);
+  EXPECT_GT(std::abs(q_mj.front() - q_mj.back()), 0.1);     // it swung
+  EXPECT_LT(4.905 * std::abs(std::sin(q_rest.back())), 0.5);  // stuck where gravity is below the friction
+  EXPECT_LT(v_rest, 1e-9);
+  EXPECT_GT(v_pgs, 10 * v_rest);
+}
 
 }  // namespace
 }  // namespace sinew::sim

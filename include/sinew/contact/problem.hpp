@@ -64,6 +64,14 @@ struct SolverOptions {
   /// softness of a contact does not change with the configuration, and no Delassus operator
   /// is formed. true: w = A_nn, the exact normal inverse inertia at the contact this step.
   bool exact_regularizer = false;
+  /// Joint dry friction (Model::friction, MJCF frictionloss) as MuJoCo's friction-loss
+  /// constraints in the same convex problem: a row v_d per such dof with |impulse| <= f dt,
+  /// R = (1 - d) / d (M^-1)_dd at the reference configuration (MuJoCo's dof_invweight0), MuJoCo's
+  /// default softness, and the rest stabilisation of the contacts. A joint loaded below its
+  /// friction then holds still, where a smooth tanh(v / v_s) law creeps at v_s atanh(tau / f).
+  /// The simulator leaves Model::friction to the solver when this is set and the solver is
+  /// Convex (the LCP solvers keep the simulator's smoothed law).
+  bool joint_friction = true;
   /// Rest stabilisation. MuJoCo's soft contact leaks a fraction (1 - d) of the unconstrained
   /// acceleration, so a resting body sinks until the reference spring carries the leak, and the
   /// loads of a stack add up (MuJoCo elliptic: 3.7 mm at the top of five boxes, SCENARIOS.md 4).
@@ -114,6 +122,8 @@ struct ConvexScratch {
   VectorX R, c_ref;          ///< 3 max_contacts: regulariser and reference velocity per row
   VectorX S;                 ///< 3 max_contacts: R_n^-1/2, R_t^-1/2, mu sqrt(R_t / R_n) per contact
   VectorX mu;                ///< max_contacts: friction coefficient used this step
+  VectorX fR, fref, fy, fdy, flambda;  ///< joint friction rows: R, reference, y, dy, impulse
+  bool rows_friction = false;          ///< this solve has joint friction rows
   std::vector<Matrix3> Hy;   ///< max_contacts: cone Hessians in contact velocity space
   /// max_contacts: the line search's coefficients of each contact (solver_convex.cpp)
   struct Line {
@@ -161,6 +171,12 @@ struct ContactWorkspace {
   /// world). Computed at the neutral configuration by the constructor;
   /// set_reference_configuration changes it (the simulator uses the scene's q_ref).
   std::vector<double> body_weight;
+  /// Joint friction rows (SolverOptions::joint_friction): the dofs with Model::friction > 0,
+  /// their friction torque, inverse weight (M^-1)_dd at the reference configuration, and last
+  /// step's impulse (warm start and rest stabilisation).
+  std::vector<int> friction_dofs;
+  VectorX friction_torque, friction_weight, friction_lambda;
+  VectorX friction_v;  ///< the friction dofs' velocity at the start of the step (assemble)
   // ---- filled by assemble ----
   const Model* model = nullptr;  ///< the Model of the last assemble
   const Data* data = nullptr;  ///< the Data of the last assemble (Convex uses data.M)

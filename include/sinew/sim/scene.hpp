@@ -69,6 +69,8 @@ struct SimOptions {
   int max_contacts = 64;             ///< contact capacity; more in one step stops the run
   bool contacts = true;              ///< collision detection on (MJCF <flag contact="disable"/> turns it off)
   /// Joint Coulomb friction (Model::friction, MJCF frictionloss) as tau_c tanh(v / v_s).
+  /// Used by the LCP solvers and the contact-free integrators; the convex solver takes the
+  /// friction as MuJoCo's frictionloss constraints instead (SolverOptions::joint_friction).
   double friction_smoothing = 1e-2;  ///< v_s (rad/s or m/s)
   /// Soft joint limits (Model position limits of 1-dof joints, MJCF limited joints): past a
   /// limit the joint gets the MuJoCo-style reference acceleration a = -b v - k r (r the

@@ -108,6 +108,7 @@ class Simulator {
   Scene scene_;
   Data data_;
   contact::CollisionWorld world_;
+  bool solver_friction_ = false;  ///< Model::friction solved as the convex solver's rows (no tanh law)
   contact::ContactWorkspace ws_;
   std::vector<contact::ContactPoint> contacts_;
   bool collide_ = false;
