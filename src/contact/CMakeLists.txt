@@ -12,5 +12,5 @@ install(TARGETS sinew_contact EXPORT sinewTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # contact problem and solvers (assemble, convex soft contact, PGS, Lemke) and the softness mapping
-target_sources(sinew_contact PRIVATE problem.cpp solver_convex.cpp solver_pgs.cpp solver_lemke.cpp lcp.cpp
+target_sources(sinew_contact PRIVATE problem.cpp solver_convex.cpp tree_cholesky.cpp solver_pgs.cpp solver_lemke.cpp lcp.cpp
   softness.cpp)

@@ -11,7 +11,7 @@
 // one of three zones: inside the cone (l quadratic), in its polar (separating, l = 0) or
 // between (l = (z_n + mu~ |z_t|)^2 / (2 (1 + mu~^2))). f is C1 and piecewise smooth; Newton's
 // method with the generalised Hessian M + J^T D J (Cholesky over the blocks of the kinematic
-// trees, block_cholesky) and an exact line
+// trees, tree_cholesky.hpp) and an exact line
 // search (1-D Newton on f' along the direction, bracketed) converges in a few iterations to
 // round-off, whatever the conditioning of R (large impratio). Pyramidal cones (ConeType) are
 // sums of soft edge inequalities instead (pyramid_eval).
@@ -25,18 +25,19 @@
 // Coulomb friction produced in the last step (lambda_prev from the warm start), without
 // stopping past zero: the slide ends at mu g, and a fast slide is MuJoCo's.
 //   R_n = (1 - d) / d w,  R_t = R_n / impratio
-// with w MuJoCo's diagApprox, the bodies' inverse weights at the reference configuration
-// (constant; SolverOptions::exact_regularizer uses A_nn), so the solver never forms A = J M^-1 J^T:
-// its cost per Newton iteration is the Hessian's blocks, their Cholesky factor and the line
-// search, O(contacts * dofs^2) on the trees the contacts touch.
 // plus the rest stabilisation of SolverOptions::rest_velocity: c_ref += R lambda_prev (and the
-// spring on r + rest_penetration for a time-constant softness).
-#include <Eigen/Cholesky>
+// spring on r + rest_penetration for a time-constant softness). w is MuJoCo's diagApprox, the
+// bodies' inverse weights at the reference configuration (constant; SolverOptions::
+// exact_regularizer uses A_nn), so the solver never forms A = J M^-1 J^T: its cost per Newton
+// iteration is the Hessian's blocks, their Cholesky factor (tree_cholesky.hpp) and the line
+// search, O(contacts * dofs^2) on the trees the contacts touch. Joint dry friction adds one
+// row per dof (SolverOptions::joint_friction, friction_row below), MuJoCo's friction loss.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "rows.hpp"
+#include "tree_cholesky.hpp"
 #include "sinew/contact/softness.hpp"
 
 namespace sinew::contact {
@@ -264,25 +265,6 @@ double line_search(ContactWorkspace& ws, double a, double b) {
   return alpha;
 }
 
-// The blocks of the Cholesky factor of H over the trees that can be nonzero (s.pattern, lower
-// triangle): M couples no two trees, a contact couples the two it touches, and elimination fills
-// in L_li when L_lj and L_ij are nonzero. Fixed for a solve (the contacts do not change).
-void factor_pattern(ConvexScratch& s, const ContactWorkspace& ws) {
-  const int nb = static_cast<int>(s.block_begin.size()) - 1;
-  const auto P = [&](int i, int j) -> char& { return s.pattern[static_cast<std::size_t>(i * nb + j)]; };
-  std::fill(s.pattern.begin(), s.pattern.end(), 0);
-  for (int t = 0; t < nb; ++t) P(t, t) = 1;
-  for (int k = 0; k < ws.nc; ++k) {
-    const int a = ws.block_a[k], b = ws.block_b[k];
-    if (a >= 0 && b >= 0 && a != b) P(std::max(a, b), std::min(a, b)) = 1;
-  }
-  for (int j = 0; j < nb; ++j)
-    for (int i = j + 1; i < nb; ++i)
-      if (P(i, j))
-        for (int l = i + 1; l < nb; ++l)
-          if (P(l, j)) P(l, i) = 1;
-}
-
 // H = M + sum_k J_k^T Hy_k J_k on the lower triangle of the pattern's blocks (all that the
 // factorisation reads).
 void newton_matrix(ConvexScratch& s, const ContactWorkspace& ws, const MatrixX& M) {
@@ -315,53 +297,6 @@ void newton_matrix(ConvexScratch& s, const ContactWorkspace& ws, const MatrixX& 
       }
 }
 
-// Cholesky factor of s.H in place over the tree blocks of the pattern (the lower blocks receive
-// L). One tree: a dense LLT.
-bool block_cholesky(ConvexScratch& s) {
-  const int nb = static_cast<int>(s.block_begin.size()) - 1;
-  const auto P = [&](int i, int j) { return s.pattern[static_cast<std::size_t>(i * nb + j)] != 0; };
-  const auto blk = [&](int i, int j) {
-    const int bi = s.block_begin[i], bj = s.block_begin[j];
-    return s.H.block(bi, bj, s.block_begin[i + 1] - bi, s.block_begin[j + 1] - bj);
-  };
-  for (int j = 0; j < nb; ++j) {
-    auto Hjj = blk(j, j);
-    for (int k = 0; k < j; ++k)
-      if (P(j, k)) Hjj.noalias() -= blk(j, k).lazyProduct(blk(j, k).transpose());
-    Eigen::LLT<Eigen::Ref<MatrixX>> llt(Hjj);
-    if (llt.info() != Eigen::Success) return false;
-    for (int i = j + 1; i < nb; ++i) {
-      if (!P(i, j)) continue;
-      auto Hij = blk(i, j);
-      for (int k = 0; k < j; ++k)
-        if (P(i, k) && P(j, k)) Hij.noalias() -= blk(i, k).lazyProduct(blk(j, k).transpose());
-      blk(j, j).triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(Hij);
-    }
-  }
-  return true;
-}
-
-// x = H^-1 x with the factor of block_cholesky.
-void block_solve(ConvexScratch& s, VectorX& x) {
-  const int nb = static_cast<int>(s.block_begin.size()) - 1;
-  const auto P = [&](int i, int j) { return s.pattern[static_cast<std::size_t>(i * nb + j)] != 0; };
-  const auto blk = [&](int i, int j) {
-    const int bi = s.block_begin[i], bj = s.block_begin[j];
-    return s.H.block(bi, bj, s.block_begin[i + 1] - bi, s.block_begin[j + 1] - bj);
-  };
-  const auto seg = [&](int i) { return x.segment(s.block_begin[i], s.block_begin[i + 1] - s.block_begin[i]); };
-  for (int j = 0; j < nb; ++j) {
-    for (int k = 0; k < j; ++k)
-      if (P(j, k)) seg(j).noalias() -= blk(j, k).lazyProduct(seg(k));
-    blk(j, j).triangularView<Eigen::Lower>().solveInPlace(seg(j));
-  }
-  for (int j = nb - 1; j >= 0; --j) {
-    for (int i = j + 1; i < nb; ++i)
-      if (P(i, j)) seg(j).noalias() -= blk(i, j).transpose().lazyProduct(seg(i));
-    blk(j, j).triangularView<Eigen::Lower>().transpose().solveInPlace(seg(j));
-  }
-}
-
 }  // namespace
 
 SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noexcept {
@@ -379,7 +314,7 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
   const double fw = evaluate(ws, s.dir, true);
   if (fw < f) s.v = s.dir, f = fw;
   else evaluate(ws, s.v, true);
-  factor_pattern(s, ws);
+  detail::factor_pattern(s, ws);
   mass_times(s, M, ws.v_free, s.tmp);
   const double scale = 1.0 + s.tmp.lpNorm<Eigen::Infinity>();
   SolveStatus status = SolveStatus::MaxIterations;
@@ -397,9 +332,9 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
       break;
     }
     newton_matrix(s, ws, M);
-    if (!block_cholesky(s)) return SolveStatus::NumericalFailure;
+    if (!detail::block_cholesky(s)) return SolveStatus::NumericalFailure;
     s.dir = -s.g;
-    block_solve(s, s.dir);
+    detail::block_solve(s, s.dir);
     mass_times(s, M, s.dir, s.Mdir);
     for (int k = 0; k < ws.nc; ++k) s.dy.segment<3>(3 * k) = detail::rows_times(ws, k, s.dir);
     if (s.rows_friction)
