@@ -121,7 +121,7 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
   const auto nf = static_cast<Eigen::Index>(friction_dofs.size());
   friction_torque = friction_weight = friction_lambda = friction_v = VectorX::Zero(nf);
   for (Eigen::Index i = 0; i < nf; ++i) friction_torque[i] = model.friction[friction_dofs[static_cast<std::size_t>(i)]];
-  convex.fR = convex.fref = convex.fy = convex.fdy = convex.flambda = VectorX::Zero(nf);
+  convex.fR = convex.fF = convex.fref = convex.fy = convex.fdy = convex.flambda = convex.fH = VectorX::Zero(nf);
   convex.Hy.assign(max_contacts_, Matrix3::Zero());
   convex.line.assign(max_contacts_, ConvexScratch::Line{});
   for (int j = 1; j < model.njoints(); ++j)  // the trees: joints hanging from the world
@@ -154,7 +154,8 @@ void set_reference_configuration(const Model& model, ConstVectorRef q, ContactWo
   crba(model, data, q);
   ws.body_weight.assign(static_cast<std::size_t>(model.njoints()), 0.0);
   if (model.nv == 0 || !factorize_mass_matrix(model, data)) return;
-  MatrixX Jc(model.nv, 3), X(model.nv, 3);
+  MatrixX Minv = MatrixX::Identity(model.nv, model.nv), Jc(model.nv, 3);
+  solve_mass_matrix_columns(data, Minv);
   for (int b = 1; b < model.njoints(); ++b) {
     const Vector3 c = data.oMi[b].act(model.inertias[b].lever);
     Jc.setZero();
@@ -163,13 +164,10 @@ void set_reference_configuration(const Model& model, ConstVectorRef q, ContactWo
         const auto col = data.J.col(d);
         Jc.row(d) = (col.head<3>() - c.cross(col.tail<3>())).transpose();
       }
-    X = Jc;
-    solve_mass_matrix_columns(data, X);
-    ws.body_weight[b] = (Jc.transpose() * X).trace() / 3.0;
+    ws.body_weight[b] = (Jc.transpose() * Minv * Jc).trace() / 3.0;
   }
   // dof_invweight0: (M^-1)_dd, averaged over the translations and over the rotations of a
   // free-flyer (and over a spherical joint's three), as MuJoCo
-  const MatrixX Minv = data.M.inverse();
   VectorX w = Minv.diagonal();
   for (int j = 1; j < model.njoints(); ++j) {
     const JointModel& jm = model.joints[j];

@@ -106,18 +106,14 @@ double cone_eval(const Vector3& y, const Vector3& S, double mu, int facets, Vect
 // of an elliptic contact, the sum of the two bodies' body_invweight0 (translation), or A_nn.
 double regularizer_scale(const SolverOptions& o, const ContactWorkspace& ws, int k) {
   const ContactPoint& cp = ws.contacts[k];
-  const auto nb = static_cast<int>(ws.body_weight.size());
-  if (o.exact_regularizer || cp.body_a >= nb || cp.body_b >= nb) return std::max(ws.A(3 * k, 3 * k), 1e-12);
+  if (o.exact_regularizer) return std::max(ws.A(3 * k, 3 * k), 1e-12);
   return std::max(ws.body_weight[cp.body_a] + ws.body_weight[cp.body_b], 1e-12);
 }
 
 // Per-contact parameters of this step: mu, R, c_ref.
 void prepare(const SolverOptions& o, ContactWorkspace& ws) {
   ConvexScratch& s = ws.convex;
-  const auto nb = static_cast<int>(ws.body_weight.size());
-  bool exact = o.exact_regularizer;
-  for (int k = 0; k < ws.nc && !exact; ++k) exact = ws.contacts[k].body_a >= nb || ws.contacts[k].body_b >= nb;
-  if (exact) compute_delassus(ws);
+  if (o.exact_regularizer) compute_delassus(ws);
   for (int k = 0; k < ws.nc; ++k) {
     const ContactPoint& cp = ws.contacts[k];
     const Vector3 c = ws.c.segment<3>(3 * k);
@@ -152,19 +148,21 @@ void prepare(const SolverOptions& o, ContactWorkspace& ws) {
   for (Eigen::Index i = 0; i < s.fR.size(); ++i) {
     const double v = ws.friction_v[i];
     s.fR[i] = std::max((1.0 - d) / d * ws.friction_weight[i], 1e-12);
+    s.fF[i] = ws.friction_torque[i] * ws.dt;
     s.fref[i] = v - ws.dt * B * v;
     if (std::abs(v) < o.rest_velocity && d >= o.rest_min_impedance) s.fref[i] += s.fR[i] * ws.friction_lambda[i];
   }
 }
 
 // One friction row: impulse in [-F, F] with regulariser R, y = v_d - reference;
-// l(y) = y^2 / (2 R) for |y| <= R F (sticking), F |y| - R F^2 / 2 beyond (sliding); dl/dy = -lambda.
-double friction_row(double y, double R, double F, double& lambda) {
+// l(y) = y^2 / (2 R) for |y| <= R F (sticking), F |y| - R F^2 / 2 beyond (sliding); dl/dy =
+// -lambda, d2l/dy2 = curvature (1 / R sticking, 0 sliding).
+double friction_row(double y, double R, double F, double& lambda, double& curvature) {
   if (std::abs(y) <= R * F) {
-    lambda = -y / R;
+    lambda = -y / R, curvature = 1.0 / R;
     return 0.5 * y * y / R;
   }
-  lambda = y > 0.0 ? -F : F;
+  lambda = y > 0.0 ? -F : F, curvature = 0.0;
   return F * std::abs(y) - 0.5 * R * F * F;
 }
 
@@ -193,7 +191,7 @@ double evaluate(ContactWorkspace& ws, const VectorX& v, bool hessian) {
   if (s.rows_friction)
     for (Eigen::Index i = 0; i < s.fR.size(); ++i) {
       s.fy[i] = v[ws.friction_dofs[static_cast<std::size_t>(i)]] - s.fref[i];
-      f += friction_row(s.fy[i], s.fR[i], ws.friction_torque[i] * ws.dt, s.flambda[i]);
+      f += friction_row(s.fy[i], s.fR[i], s.fF[i], s.flambda[i], s.fH[i]);
     }
   return f;
 }
@@ -238,9 +236,9 @@ double line_search(ContactWorkspace& ws, double a, double b) {
     double d1 = a + alpha * b, d2 = b;
     if (s.rows_friction)
       for (Eigen::Index i = 0; i < s.fR.size(); ++i) {
-        const double y = s.fy[i] + alpha * s.fdy[i], R = s.fR[i], F = ws.friction_torque[i] * ws.dt;
-        if (std::abs(y) <= R * F) d1 += y * s.fdy[i] / R, d2 += s.fdy[i] * s.fdy[i] / R;
-        else d1 += (y > 0.0 ? F : -F) * s.fdy[i];
+        double lam, h;
+        friction_row(s.fy[i] + alpha * s.fdy[i], s.fR[i], s.fF[i], lam, h);
+        d1 -= lam * s.fdy[i], d2 += h * s.fdy[i] * s.fdy[i];
       }
     if (s.facets == 0) {
       for (int k = 0; k < ws.nc; ++k) line_terms(lc[k], alpha, d1, d2);
@@ -290,11 +288,10 @@ void newton_matrix(ConvexScratch& s, const ContactWorkspace& ws, const MatrixX& 
         if (d[i] >= d[j]) s.H(d[i], d[j]) += Jk.col(i).dot(HJk.col(j));
   }
   if (s.rows_friction)
-    for (Eigen::Index i = 0; i < s.fR.size(); ++i)
-      if (std::abs(s.fy[i]) <= s.fR[i] * ws.friction_torque[i] * ws.dt) {
-        const int dof = ws.friction_dofs[static_cast<std::size_t>(i)];
-        s.H(dof, dof) += 1.0 / s.fR[i];
-      }
+    for (Eigen::Index i = 0; i < s.fR.size(); ++i) {
+      const int dof = ws.friction_dofs[static_cast<std::size_t>(i)];
+      s.H(dof, dof) += s.fH[i];
+    }
 }
 
 }  // namespace

@@ -11,8 +11,9 @@
 // target = erp (depth - slop) / dt or -e c_n- (restitution); see rows.hpp normal_target.
 // A contact's update changes the velocities of the contacts that share a tree with it only (A is
 // block sparse), so a sweep costs O(contacts x neighbours). Sweeps until the largest velocity
-// change of a sweep, |delta lambda_k| A_kk, is below SolverOptions::pgs_tolerance (Converged) or max_sweeps (MaxIterations). Warm-started by assemble (unless the
-// warm start is worse than zero impulses).
+// change of a sweep, |delta lambda_k| A_kk, is below SolverOptions::pgs_tolerance (Converged)
+// or max_sweeps (MaxIterations). Warm-started by assemble (unless the warm start is worse than
+// zero impulses).
 #include <cmath>
 
 #include "rows.hpp"

@@ -122,7 +122,7 @@ struct ConvexScratch {
   VectorX R, c_ref;          ///< 3 max_contacts: regulariser and reference velocity per row
   VectorX S;                 ///< 3 max_contacts: R_n^-1/2, R_t^-1/2, mu sqrt(R_t / R_n) per contact
   VectorX mu;                ///< max_contacts: friction coefficient used this step
-  VectorX fR, fref, fy, fdy, flambda;  ///< joint friction rows: R, reference, y, dy, impulse
+  VectorX fR, fF, fref, fy, fdy, flambda, fH;  ///< joint friction rows: R, impulse bound f dt, reference, y, dy, impulse, curvature
   bool rows_friction = false;          ///< this solve has joint friction rows
   std::vector<Matrix3> Hy;   ///< max_contacts: cone Hessians in contact velocity space
   /// max_contacts: the line search's coefficients of each contact (solver_convex.cpp)
