@@ -1,7 +1,8 @@
-# Benchmarks: sinew against Orocos KDL and MuJoCo in the same binary (DESIGN.md "Tests and benchmarks").
+# SPDX-License-Identifier: BSD-3-Clause
+# Benchmarks: sinew against Orocos KDL and MuJoCo in the same binary.
 # Build them in Release with -DSINEW_NATIVE=ON (sinew_flags then adds -march=native).
 # Everything that calls KDL is compiled WITHOUT -march=native: Debian's KDL is a baseline x86-64
-# build, and code sharing Eigen objects with it crashes under -march=native (dynamics-anchors.md s. 3).
+# build, and code sharing Eigen objects with it crashes under -march=native (docs/building.md).
 find_package(benchmark QUIET)
 # sinew_kdl and sinew_mujoco come from reference/CMakeLists.txt.
 if(NOT (TARGET sinew_kdl AND TARGET sinew_mujoco AND TARGET sinew_reference))
@@ -9,11 +10,11 @@ if(NOT (TARGET sinew_kdl AND TARGET sinew_mujoco AND TARGET sinew_reference))
   return()
 endif()
 
-# KDL timing code: its own static library, baseline x86-64 flags, plain-type interface (kin_cases.hpp).
-add_library(sinew_bench_kdl STATIC kin_kdl.cpp)
+# KDL timing code: a shared library sealed as reference/'s KDL adapter (sinew_sealed_kdl: KDL's
+# Eigen settings, hidden symbols), with a plain-type interface (kin_cases.hpp, dyn_cases.hpp).
+add_library(sinew_bench_kdl SHARED kin_kdl.cpp)
 target_include_directories(sinew_bench_kdl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sinew_bench_kdl PRIVATE sinew_kdl)
-target_compile_options(sinew_bench_kdl PRIVATE -Wall -Wextra -Wpedantic)
+sinew_sealed_kdl(sinew_bench_kdl)
 
 # The benchmark library: sinew's timed calls (-O3 -march=native via sinew_flags), MuJoCo's (C API),
 # the protocol and the rows. run_kin_bench() is declared in kin_bench.hpp.
@@ -62,7 +63,7 @@ if(benchmark_FOUND AND TARGET sinew_sim)
   target_compile_definitions(bench_collision PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 endif()
 
-# Simulator throughput (bench_sim.cpp, SCENARIOS.md 5): sinew's three contact solvers against
+# Simulator throughput (bench_sim.cpp, scenario 5 of docs/testing.md): sinew's three contact solvers against
 # MuJoCo's mj_step on the humanoid, the 10-box pile and the Go2, same files, same run.
 if(benchmark_FOUND AND TARGET sinew_sim)
   add_executable(bench_sim bench_sim.cpp)

@@ -1,4 +1,5 @@
-// Collision detection on the throughput scenes (SCENARIOS.md 5): sinew's CollisionWorld::detect
+// SPDX-License-Identifier: BSD-3-Clause
+// Collision detection on the throughput scenes (scenario 5 of docs/testing.md): sinew's CollisionWorld::detect
 // against MuJoCo's mj_collision on the same poses, in the same run, at moments of MuJoCo's own
 // trajectory: the 10-box pile (models/scenes/pile10.xml) still tumbling at 0.3 s and at rest at 5 s,
 // the humanoid (Debian's libmujoco-samples, when installed) lying at 5 s, the Go2 (collision-only

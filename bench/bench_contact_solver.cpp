@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Contact-solver benchmark: solve() of one fixed assembled problem, the last step of the 10-box
 // pile after 2 s (40 contacts, 60 dofs, ten trees coupled by box-box contacts), for each solver at
 // its defaults (Lemke with Pyramid4), from lambda = 0 (cold) and, for the convex solver, also from
@@ -19,11 +20,11 @@ using namespace sinew;
 
 struct Problem {
   sim::Simulator sim;
-  contact::ContactWorkspace ws;
+  contact::SolverWorkspace ws;
   VectorX warm;
   explicit Problem(sim::Scene s) : sim(std::move(s)), ws(sim.model(), 64) {
     sim.run(2.0);
-    ws = sim.contact_workspace();  // the last step's problem (its data pointer stays valid)
+    ws = sim.contact_workspace();  // the last step's problem, with the simulator's Data as assembled
     warm = ws.lambda;              // the solution: restart from it, as a warm start would
   }
 };
@@ -44,12 +45,12 @@ void BM_Solve(benchmark::State& state, contact::SolverType type, bool warm) {
       p.ws.lambda = p.warm;
     else
       p.ws.lambda.setZero();
-    st = contact::solve(o, p.ws);
+    st = contact::solve(p.sim.model(), p.sim.data(), o, p.ws);
     benchmark::DoNotOptimize(p.ws.dv.data());
   }
   state.counters["contacts"] = p.ws.nc;
   state.counters["iterations"] = p.ws.iterations;
-  state.SetLabel(contact::solve_status_name(st));
+  state.SetLabel(contact::to_string(st));
 }
 
 BENCHMARK_CAPTURE(BM_Solve, convex_cold, contact::SolverType::Convex, false)->Unit(benchmark::kMicrosecond);

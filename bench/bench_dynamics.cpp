@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // bench_dynamics: the dynamics rows of dyn_bench.hpp for sinew, KDL and MuJoCo on ur5, panda7
 // (panda without its fingers), solo12 and talos_reduced (free flyers), as Google Benchmark cases,
-// then a table of ns per call, the ratios and the targets of issue 3 (from dynamics-anchors.md).
+// then a table of ns per call, the ratios and the targets (Pinocchio 3.7 reference ratios, bench/README.md).
 //
 //   bench_dynamics [GB flags]           Google Benchmark (median of repetitions), then the table
 //   bench_dynamics --table [--seconds=S] [--models=ur5,panda7,...]
@@ -34,7 +35,7 @@ struct Target {
   Versus versus;
   double limit;  ///< sinew / reference must not exceed this
 };
-// Issue 3, "Performance": 1.25x faster than Pinocchio 3.7, translated through dynamics-anchors.md
+// Target: 1.25x faster than Pinocchio 3.7, translated through the reference ratios of bench/README.md
 // into ratios against KDL (panda7) and MuJoCo (talos_reduced) timed in the same run; for M^-1 and
 // the centroidal matrix and the derivatives, Pinocchio's ratio to its own RNEA (ABA derivatives: to
 // its own ABA); sinew's ratio to its own RNEA (ABA) must not be larger.
@@ -82,7 +83,7 @@ void print_tables(const std::vector<Prepared>& all, const char* how) {
     for (const std::string& n : p.cases.notes) std::printf("\n- %s", n.c_str());
     std::printf("\n");
   }
-  std::printf("\n## Targets (issue 3; dynamics-anchors.md)\n\n| model | row | ratio | value | target | status |\n"
+  std::printf("\n## Targets (Pinocchio 3.7 reference ratios)\n\n| model | row | ratio | value | target | status |\n"
               "|---|---|---|---:|---:|---|\n");
   for (const Target& t : kTargets) {
     std::optional<double> value;

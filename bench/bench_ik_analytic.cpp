@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Google Benchmark of the closed-form 6R IK (every solution) against sinew's numerical LM on the
 // same targets, in the same run: UR5 (models/ur5_robot.urdf, base_link to tool0) and a PUMA 560
 // (Craig 2005, Table 3.4; lengths of Corke's mdl_puma560). 1000 targets by FK of configurations

@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // bench_kinematics: the kinematics rows of kin_bench.hpp for sinew, KDL and MuJoCo on ur5, panda7
 // (panda without its fingers), solo12 and talos_reduced (free flyers), as Google Benchmark cases,
-// then a table of ns per call, the ratios and the targets of ../shared/bench/dynamics-anchors.md.
+// then a table of ns per call, the ratios and the targets (Pinocchio 3.7 reference ratios, bench/README.md).
 //
 //   bench_kinematics [GB flags]           Google Benchmark (median of repetitions), then the table
 //   bench_kinematics --table [--seconds=S] [--models=ur5,panda7,...]
@@ -34,7 +35,7 @@ struct Target {
   Library versus;
   double limit;  ///< sinew / reference must not exceed this
 };
-// dynamics-anchors.md: the ratios that make sinew faster than Pinocchio 3.7 on this machine.
+// Reference ratios: the ratios that make sinew faster than Pinocchio 3.7 on this machine.
 const Target kTargets[] = {
     {"panda7", "fk_placements", Library::Kdl, 0.53},
     {"panda7", "frame_jacobian", Library::Kdl, 0.27},
@@ -58,7 +59,7 @@ void print_tables(const std::vector<Prepared>& all, const char* how) {
     for (const std::string& n : p.cases.notes) std::printf("\n- %s", n.c_str());
     std::printf("\n");
   }
-  std::printf("\n## Targets (dynamics-anchors.md)\n\n| model | row | ratio | value | target | status |\n"
+  std::printf("\n## Targets (Pinocchio 3.7 reference ratios)\n\n| model | row | ratio | value | target | status |\n"
               "|---|---|---|---:|---:|---|\n");
   for (const Target& t : kTargets) {
     std::optional<double> value;

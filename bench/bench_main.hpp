@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The main() both benchmark binaries share (bench_kinematics, bench_dynamics): arguments, model
 // preparation (bench_models(), fingers removed from panda7), then either Google Benchmark (median of

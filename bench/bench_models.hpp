@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Internal to the benchmark binaries: the models of dynamics-anchors.md (section 4), prepared the
+// Internal to the benchmark binaries: the models of benchmark protocol (bench/README.md), prepared the
 // same way for every benchmark, and the Google Benchmark reporter that keeps the medians.
 #include <benchmark/benchmark.h>
 

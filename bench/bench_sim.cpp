@@ -1,11 +1,12 @@
-// Simulator throughput (SCENARIOS.md section 5): the humanoid falling onto the floor, the 10-box
+// SPDX-License-Identifier: BSD-3-Clause
+// Simulator throughput (scenario 5 of docs/testing.md): the humanoid falling onto the floor, the 10-box
 // pile and the Go2 standing under PD to its `home` key, in sinew (each contact solver) and in
 // MuJoCo 2.2 on the same MJCF files, in the same run. One run = `steps` steps from a fresh reset
 // (the Go2 from `home`), timed on the thread's CPU clock (CLOCK_THREAD_CPUTIME_ID) around the
 // stepping loop only; the figure is the median over the repetitions (5 by default, as the
 // table). Prints steps/s, the sinew / MuJoCo ratio and the mean contact count per step.
 //   bench_sim [--steps=N] [Google Benchmark flags, e.g. --benchmark_repetitions=3]
-// The Go2 harness (SCENARIOS.md): kp = 100, kd = 1 to the key's joint angles, torque clamped to
+// The Go2 harness (scenario 5c of docs/testing.md): kp = 100, kd = 1 to the key's joint angles, torque clamped to
 // the motors' ctrlrange; MuJoCo keeps the file's elliptic cone with impratio 100, sinew its
 // solver defaults.
 #include <benchmark/benchmark.h>
@@ -81,12 +82,12 @@ void BM_Sinew(benchmark::State& state, const SceneCase& c, contact::SolverType s
     sim.controls() = ctrl;
     const double t0 = thread_seconds();
     for (int k = 0; k < g_steps; ++k)
-      if (sim.step() != sim::Status::Running) break;
+      if (sim.step() != sim::StepStatus::Running) break;
     const double t = thread_seconds() - t0;
     state.SetIterationTime(t);
     r.rates.push_back(static_cast<double>(sim.steps()) / t);  // the steps done (a stopped run is marked below)
     r.contacts.push_back(static_cast<double>(sim.total_contacts()) / std::max<long>(1, sim.steps()));
-    if (sim.status() != sim::Status::Running) r.status = sim.status_message();
+    if (sim.status() != sim::StepStatus::Running) r.status = sim.status_message();
   }
   state.counters["steps_per_s"] = median(r.rates);
   state.counters["contacts"] = median(r.contacts);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Dynamics benchmark: model preparation, cross-checks and the rows (see dyn_bench.hpp). The
 // samples, the joint matching and the timing protocol are the kinematics benchmark's.
 #include <algorithm>

@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Dynamics benchmark: sinew against Orocos KDL and MuJoCo in the same run, with the protocol and
-// the plumbing of the kinematics benchmark (kin_bench.hpp, dynamics-anchors.md section 4: 1000
+// the plumbing of the kinematics benchmark (kin_bench.hpp, the protocol of bench/README.md: 1000
 // samples, warm-up, ~1 ms calibrated repeats, median over repeats, noinline wrappers followed by a
 // compiler memory clobber). Rows (one call = everything listed):
 //   rnea            rnea(q, v, a)               | ChainIdSolver_RNE::CartToJnt | mj_kinematics + mj_comPos + mj_comVel + mj_rne(flg_acc 1)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Internal to the benchmarks: the dynamics cases shared by run_dyn_bench() and bench_dynamics (one
 // source of truth for what each row times). The types, the samples and the timing protocol are the
@@ -41,7 +42,7 @@ std::vector<DynBenchRow> assemble_dyn_rows(const DynCases& cases, const std::vec
 
 // ---- per-library builders (one translation unit each) ---------------------------------------
 /// In the KDL static library, compiled without -march=native. Gravity (0, 0, -9.81) in the chain base.
-DynLibraryCases make_kdl_dyn_cases(const KdlSetup& setup);
+__attribute__((visibility("default"))) DynLibraryCases make_kdl_dyn_cases(const KdlSetup& setup);
 /// MuJoCo (setup.ee_joint and ee_offset are not used).
 DynLibraryCases make_mujoco_dyn_cases(const MujocoSetup& setup);
 

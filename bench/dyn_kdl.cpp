@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Orocos KDL's timed calls for the dynamics benchmark. Built WITHOUT -march=native (Debian's KDL
-// is a baseline x86-64 build, dynamics-anchors.md section 3) in sinew_bench_kdl; only the plain
+// is a baseline x86-64 build, see docs/building.md) in sinew_bench_kdl; only the plain
 // types of kin_cases.hpp / dyn_cases.hpp cross. The chain is the kinematics benchmark's.
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfdsolver_recursive_newton_euler.hpp>

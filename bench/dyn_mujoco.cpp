@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MuJoCo's timed calls for the dynamics benchmark (C API only; rows in dyn_bench.hpp). The model,
 // the joint correspondence and the qpos samples are the kinematics benchmark's
 // (load_mujoco_bench_model). Velocities and forces are converted to MuJoCo's free-joint convention

@@ -1,8 +1,9 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // sinew's timed calls for the dynamics benchmark (rows in dyn_bench.hpp).
 #include "dyn_sinew.hpp"
 
 #include "sinew/dynamics/aba.hpp"
-#include "sinew/dynamics/aba_derivatives.hpp"
+#include "sinew/dynamics/forward_dynamics_derivatives.hpp"
 #include "sinew/dynamics/centroidal.hpp"
 #include "sinew/dynamics/cholesky.hpp"
 #include "sinew/dynamics/crba.hpp"
@@ -44,7 +45,7 @@ SINEW_BENCH_NOINLINE void call_cholesky_solve(const Model& m, Data& d, const Vec
   crba(m, d, q);
   factorize_mass_matrix(m, d);
   x = b;
-  solve_mass_matrix(d, x);
+  solve_mass_matrix(m, d, x);
 }
 SINEW_BENCH_NOINLINE void call_minverse(const Model& m, Data& d, const VectorX& q) { compute_minverse(m, d, q); }
 SINEW_BENCH_NOINLINE void call_aba(const Model& m, Data& d, const VectorX& q, const VectorX& v, const VectorX& tau) {
@@ -59,7 +60,7 @@ SINEW_BENCH_NOINLINE void call_rnea_derivatives(const Model& m, Data& d, const V
 }
 SINEW_BENCH_NOINLINE void call_aba_derivatives(const Model& m, Data& d, const VectorX& q, const VectorX& v,
                                                const VectorX& tau) {
-  aba_derivatives(m, d, q, v, tau);
+  forward_dynamics_derivatives(m, d, q, v, tau);
 }
 
 std::vector<double> to_vec(const VectorX& x) { return {x.data(), x.data() + x.size()}; }

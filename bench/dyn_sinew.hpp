@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Internal: the sinew side of the dynamics benchmark (compiled with -O3 -march=native).
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The IK benchmark of ik_bench.hpp: sinew's LM and DLS against KDL's NR_JL and LMA on the same targets.
 #include "ik_bench.hpp"
 

@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// The TRAC-IK paper's IK benchmark (Beeson and Ames 2015; ../shared/bench/ik-anchors.md, "Protocol"):
+// The TRAC-IK paper's IK benchmark (Beeson and Ames 2015; protocol in bench/README.md):
 // n joint vectors uniform within the limits (std::mt19937_64 seed 42, chain joint by chain joint),
 // targets by FK of the tip in the base frame, solved from the middle of the limits with 1e-5 per
 // pose component and a 5 ms budget; success verified by sinew's FK (log6 error below the tolerance

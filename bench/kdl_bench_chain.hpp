@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Internal to the benchmarks, for the KDL translation units only (compiled WITHOUT -march=native,
-// dynamics-anchors.md section 3): the URDF tree and the chain root -> tip with its joints matched
+// see docs/building.md): the URDF tree and the chain root -> tip with its joints matched
 // to sinew's by name, shared by the kinematics and dynamics benchmarks.
 #include <kdl/chain.hpp>
 #include <kdl/tree.hpp>

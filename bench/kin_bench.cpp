@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Kinematics benchmark: model preparation, the timing protocol and the rows (see kin_bench.hpp and
-// ../shared/bench/dynamics-anchors.md section 4).
+// the protocol of bench/README.md).
 #include "kin_bench.hpp"
 
 #include <algorithm>

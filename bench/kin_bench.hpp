@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Kinematics benchmark: sinew against Orocos KDL and MuJoCo in the same run, with the protocol of
-// ../shared/bench/dynamics-anchors.md section 4 (1000 samples, warm-up, ~1 ms calibrated repeats,
+// the protocol of bench/README.md (1000 samples, warm-up, ~1 ms calibrated repeats,
 // median over repeats, noinline wrappers followed by a compiler memory clobber).
 //
 // Rows (one call = everything listed):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Internal to the benchmarks: the kinematics cases shared by run_kin_bench() and the Google
 // Benchmark binary (one source of truth for what each row times).
@@ -5,7 +6,7 @@
 // The three libraries live in separate translation units. Only plain types cross between them
 // (std::string, std::vector<double>, std::function, std::shared_ptr): Debian's KDL and MuJoCo are
 // baseline x86-64 builds and the KDL TU is compiled without -march=native, so no Eigen object may be
-// shared with it (dynamics-anchors.md section 3).
+// shared with it (see docs/building.md).
 #include <array>
 #include <cstddef>
 #include <functional>
@@ -46,7 +47,7 @@ std::function<void(std::size_t)> batch(std::shared_ptr<State> s, F f) {
   };
 }
 
-/// Samples per model (dynamics-anchors.md section 4).
+/// Samples per model (the protocol of bench/README.md).
 constexpr int kKinSamples = 1000;
 
 /// The rows, in table order.
@@ -112,7 +113,7 @@ struct KinCases {
 /// Loads the model into the three libraries, picks the EE and draws the samples. Throws sinew::Error.
 KinCases make_kin_cases(const KinBenchOptions& options);
 
-/// ns per call of one case with the protocol of dynamics-anchors.md section 4.
+/// ns per call of one case with the protocol of the protocol of bench/README.md.
 double time_case_ns(const TimedCase& c, int sample_count, double seconds);
 
 /// One row per algorithm, in the given order, from the per-case times (ns_per_case[i] belongs to
@@ -131,7 +132,7 @@ struct KdlSetup {
   std::shared_ptr<const Samples> samples;
 };
 /// In the KDL static library, compiled without -march=native.
-LibraryCases make_kdl_cases(const KdlSetup& setup);
+__attribute__((visibility("default"))) LibraryCases make_kdl_cases(const KdlSetup& setup);
 
 struct MujocoSetup {
   std::string urdf_path;

@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Orocos KDL's timed calls for the kinematics benchmark. This translation unit is built WITHOUT
-// -march=native (Debian's KDL is a baseline x86-64 build, dynamics-anchors.md section 3) and shares
+// -march=native (Debian's KDL is a baseline x86-64 build, see docs/building.md) and shares
 // no Eigen object with the rest of the benchmark: only the plain types of kin_cases.hpp cross.
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>

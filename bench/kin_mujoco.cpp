@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MuJoCo's timed calls for the kinematics benchmark (C API only; rows in kin_bench.hpp). The URDF is
-// prepared by reference/mujoco_urdf.hpp with fused static bodies, as in dynamics-anchors.md section 4.
+// prepared by reference/mujoco_urdf.hpp with fused static bodies, as in the protocol of bench/README.md.
 // Every call copies qpos into mjData first, as in the anchors.
 #include <mujoco/mujoco.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // sinew's timed calls for the kinematics benchmark (rows in kin_bench.hpp).
 #include "kin_sinew.hpp"
 

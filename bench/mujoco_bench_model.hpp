@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Internal to the benchmarks: a bundled URDF loaded into MuJoCo as the kinematics and dynamics
 // benchmarks need it (reference/mujoco_urdf.hpp with fused static bodies, contacts off, joints

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // URDF copies with elements removed; see urdf_edit.hpp.
 #include "urdf_edit.hpp"
 

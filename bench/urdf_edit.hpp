@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Internal to the benchmarks: URDF copies with some links and joints removed (panda without its
 // fingers, so that sinew, KDL and MuJoCo all model the same 7-DoF arm + hand).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzz targets (fuzz/README.md).
 #
 #  fuzz_urdf         libFuzzer target for load_urdf_string and the kinematics on what it loads.
@@ -19,7 +20,7 @@ if(SINEW_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_compile_options(fuzz_urdf PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_urdf PRIVATE -fsanitize=fuzzer)
   # Coverage feedback from the library under test (this build's copy of it).
-  target_compile_options(sinew PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(sinew_model PRIVATE -fsanitize=fuzzer-no-link)
   if(NOT SINEW_SANITIZE)
     message(STATUS "fuzz_urdf: SINEW_SANITIZE is OFF, so no ASan/UBSan; configure with -DSINEW_SANITIZE=ON to fuzz")
   endif()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for the URDF loader (fuzz/README.md).
 //
 // The input bytes are a URDF document given to sinew::load_urdf_string three times: default

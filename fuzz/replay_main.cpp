@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Standalone driver for the fuzz targets: runs every file given (directories recursively, in
 // sorted order) through LLVMFuzzerTestOneInput once. Used without libFuzzer, with any compiler,
 // to replay the seed corpus in CI (ctest fuzz_urdf_corpus_replay). A finding aborts the process;

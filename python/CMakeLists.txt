@@ -1,28 +1,13 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Python module `sinew` for Debian's /usr/bin/python3 (pybind11 and numpy from Debian).
 if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used for the bindings" FORCE)
 endif()
 find_package(pybind11 REQUIRED CONFIG)
-pybind11_add_module(sinew_py NO_EXTRAS module.cpp bind_spatial.cpp bind_model.cpp bind_kinematics.cpp bind_dynamics.cpp bind_ik.cpp)
+pybind11_add_module(sinew_py NO_EXTRAS module.cpp bind_spatial.cpp bind_model.cpp bind_kinematics.cpp
+  bind_dynamics.cpp bind_ik.cpp bind_qp.cpp bind_rt.cpp bind_control.cpp bind_interaction.cpp bind_contact.cpp
+  bind_contact_solvers.cpp bind_report.cpp bind_sim.cpp bind_demo.cpp)
 set_target_properties(sinew_py PROPERTIES OUTPUT_NAME sinew LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(sinew_py PRIVATE sinew sinew_flags)
-target_sources(sinew_py PRIVATE bind_qp.cpp)
-target_link_libraries(sinew_py PRIVATE sinew_qp)
-target_sources(sinew_py PRIVATE bind_rt.cpp)
-target_link_libraries(sinew_py PRIVATE sinew_rt sinew_fieldbus)
-target_sources(sinew_py PRIVATE bind_control.cpp bind_interaction.cpp)
-target_link_libraries(sinew_py PRIVATE sinew_control)
-target_sources(sinew_py PRIVATE bind_contact.cpp)
-target_link_libraries(sinew_py PRIVATE sinew_contact)
-target_sources(sinew_py PRIVATE bind_contact_solvers.cpp)
-set(SINEW_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)
+target_link_libraries(sinew_py PRIVATE sinew sinew_tools sinew_flags)
 set(SINEW_PYTHONPATH ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "")
-execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
-                OUTPUT_VARIABLE SINEW_PY_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
 install(TARGETS sinew_py LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
-target_sources(sinew_py PRIVATE bind_report.cpp)
-target_link_libraries(sinew_py PRIVATE sinew_report)
-target_sources(sinew_py PRIVATE bind_sim.cpp)
-target_link_libraries(sinew_py PRIVATE sinew_sim)
-target_sources(sinew_py PRIVATE bind_demo.cpp)
-target_link_libraries(sinew_py PRIVATE sinew_demo)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Python bindings of the collision part of the contact layer (sinew.contact): geoms, meshes,
 // CollisionWorld.detect (a list of contact dicts), the friction cones and the contact wrench cone.
 // Bad input raises ValueError (sinew::ArgumentError).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Python bindings of the contact solvers (sinew.contact): the softness mapping from physical
 // units and MuJoCo's impedance and reference gains (contact/softness.hpp), Lemke's method on an
 // LCP (contact/lcp.hpp), and the hard-contact LCP solvers (PGS, Lemke) on a Delassus problem
@@ -22,7 +23,7 @@ SolverType solver_from_name(const std::string& s) {
 }
 
 // Impulses of the hard-contact LCP c = c_free + A lambda for nc contacts (rows normal, t1, t2).
-py::dict solve_delassus(const MatrixX& A, const VectorX& c_free, const VectorX& mu, const VectorX& depth,
+py::dict solve_delassus(const MatrixX& A, VecIn c_free, VecIn mu, VecIn depth,
                         const std::string& solver, const SolverOptions& options, double dt) {
   const Eigen::Index nc = mu.size();
   if (A.rows() != 3 * nc || A.cols() != 3 * nc || c_free.size() != 3 * nc || depth.size() != nc)
@@ -34,7 +35,8 @@ py::dict solve_delassus(const MatrixX& A, const VectorX& c_free, const VectorX& 
   o.type = solver_from_name(solver);
   if (o.type == SolverType::Convex) throw ArgumentError("solve_delassus: the convex solver needs M and J (use sinew.sim)");
   static const Model empty = ModelBuilder("delassus").build();  // nv = 0: no velocities to update
-  ContactWorkspace ws(empty, static_cast<int>(nc));
+  static const Data empty_data(empty);
+  SolverWorkspace ws(empty, static_cast<int>(nc));
   ws.nc = static_cast<int>(nc), ws.dt = dt;
   for (int k = 0; k < ws.nc; ++k) {
     ContactPoint& c = ws.contacts[static_cast<std::size_t>(k)];
@@ -45,9 +47,9 @@ py::dict solve_delassus(const MatrixX& A, const VectorX& c_free, const VectorX& 
   ws.delassus_ready = true;
   ws.c_free.head(3 * nc) = c_free;
   ws.c.head(3 * nc) = c_free;
-  const SolveStatus st = solve(o, ws);
+  const SolveStatus st = solve(empty, empty_data, o, ws);
   py::dict d;
-  d["status"] = std::string(solve_status_name(st));
+  d["status"] = std::string(to_string(st));
   d["lambda"] = VectorX(ws.lambda.head(3 * nc));
   d["velocity"] = VectorX(c_free + A * ws.lambda.head(3 * nc));
   d["iterations"] = ws.iterations;
@@ -102,13 +104,13 @@ void bind_contact_solvers(py::module_& m) {
       .def_readwrite("sor", &SolverOptions::sor)
       .def_readwrite("max_sweeps", &SolverOptions::max_sweeps)
       .def_readwrite("pgs_tolerance", &SolverOptions::pgs_tolerance);
-  c.def("lemke", [](const MatrixX& M, const VectorX& q) {
+  c.def("lemke", [](const MatrixX& M, VecIn q) {
     if (M.rows() != q.size() || M.cols() != q.size())
       throw ArgumentError("lemke: M must be n x n with n = len(q) = " + std::to_string(q.size()));
     LemkeWorkspace ws(static_cast<int>(q.size()));
     VectorX z = VectorX::Zero(q.size());
     const SolveStatus st = lemke(M, q, z, ws, 50 * static_cast<int>(q.size()) + 10);
-    return py::make_tuple(std::string(solve_status_name(st)), z);
+    return py::make_tuple(std::string(to_string(st)), z);
   }, py::arg("M"), py::arg("q"), "Lemke's method on LCP(M, q): (status, z) with w = M z + q >= 0, z >= 0, z.w = 0");
   c.def("solve_delassus", &solve_delassus, py::arg("A"), py::arg("c_free"), py::arg("mu"), py::arg("depth"),
         py::arg("solver") = "pgs", py::arg("options") = SolverOptions{}, py::arg("dt") = 1e-3,

@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Python bindings of the control layer (sinew.control): PID, tuning, the geared joint, FOC and
 // the PMSM, the drive cascade, trajectories, and the worked single-joint example. Bad parameters
 // raise ValueError (sinew::ArgumentError); time series come back as numpy arrays.
 #include "bindings.hpp"
 #include "sinew/error.hpp"
-#include "sinew/control/cascade.hpp"
-#include "sinew/control/joint_example.hpp"
+#include "tools/cascade_run.hpp"
+#include "tools/joint_example.hpp"
 #include "sinew/control/joint_space.hpp"
 #include "sinew/control/operational_space.hpp"
 #include "sinew/control/tuning.hpp"
@@ -174,14 +175,16 @@ void bind_control(py::module_& m) {
         return d;
       }, py::arg("config"), py::arg("ref"), py::arg("duration"), "metrics and time series (position-loop rate) as a dict");
 
-  py::enum_<Shape>(c, "Shape").value("STEP", Shape::Step).value("TRAPEZOID", Shape::Trapezoid).value("SCURVE", Shape::SCurve);
+  py::enum_<TrajectoryProfile>(c, "TrajectoryProfile").value("STEP", TrajectoryProfile::Step).value("TRAPEZOID", TrajectoryProfile::Trapezoid).value("SCURVE", TrajectoryProfile::SCurve);
+  c.attr("Shape") = c.attr("TrajectoryProfile");  // alias
   py::class_<JointExampleConfig>(c, "JointExampleConfig")
       .def(py::init<>())
       .def_readwrite("joint", &JointExampleConfig::joint)
       .def_readwrite("wn", &JointExampleConfig::wn)
       .def_readwrite("zeta", &JointExampleConfig::zeta)
       .def_readwrite("target", &JointExampleConfig::target)
-      .def_readwrite("shape", &JointExampleConfig::shape)
+      .def_readwrite("profile", &JointExampleConfig::profile)
+      .def_readwrite("shape", &JointExampleConfig::profile, "alias of profile")
       .def_readwrite("v_max", &JointExampleConfig::v_max)
       .def_readwrite("a_max", &JointExampleConfig::a_max)
       .def_readwrite("j_max", &JointExampleConfig::j_max)
@@ -214,13 +217,13 @@ void bind_control(py::module_& m) {
       .value("GRAVITY_COMPENSATION", JointSpaceController::Law::GravityCompensation)
       .value("COMPUTED_TORQUE", JointSpaceController::Law::ComputedTorque)
       .value("IMPEDANCE", JointSpaceController::Law::Impedance);
-  js.def(py::init<const Model&, JointSpaceController::Law, const VectorX&, const VectorX&>(), py::arg("model"), py::arg("law"),
+  js.def(py::init<const Model&, JointSpaceController::Law, VecIn, VecIn>(), py::arg("model"), py::arg("law"),
          py::arg("kp"), py::arg("kd"), py::keep_alive<1, 2>())
-      .def("tick", [](JointSpaceController& ctl, const Model& mm, const VectorX& q, const VectorX& qd, const VectorX& q_d,
-                      const VectorX& qd_d, const VectorX& qdd_d) {
+      .def("tick", [](JointSpaceController& ctl, const Model& mm, VecIn q, VecIn qd, VecIn q_d,
+                      VecIn qd_d, VecIn qdd_d) {
         mm.check_q(q.size());
         mm.check_q(q_d.size(), "q_d");
-        for (const VectorX* x : {&qd, &qd_d, &qdd_d}) mm.check_v(x->size(), "a velocity-sized argument");
+        for (const VecIn* x : {&qd, &qd_d, &qdd_d}) mm.check_v(x->size(), "a velocity-sized argument");
         VectorX tau(mm.nv);
         ctl.tick(q, qd, q_d, qd_d, qdd_d, tau);
         return tau;
@@ -233,7 +236,7 @@ void bind_control(py::module_& m) {
              return std::make_unique<OperationalSpaceController>(mm, frame_index(mm, frame), K, D, lambda);
            }),
            py::arg("model"), py::arg("frame"), py::arg("K"), py::arg("D"), py::arg("damping") = 0.0, py::keep_alive<1, 2>())
-      .def("tick", [](OperationalSpaceController& ctl, const Model& mm, const VectorX& q, const VectorX& qd, const SE3& goal,
+      .def("tick", [](OperationalSpaceController& ctl, const Model& mm, VecIn q, VecIn qd, const SE3& goal,
                       const Vector6& xd_d, const Vector6& xdd_d, std::optional<VectorX> tau0) {
         mm.check_q(q.size());
         mm.check_v(qd.size(), "qd");

@@ -1,7 +1,8 @@
-// sinew.demo: the main job (include/sinew/demo/peg_in_hole.hpp) from Python: run the peg-in-hole
+// SPDX-License-Identifier: BSD-3-Clause
+// sinew.demo: the main job (include/tools/peg_in_hole.hpp) from Python: run the peg-in-hole
 // insertion in the simulator, get the verdict, figures and time series, write the pages.
 #include "bindings.hpp"
-#include "sinew/demo/peg_in_hole.hpp"
+#include "tools/peg_in_hole.hpp"
 
 namespace sinew::python {
 

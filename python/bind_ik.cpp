@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Python bindings of the ik layer: IkSolver with its options and results.
 #include "bindings.hpp"
 #include "sinew/error.hpp"
@@ -33,7 +34,7 @@ void bind_analytic_6r(py::module_& m) {
   m.def("detect_analytic_6r", [](const Model& mm, const FrameArg& frame) {
     return detect_analytic_6r(mm, frame_index(mm, frame));
   }, py::arg("model"), py::arg("frame"), "the closed-form 6R geometry of the chain to frame, or None");
-  m.def("analytic_6r_ik", [](const Model& mm, const Analytic6RArm& arm, const SE3& target, const VectorX& seed) {
+  m.def("analytic_6r_ik", [](const Model& mm, const Analytic6RArm& arm, const SE3& target, VecIn seed) {
     mm.check_q(seed.size(), "seed");
     if (arm.nq != mm.nq) throw ArgumentError("analytic_6r_ik: the arm was detected on another model");
     Analytic6RSolutions sol;
@@ -56,7 +57,7 @@ void bind_analytic_6r(py::module_& m) {
      "every closed-form solution within limits, closest to the seed first: dict with status, solutions (full q), distance");
 }
 
-IkTarget pose_target(const Model& mm, const FrameArg& frame, const SE3& pose, const VectorX& seed) {
+IkTarget pose_target(const Model& mm, const FrameArg& frame, const SE3& pose, VecIn seed) {
   IkTarget t;
   t.frame = frame_index(mm, frame);
   t.pose = pose;
@@ -79,7 +80,7 @@ void bind_sqp_and_race(py::module_& m) {
   py::class_<SqpIkSolver>(m, "SqpIkSolver", "IK by SQP on sinew's QP solver: min |q - seed|^2 s.t. the pose, within limits")
       .def(py::init<const Model&, const SqpIkOptions&>(), py::arg("model"), py::arg("options") = SqpIkOptions(),
            py::keep_alive<1, 2>())
-      .def("solve", [](SqpIkSolver& s, const FrameArg& frame, const SE3& pose, const VectorX& seed) {
+      .def("solve", [](SqpIkSolver& s, const FrameArg& frame, const SE3& pose, VecIn seed) {
         const IkResult& r = s.solve(pose_target(s.model(), frame, pose, seed), seed);
         if (r.status == IkStatus::InvalidTarget) throw ArgumentError("ik: invalid target (non-finite pose)");
         return r;
@@ -114,7 +115,7 @@ void bind_sqp_and_race(py::module_& m) {
   py::class_<RacingIkSolver>(m, "RacingIkSolver", "LM with restarts racing SQP (TRAC-IK style), modes Speed / Distance / Manipulability")
       .def(py::init<const Model&, const RaceOptions&>(), py::arg("model"), py::arg("options") = RaceOptions(),
            py::keep_alive<1, 2>())
-      .def("solve", [](RacingIkSolver& s, const FrameArg& frame, const SE3& pose, const VectorX& seed) {
+      .def("solve", [](RacingIkSolver& s, const FrameArg& frame, const SE3& pose, VecIn seed) {
         const IkTarget t = pose_target(s.model(), frame, pose, seed);
         py::gil_scoped_release release;
         const RaceResult& r = s.solve(t, seed);
@@ -164,7 +165,7 @@ void bind_ik(py::module_& m) {
            py::keep_alive<1, 2>())
       .def(
           "solve",
-          [](IkSolver& s, const FrameArg& frame, const SE3& pose, const VectorX& seed, const std::string& mode,
+          [](IkSolver& s, const FrameArg& frame, const SE3& pose, VecIn seed, const std::string& mode,
              std::optional<Vector6> weights) {
             const Model& mm = s.model();
             IkTarget t;
@@ -188,7 +189,7 @@ void bind_ik(py::module_& m) {
       .def("clear_chain", &IkSolver::clear_chain)
       .def_property("options", [](IkSolver& s) { return s.options(); },
                     [](IkSolver& s, const IkOptions& o) { s.options() = o; });
-  m.def("redundancy_step", [](const MatrixX& J, const VectorX& xd, const VectorX& qd0, double damping) {
+  m.def("redundancy_step", [](const MatrixX& J, VecIn xd, VecIn qd0, double damping) {
     if (J.rows() < 1 || J.rows() > 6) throw ArgumentError("J must have 1 to 6 rows");
     if (xd.size() != J.rows() || qd0.size() != J.cols()) throw ArgumentError("xd needs J.rows() entries and qd0 J.cols()");
     VectorX qd(J.cols());
@@ -196,13 +197,13 @@ void bind_ik(py::module_& m) {
     return qd;
   }, py::arg("J"), py::arg("xd"), py::arg("qd0"), py::arg("damping") = 0.0,
      "qd = J# xd + (I - J# J) qd0: the task exactly (damping 0, full row rank), qd0 in its null space");
-  m.def("joint_limit_gradient", [](const Model& mm, const VectorX& q) {
+  m.def("joint_limit_gradient", [](const Model& mm, VecIn q) {
     mm.check_q(q.size());
     VectorX g(mm.nv);
     joint_limit_gradient(mm, q, g);
     return g;
   }, py::arg("model"), py::arg("q"));
-  m.def("manipulability_gradient", [](const Model& mm, Data& d, const VectorX& q, const FrameArg& frame) {
+  m.def("manipulability_gradient", [](const Model& mm, Data& d, VecIn q, const FrameArg& frame) {
     check_data(mm, d);
     mm.check_q(q.size());
     RedundancyWorkspace ws(mm);
@@ -231,7 +232,7 @@ void bind_ik(py::module_& m) {
     return out;
   }, py::arg("model"), py::arg("frame"), py::arg("samples") = 100000, py::arg("voxel") = 0.02, py::arg("seed") = 1,
      py::arg("dexterous_fraction") = 0.5, "Monte-Carlo workspace: dict with points (N x 3), volume, dexterous_volume, ...");
-  m.def("planar_ik", [](const Model& mm, const FrameArg& frame, const SE3& target, const VectorX& seed) {
+  m.def("planar_ik", [](const Model& mm, const FrameArg& frame, const SE3& target, VecIn seed) {
     mm.check_q(seed.size(), "seed");
     const auto arm = detect_planar_arm(mm, frame_index(mm, frame));
     if (!arm) throw ArgumentError("planar_ik: the chain to this frame is not a planar 2R or 3R arm");

@@ -1,9 +1,10 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // sinew.control: interaction control of arms (task-space impedance in three forms, admittance,
 // variable impedance, hand guiding), the matrix critical damping, and the contact-free ABA arm
 // simulator to try them on. The C++ API is in include/sinew/control/.
 #include "bindings.hpp"
 #include "sinew/control/admittance.hpp"
-#include "sinew/control/arm_sim.hpp"
+#include "sinew/sim/arm_simulator.hpp"
 #include "sinew/control/critical_damping.hpp"
 #include "sinew/control/task_impedance.hpp"
 #include "sinew/control/variable_impedance.hpp"
@@ -54,7 +55,7 @@ void bind_interaction(py::module_& c) {
             return std::make_unique<TaskImpedanceController>(m, frame_index(m, frame), form, g, lambda);
           }),
           py::arg("model"), py::arg("frame"), py::arg("form"), py::arg("gains"), py::arg("damping") = 0.0, py::keep_alive<1, 2>())
-      .def("tick", [](TaskImpedanceController& ctl, const Model& m, const VectorX& q, const VectorX& qd, const TaskReference& ref,
+      .def("tick", [](TaskImpedanceController& ctl, const Model& m, VecIn q, VecIn qd, const TaskReference& ref,
                       std::optional<Vector6> F_ext, std::optional<VectorX> tau0) {
         m.check_q(q.size());
         m.check_v(qd.size(), "qd");
@@ -143,19 +144,21 @@ void bind_interaction(py::module_& c) {
       .def_property_readonly("state", &HandGuiding::state)
       .def_property_readonly("gains", [](const HandGuiding& h) { return h.gains(); });
 
-  using Integrator = ArmSimulator::Integrator;
-  py::class_<ArmSimulator> sim(c, "ArmSimulator", "contact-free arm simulation: ABA + semi-implicit Euler or RK4 (arm_sim.hpp)");
+  using sim::ArmSimulator;
+  using Integrator = sim::Integrator;
+  py::class_<ArmSimulator> sim(c, "ArmSimulator",
+                               "contact-free simulation: ABA + semi-implicit Euler or RK4 (sinew/sim/arm_simulator.hpp)");
   py::enum_<Integrator>(sim, "Integrator")
-      .value("SEMI_IMPLICIT_EULER", Integrator::SemiImplicitEuler)
+      .value("SEMI_IMPLICIT_EULER", Integrator::Euler)
       .value("RK4", Integrator::RK4);
   sim.def(py::init<const Model&, double, Integrator>(), py::arg("model"), py::arg("dt"),
-          py::arg("integrator") = Integrator::SemiImplicitEuler, py::keep_alive<1, 2>())
-      .def("reset", [](ArmSimulator& s, const VectorX& q, const VectorX& v) { s.reset(q, v); }, py::arg("q"), py::arg("v"))
+          py::arg("integrator") = Integrator::Euler, py::keep_alive<1, 2>())
+      .def("reset", [](ArmSimulator& s, VecIn q, VecIn v) { s.reset(q, v); }, py::arg("q"), py::arg("v"))
       .def("set_external_wrench", [](ArmSimulator& s, const Model& m, const FrameArg& f, const Vector6& w) {
         s.set_external_wrench(frame_index(m, f), w);
       }, py::arg("model"), py::arg("frame"), py::arg("wrench"))
       .def("clear_external_wrench", &ArmSimulator::clear_external_wrench)
-      .def("step", [](ArmSimulator& s, const VectorX& tau) {
+      .def("step", [](ArmSimulator& s, VecIn tau) {
         if (tau.size() != s.v().size()) throw ArgumentError("arm simulator: tau must have nv entries");
         if (!s.step(tau)) throw Error("arm simulator: the state is no longer finite");
       }, py::arg("tau"))

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Python bindings of the kinematics layer. Functions check sizes and raise ValueError (ArgumentError).
 #include "bindings.hpp"
 #include "sinew/error.hpp"
@@ -14,7 +15,7 @@ const MatrixX& task_jacobian(const MatrixX& J) {
   if (J.rows() < 1 || J.rows() > 6) throw ArgumentError("a task Jacobian has 1 to 6 rows, this one has " + std::to_string(J.rows()));
   return J;
 }
-void check_q(const Model& m, const Data& d, const VectorX& q) {
+void check_q(const Model& m, const Data& d, VecIn q) {
   check(m, d);
   m.check_q(q.size());
 }
@@ -28,7 +29,7 @@ void bind_kinematics(py::module_& m) {
 
   m.def(
       "forward_kinematics",
-      [](const Model& mm, Data& d, const VectorX& q, std::optional<VectorX> v, std::optional<VectorX> a) {
+      [](const Model& mm, Data& d, VecIn q, std::optional<VectorX> v, std::optional<VectorX> a) {
         check_q(mm, d, q);
         if (a && !v) throw ArgumentError("forward_kinematics: a needs v");
         if (v) mm.check_v(v->size(), "v");
@@ -59,12 +60,12 @@ void bind_kinematics(py::module_& m) {
     return frame_classical_acceleration(mm, d, frame_index(mm, f), rf).vector();
   }, py::arg("model"), py::arg("data"), py::arg("frame"), py::arg("reference_frame") = ReferenceFrame::Local);
 
-  m.def("compute_joint_jacobians", [](const Model& mm, Data& d, const VectorX& q) {
+  m.def("compute_joint_jacobians", [](const Model& mm, Data& d, VecIn q) {
     check_q(mm, d, q);
     compute_joint_jacobians(mm, d, q);
     return d.J;
   }, "forward kinematics and WORLD joint Jacobians (6 x nv), also left in data.J");
-  m.def("compute_joint_jacobians_time_variation", [](const Model& mm, Data& d, const VectorX& q, const VectorX& v) {
+  m.def("compute_joint_jacobians_time_variation", [](const Model& mm, Data& d, VecIn q, VecIn v) {
     check_q(mm, d, q);
     mm.check_v(v.size());
     compute_joint_jacobians_time_variation(mm, d, q, v);
@@ -89,14 +90,14 @@ void bind_kinematics(py::module_& m) {
     frame_jacobian_time_variation(mm, d, frame_index(mm, f), rf, dJ);
     return dJ;
   }, py::arg("model"), py::arg("data"), py::arg("frame"), py::arg("reference_frame") = ReferenceFrame::Local);
-  m.def("compute_frame_jacobian", [](const Model& mm, Data& d, const VectorX& q, const FrameArg& f, ReferenceFrame rf) {
+  m.def("compute_frame_jacobian", [](const Model& mm, Data& d, VecIn q, const FrameArg& f, ReferenceFrame rf) {
     check_q(mm, d, q);
     MatrixX J(6, mm.nv);
     compute_frame_jacobian(mm, d, q, frame_index(mm, f), rf, J);
     return J;
   }, py::arg("model"), py::arg("data"), py::arg("q"), py::arg("frame"), py::arg("reference_frame") = ReferenceFrame::Local);
 
-  m.def("center_of_mass", [](const Model& mm, Data& d, const VectorX& q, std::optional<VectorX> v) {
+  m.def("center_of_mass", [](const Model& mm, Data& d, VecIn q, std::optional<VectorX> v) {
     check_q(mm, d, q);
     if (v) {
       mm.check_v(v->size());
@@ -105,7 +106,7 @@ void bind_kinematics(py::module_& m) {
     return Vector3(center_of_mass(mm, d, q));
   }, py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v") = py::none(),
      "centre of mass of all bodies; with v, data.vcom holds its velocity");
-  m.def("jacobian_center_of_mass", [](const Model& mm, Data& d, const VectorX& q) {
+  m.def("jacobian_center_of_mass", [](const Model& mm, Data& d, VecIn q) {
     check_q(mm, d, q);
     return Matrix3X(jacobian_center_of_mass(mm, d, q));
   });
@@ -131,7 +132,7 @@ void bind_kinematics(py::module_& m) {
     return out;
   }, py::arg("model"), py::arg("data"), py::arg("frame"), py::arg("tol") = 1e-3,
      "after compute_joint_jacobians: regular, aligned_axes, boundary or internal");
-  m.def("singularity_report_along", [](const Model& mm, const FrameArg& frame, const VectorX& q0, const VectorX& q1,
+  m.def("singularity_report_along", [](const Model& mm, const FrameArg& frame, VecIn q0, VecIn q1,
                                        int steps, double tol) {
     py::list out;
     for (const PathPoint& p : singularity_report_along(mm, frame_index(mm, frame), q0, q1, steps, tol)) {

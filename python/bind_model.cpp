@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Python bindings of the model layer: loading, builders, Model, Data and configuration space.
 #include "bindings.hpp"
 #include "sinew/error.hpp"
@@ -10,8 +11,8 @@
 namespace sinew::python {
 
 namespace {
-void check_q(const Model& m, const VectorX& q) { m.check_q(q.size()); }
-void check_v(const Model& m, const VectorX& v) { m.check_v(v.size()); }
+void check_q(const Model& m, VecIn q) { m.check_q(q.size()); }
+void check_v(const Model& m, VecIn v) { m.check_v(v.size()); }
 }  // namespace
 
 void bind_model(py::module_& m) {
@@ -65,6 +66,10 @@ void bind_model(py::module_& m) {
       .def_readonly("damping", &Model::damping)
       .def_readonly("friction", &Model::friction)
       .def_readonly("armature", &Model::armature)
+      .def_readonly("dof_parent", &Model::dof_parent, "parent dof of each dof (-1 at a root)")
+      .def_readonly("dof_subtree_end", &Model::dof_subtree_end, "dofs supported by dof k are [k, dof_subtree_end[k])")
+      .def("refresh_inertias", &Model::refresh_inertias,
+           "recompute the origin-form inertias after changing inertias (they are read-only from Python)")
       .def_property_readonly("gravity", [](const Model& mm) { return mm.gravity.vector(); })
       .def_property_readonly("joint_names", [](const Model& mm) {
         std::vector<std::string> n;
@@ -91,6 +96,10 @@ void bind_model(py::module_& m) {
 
   py::class_<Data>(m, "Data", "Workspace of one Model; results of the algorithms (returned as copies).")
       .def(py::init<const Model&>())
+      .def("reserve_derivatives", [](Data& d, const Model& m) { d.reserve_derivatives(m); }, py::arg("model"),
+           "make the derivative buffers now (otherwise the first derivative call makes them)")
+      .def_property_readonly("has_derivatives", [](const Data& d) { return d.derivatives.has_value(); },
+                             "whether the derivative buffers exist")
       .def_readonly("oMi", &Data::oMi)
       .def_readonly("liMi", &Data::liMi)
       .def_readonly("oMf", &Data::oMf)
@@ -170,17 +179,17 @@ void bind_model(py::module_& m) {
   m.def("neutral", [](const Model& mm) { return neutral(mm); });
   m.def("random_configuration", [](const Model& mm, std::uint64_t seed) { return random_configuration(mm, seed); },
         py::arg("model"), py::arg("seed") = 0);
-  m.def("integrate", [](const Model& mm, const VectorX& q, const VectorX& v) {
+  m.def("integrate", [](const Model& mm, VecIn q, VecIn v) {
     check_q(mm, q);
     check_v(mm, v);
     return integrate(mm, q, v);
   });
-  m.def("difference", [](const Model& mm, const VectorX& q0, const VectorX& q1) {
+  m.def("difference", [](const Model& mm, VecIn q0, VecIn q1) {
     check_q(mm, q0);
     check_q(mm, q1);
     return difference(mm, q0, q1);
   });
-  m.def("interpolate", [](const Model& mm, const VectorX& q0, const VectorX& q1, double u) {
+  m.def("interpolate", [](const Model& mm, VecIn q0, VecIn q1, double u) {
     check_q(mm, q0);
     check_q(mm, q1);
     return interpolate(mm, q0, q1, u);
@@ -190,7 +199,7 @@ void bind_model(py::module_& m) {
     normalize(mm, q);
     return q;
   });
-  m.def("is_normalized", [](const Model& mm, const VectorX& q, double tol) {
+  m.def("is_normalized", [](const Model& mm, VecIn q, double tol) {
     check_q(mm, q);
     return is_normalized(mm, q, tol);
   }, py::arg("model"), py::arg("q"), py::arg("tol") = 1e-10);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Python bindings of the qp layer: Problem, Settings, Result, Solver (warm-starting workspace),
 // solve_qp (one call), Hierarchy and nullspace_hierarchy. Arrays are numpy float64; sizes are
 // checked (ValueError with the message of sinew::ArgumentError).
@@ -42,13 +43,14 @@ void check_fits(const qp::Solver& s, const qp::Problem& p) {
 
 void bind_qp(py::module_& m) {
   py::module_ q = m.def_submodule("qp", "dense QP (Goldfarb-Idnani dual active set) and hierarchical QP");
-  py::enum_<qp::Status>(q, "Status")
-      .value("SOLVED", qp::Status::Solved)
-      .value("INFEASIBLE", qp::Status::Infeasible)
-      .value("MAX_ITERATIONS", qp::Status::MaxIterations)
-      .value("TIME_LIMIT", qp::Status::TimeLimit)
-      .value("NOT_CONVEX", qp::Status::NotConvex)
-      .value("INVALID_INPUT", qp::Status::InvalidInput);
+  py::enum_<qp::SolveStatus>(q, "SolveStatus")
+      .value("SOLVED", qp::SolveStatus::Solved)
+      .value("INFEASIBLE", qp::SolveStatus::Infeasible)
+      .value("MAX_ITERATIONS", qp::SolveStatus::MaxIterations)
+      .value("TIME_LIMIT", qp::SolveStatus::TimeLimit)
+      .value("NOT_CONVEX", qp::SolveStatus::NotConvex)
+      .value("INVALID_INPUT", qp::SolveStatus::InvalidInput);
+  q.attr("Status") = q.attr("SolveStatus");  // alias
 
   py::class_<qp::Settings>(q, "Settings")
       .def(py::init<>())
@@ -159,7 +161,7 @@ void bind_qp(py::module_& m) {
         if (x_min) h.hard.x_min = *x_min;
         if (x_max) h.hard.x_max = *x_max;
         if (h.hard.x_min.size() != n || h.hard.x_max.size() != n) throw ArgumentError("solve_hierarchy: x_min and x_max need n entries");
-        const qp::Status s = h.solve();
+        const qp::SolveStatus s = h.solve();
         return py::make_tuple(h.x, s, h.level_objective);
       },
       py::arg("tasks"), py::arg("x_min") = py::none(), py::arg("x_max") = py::none(),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Python bindings of the report layer (sinew.report): the HTML report (plots from numpy arrays,
 // phases, summary) and the 3-D replay (bodies, shapes, poses as (nbodies, 7) arrays of
 // x y z qx qy qz qw), and the sample run. Bad input raises ValueError (sinew::ArgumentError).
@@ -5,7 +6,7 @@
 
 #include "bindings.hpp"
 #include "sinew/error.hpp"
-#include "sinew/report/example.hpp"
+#include "tools/report_example.hpp"
 #include "sinew/report/replay.hpp"
 #include "sinew/report/report.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // sinew.rt and sinew.fieldbus: latency histograms, the rt-check measurement and the simulated
 // EtherCAT bus run. Durations are strings ("1ms", "250us", "10s") or seconds as a float. The
 // measurements release the GIL while they run.
@@ -6,8 +7,8 @@
 
 #include <variant>
 
-#include "sinew/fieldbus/bus_run.hpp"
-#include "sinew/rt/rt_check.hpp"
+#include "tools/bus_run.hpp"
+#include "tools/rt_check.hpp"
 
 namespace sinew::python {
 namespace py = pybind11;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Python bindings of the simulator (sinew.sim): scenes from MJCF or URDF, the Simulator (step,
 // run, state, contacts, body states), trajectory logs. Errors raise as in the rest of the module
 // (ModelError and ArgumentError with sinew's message).
@@ -86,16 +87,16 @@ void bind_sim(py::module_& m) {
                                      std::to_string(x.controls().size()) + " actuators");
                x.controls() = *ctrl;
              }
-             return std::string(status_name(x.step()));
+             return std::string(to_string(x.step()));
            }, py::arg("ctrl") = py::none(), "one step; returns the status name ('running' while fine)")
-      .def("run", [](Simulator& x, double duration) { return std::string(status_name(x.run(duration))); }, py::arg("duration"))
+      .def("run", [](Simulator& x, double duration) { return std::string(to_string(x.run(duration))); }, py::arg("duration"))
       .def_property("controls", [](Simulator& x) { return VectorX(x.controls()); },
-                    [](Simulator& x, const VectorX& u) {
+                    [](Simulator& x, VecIn u) {
                       if (u.size() != x.controls().size()) throw ArgumentError("one control per actuator");
                       x.controls() = u;
                     })
       .def_property("joint_torque", [](Simulator& x) { return VectorX(x.joint_torque()); },
-                    [](Simulator& x, const VectorX& t) {
+                    [](Simulator& x, VecIn t) {
                       x.model().check_v(t.size(), "joint_torque");
                       x.joint_torque() = t;
                     })
@@ -103,7 +104,7 @@ void bind_sim(py::module_& m) {
       .def_property_readonly("v", &Simulator::v)
       .def_property_readonly("time", &Simulator::time)
       .def_property_readonly("steps", &Simulator::steps)
-      .def_property_readonly("status", [](const Simulator& x) { return std::string(status_name(x.status())); })
+      .def_property_readonly("status", [](const Simulator& x) { return std::string(to_string(x.status())); })
       .def_property_readonly("status_message", &Simulator::status_message)
       .def_property_readonly("max_penetration", &Simulator::max_penetration)
       .def("energy", &Simulator::energy)

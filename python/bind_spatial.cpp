@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Python bindings of the spatial layer: SE3, Inertia, SO(3)/SE(3) exp, log and Jacobians.
 #include "bindings.hpp"
 #include "sinew/spatial/inertia.hpp"

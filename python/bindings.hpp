@@ -1,7 +1,9 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Shared declarations of the Python bindings. Arrays: inputs are read in place when they are
-// contiguous float64 (otherwise converted, a copy); every array a binding returns is a copy
-// (column-major Eigen data arrive as ordinary numpy arrays, indexing as in the C++ API).
+// Shared declarations of the Python bindings. Arrays: vector inputs are VecIn
+// (Eigen::Ref<const VectorX>), which pybind11 maps onto the numpy buffer itself when it is a
+// contiguous float64 array, and converts (a copy) otherwise; every array a binding returns is a
+// copy (column-major Eigen data arrive as ordinary numpy arrays, indexing as in the C++ API).
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -12,6 +14,9 @@
 
 namespace sinew::python {
 namespace py = pybind11;
+
+/// A vector argument: read in place when contiguous float64 (see above).
+using VecIn = Eigen::Ref<const VectorX>;
 
 /// A frame given as its index or its name.
 using FrameArg = std::variant<int, std::string>;

@@ -1,4 +1,7 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The `sinew` Python module: errors become Python exceptions with the same message.
+#include <cstdint>
+
 #include "bindings.hpp"
 #include "sinew/error.hpp"
 
@@ -63,4 +66,8 @@ PYBIND11_MODULE(sinew, m) {
   sinew::python::bind_contact_solvers(m);
   sinew::python::bind_report(m);
   sinew::python::bind_sim(m);
+  m.def("_buffer_address", [](sinew::python::VecIn x) { return reinterpret_cast<std::uintptr_t>(x.data()); },
+        py::arg("x"),
+        "Address of the memory a binding reads a vector argument from: the array's own buffer when it is "
+        "contiguous float64 (no copy), a converted copy otherwise.");
 }

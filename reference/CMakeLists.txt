@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Support code for oracle tests and benchmarks that use KDL and MuJoCo (never linked into libsinew).
 # Built WITHOUT -march=native: Debian's KDL and MuJoCo are baseline x86-64 builds.
 find_package(mujoco QUIET)
@@ -45,12 +46,20 @@ target_include_directories(sinew_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_reference PUBLIC tinyxml2)
 target_compile_options(sinew_reference PRIVATE -Wall -Wextra -Wpedantic)
 
-# KDL behind a pimpl (kdl_reference.hpp passes only doubles and strings). Never link sinew_flags
-# here: with SINEW_NATIVE it would add -march=native, and Eigen objects shared with Debian's
-# baseline KDL build then crash (dynamics-anchors.md, section 3).
+# KDL behind a pimpl (kdl_reference.hpp passes only doubles and strings). Debian's KDL is built
+# with Eigen's defaults (16-byte alignment, malloc) and sinew with its exported alignment (64,
+# docs/building.md, "Eigen and -march=native"): the two must not meet in one set of symbols. So the
+# adapter is a shared library compiled as KDL is (never with sinew_flags), exporting only its
+# plain-type API: its Eigen instantiations stay hidden inside it.
+# sinew_sealed_kdl(target): those properties.
+function(sinew_sealed_kdl target)
+  set_target_properties(${target} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_link_options(${target} PRIVATE -Wl,-Bsymbolic)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(${target} PRIVATE sinew_kdl)
+endfunction()
 if(orocos_kdl_FOUND AND kdl_parser_FOUND)
-  add_library(sinew_kdl_reference STATIC kdl_reference.cpp)
+  add_library(sinew_kdl_reference SHARED kdl_reference.cpp)
   target_include_directories(sinew_kdl_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(sinew_kdl_reference PRIVATE sinew_kdl)
-  target_compile_options(sinew_kdl_reference PRIVATE -Wall -Wextra -Wpedantic)
+  sinew_sealed_kdl(sinew_kdl_reference)
 endif()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Orocos KDL chain behind a pimpl; see kdl_reference.hpp. Compiled without -march=native.
 #include "kdl_reference.hpp"
 

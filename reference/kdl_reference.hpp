@@ -1,20 +1,23 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Test and benchmark support (not part of the sinew library): an Orocos KDL chain behind a pimpl.
 //
-// Debian's KDL is a baseline x86-64 build; code that shares Eigen objects with it crashes when
-// compiled with -march=native (Eigen ABI mismatch, see ../shared/bench/dynamics-anchors.md,
-// section 3). So kdl_reference.cpp is the only translation unit that sees KDL, it is compiled
-// without -march=native, and only plain doubles and strings cross this header.
+// Debian's KDL is built with Eigen's default alignment, sinew with its own (docs/building.md,
+// "Eigen and -march=native"). So kdl_reference.cpp is the only translation unit that sees KDL, it
+// is compiled as KDL is, into a shared library that exports only this class (its Eigen code stays
+// hidden inside it), and only plain doubles and strings cross this header.
 #include <memory>
 #include <string>
 #include <vector>
+
+#define SINEW_REFERENCE_API __attribute__((visibility("default")))
 
 namespace sinew::reference {
 
 /// A KDL chain from `base` to `tip` of a URDF, built with kdl_parser::treeFromFile and
 /// KDL::Tree::getChain. Segment k (0-based) of the chain ends at the frame of link
 /// segment_names()[k]; its joint is segment_joint_names()[k] (type None for fixed joints).
-class KdlChain {
+class SINEW_REFERENCE_API KdlChain {
  public:
   /// Throws std::runtime_error when the file cannot be parsed or base/tip are not in the tree.
   KdlChain(const std::string& urdf_path, const std::string& base, const std::string& tip);

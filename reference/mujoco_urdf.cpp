@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // URDF preparation for MuJoCo's URDF importer; see mujoco_urdf.hpp.
 #include "mujoco_urdf.hpp"
 

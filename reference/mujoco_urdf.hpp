@@ -1,7 +1,8 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Test and benchmark support (not part of the sinew library): prepares a URDF so that MuJoCo 2.2
 // loads the same robot that sinew loads, with no Eigen types crossing (MuJoCo and KDL are Debian's
-// baseline-x86-64 builds; see DESIGN.md and ../shared/bench/dynamics-anchors.md).
+// baseline-x86-64 builds; see docs/building.md, "Eigen and -march=native").
 #include <string>
 
 namespace sinew::reference {

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs every dependency of sinew from Debian packages. Idempotent and non-interactive:
 # it only calls apt-get when a package is missing, and runs `apt-get update` first then.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs what is needed, builds the `sinew` command and the report pages, and runs the main job:
 # `sinew demo`, a simulated arm inserting a peg by touch, written as a report and a 3-D replay.
 # With --tour it then shows more of the command on bundled robots.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the front-end packages of web/ (`npm ci` from web/package-lock.json, cache in ~/.npm) when
 # web/node_modules does not match the lock file, then bundles the report and replay page scripts
 # (CMake target sinew_web). Without node and npm it says so and stops: the pages cannot be written then.

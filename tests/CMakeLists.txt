@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -8,7 +9,7 @@ function(sinew_add_test name)
   target_link_libraries(${name} PRIVATE sinew sinew_flags GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
                                              SINEW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS gtest)
 endfunction()
 
 add_subdirectory(spatial)
@@ -27,6 +28,7 @@ add_subdirectory(sim)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/oracle/CMakeLists.txt)
   add_subdirectory(oracle)
 endif()
+add_subdirectory(architecture)
 add_subdirectory(install)
 if(SINEW_BUILD_PYTHON)
   add_subdirectory(python)

@@ -1,8 +1,9 @@
-# sinew_web: bundles web/src/*.js (uPlot, three.js) with esbuild into ${CMAKE_BINARY_DIR}/web/
-# report.bundle.js and replay.bundle.js, which sinew_report inlines into the pages it writes.
+# SPDX-License-Identifier: BSD-3-Clause
+# sinew_web: bundles web/src/*.js (uPlot, three.js) with esbuild into share/sinew/web/ of the build
+# tree (report.bundle.js and replay.bundle.js), where sinew_report finds them as in an install.
 # Needs node and `npm ci` in web/ first (scripts/web.sh does it). Without node the target only says so,
 # and writing a page fails with an error naming the missing bundle.
-set(SINEW_WEB_BUNDLE_DIR ${CMAKE_BINARY_DIR}/web CACHE INTERNAL "Where sinew_web writes the page bundles")
+set(SINEW_WEB_BUNDLE_DIR ${CMAKE_BINARY_DIR}/share/sinew/web CACHE INTERNAL "Where sinew_web writes the page bundles")
 find_program(SINEW_NODE node)
 find_program(SINEW_NPM npm)
 if(NOT SINEW_NODE OR NOT SINEW_NPM)

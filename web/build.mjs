@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Bundles web/src/report.js and web/src/replay.js into one minified IIFE each,
 // OUT_DIR/report.bundle.js and OUT_DIR/replay.bundle.js, which the C++ writer inlines into the pages.
 // Usage: node build.mjs OUT_DIR (run by the CMake target sinew_web, after `npm ci` in web/).

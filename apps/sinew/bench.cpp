@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew bench kin ROBOT` and `sinew bench dyn ROBOT`: sinew, KDL and MuJoCo timed in one run on any robot.
 #include <iostream>
 #include <optional>
@@ -5,12 +6,8 @@
 
 #include "cli.hpp"
 #include "sinew/error.hpp"
-#ifdef SINEW_HAVE_BENCH
-#include "kin_bench.hpp"
-#endif
-#ifdef SINEW_HAVE_DYN_BENCH
 #include "dyn_bench.hpp"
-#endif
+#include "kin_bench.hpp"
 
 namespace sinew::cli {
 
@@ -44,17 +41,12 @@ struct BenchArgs : RobotArgs {
 };
 
 void run_kin(const BenchArgs& a) {
-#ifdef SINEW_HAVE_BENCH
   sinew::bench::KinBenchOptions opt;
   opt.urdf_path = resolve_robot(a.robot);
   opt.free_flyer = a.free_flyer;
   opt.frame = a.frame;
   opt.seconds_per_case = a.seconds;
   print_rows(sinew::bench::run_kin_bench(opt), a, opt.urdf_path, "kinematics", 22);
-#else
-  (void)a;
-  throw Error("this sinew was built without the benchmarks (needs Google Benchmark, KDL and MuJoCo)");
-#endif
 }
 
 // `sinew bench dyn`: the rows of bench/dyn_bench.hpp; JSON rows as for `bench kin`.
@@ -64,7 +56,6 @@ struct DynArgs : RobotArgs {
 };
 
 void run_dyn(const DynArgs& a) {
-#ifdef SINEW_HAVE_DYN_BENCH
   sinew::bench::DynBenchOptions opt;
   opt.urdf_path = resolve_robot(a.robot);
   opt.free_flyer = a.free_flyer;
@@ -74,31 +65,26 @@ void run_dyn(const DynArgs& a) {
   if (a.json) return;
   std::cout << "\nKDL is timed on fixed-base serial chains only; MuJoCo with damping, friction loss and armature "
                "zeroed; aba is mj_forward for MuJoCo and ChainFdSolver_RNE for KDL.\n";
-#else
-  (void)a;
-  throw Error("this sinew was built without the benchmarks (needs Google Benchmark, KDL and MuJoCo)");
-#endif
 }
 }  // namespace
 
-void setup_bench(CLI::App& app) {
-  CLI::App* bench = app.add_subcommand("bench", "time sinew against the reference libraries");
-  bench->require_subcommand(1);
+void setup_bench_commands(CLI::App& bench) {
+  bench.require_subcommand(1);
   auto args = std::make_shared<BenchArgs>();
-  CLI::App* kin = bench->add_subcommand("kin", "kinematics: placements, velocities, Jacobians, CoM Jacobian");
+  CLI::App* kin = bench.add_subcommand("kin", "kinematics: placements, velocities, Jacobians, CoM Jacobian");
   add_robot_args(*kin, *args);
   kin->add_option("--frame", args->frame, "end-effector frame (default: chosen from the model)");
   kin->add_option("--seconds", args->seconds, "time per measured case")->check(CLI::PositiveNumber);
   kin->callback([args] { run_kin(*args); });
   auto dargs = std::make_shared<DynArgs>();
-  CLI::App* dyn = bench->add_subcommand("dyn", "dynamics: RNEA, NLE, gravity, CRBA, Cholesky + solve, M^-1, ABA, centroidal, RNEA/ABA derivatives");
+  CLI::App* dyn = bench.add_subcommand("dyn", "dynamics: RNEA, NLE, gravity, CRBA, Cholesky + solve, M^-1, ABA, centroidal, RNEA/ABA derivatives");
   add_robot_args(*dyn, *dargs);
   dyn->add_option("--tip", dargs->tip, "last link of the KDL chain (default: chosen from the model)");
   dyn->add_option("--seconds", dargs->seconds, "time per measured case (a small value for a quick run)")
       ->check(CLI::PositiveNumber);
   dyn->callback([dargs] { run_dyn(*dargs); });
-  add_bench_qp(*bench);
-  add_bench_ik(*bench);
+  add_bench_qp(bench);
+  add_bench_ik(bench);
 }
 
 }  // namespace sinew::cli

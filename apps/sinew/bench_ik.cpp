@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew bench ik ROBOT --base LINK --tip LINK [--n N] [--solver NAME] [--json]`: the TRAC-IK
 // protocol (bench/ik_bench.hpp) for sinew's solvers and KDL's NR_JL and LMA on the same targets.
 #include <cstdio>
@@ -5,9 +6,7 @@
 
 #include "cli.hpp"
 #include "sinew/error.hpp"
-#ifdef SINEW_HAVE_IK_BENCH
 #include "ik_bench.hpp"
-#endif
 
 namespace sinew::cli {
 
@@ -19,7 +18,6 @@ struct BenchIkArgs : RobotArgs {
 };
 
 void run(const BenchIkArgs& a) {
-#ifdef SINEW_HAVE_IK_BENCH
   bench::IkBenchOptions o;
   o.urdf_path = resolve_robot(a.robot);
   o.base = a.base;
@@ -44,10 +42,6 @@ void run(const BenchIkArgs& a) {
   for (const auto& s : stats)
     std::printf("  %-14s %8.2f%% %10.1f %10.1f %10.1f %10.1e\n", s.name.c_str(), 100 * s.success_rate, s.mean_us, s.median_us,
                 s.p99_us, s.max_error);
-#else
-  (void)a;
-  throw Error("this sinew was built without the benchmarks (needs KDL)");
-#endif
 }
 }  // namespace
 

@@ -1,8 +1,9 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew bus --drives N`: a simulated EtherCAT bus of CiA 402 drives, taken to OP and run.
 #include <iostream>
 
 #include "cli.hpp"
-#include "sinew/fieldbus/bus_run.hpp"
+#include "tools/bus_run.hpp"
 #include "sinew/rt/clock.hpp"
 
 namespace sinew::cli {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Shared pieces of the `sinew` command: robot lookup and the subcommand entry points.
 #include <CLI/CLI.hpp>
@@ -26,12 +27,17 @@ VectorX configuration_arg(const Model& m, const std::vector<double>& values);
 /// A velocity-sized vector from an option (zero when empty): size nv, finite numbers.
 VectorX tangent_arg(const Model& m, const std::vector<double>& values, const char* option);
 
+/// Parses and runs the command: usage errors exit through CLI11 (2), errors print one line
+/// "sinew: error: ..." on stderr and return 1.
+int run(CLI::App& app, int argc, char** argv);
+
 nlohmann::json vector_json(const Eigen::Ref<const VectorX>& v);
 std::string fmt(double x, int precision = 6);
 
 void setup_info(CLI::App& app);
 void setup_fk(CLI::App& app);
-void setup_bench(CLI::App& app);
+void setup_bench(CLI::App& app);  ///< `sinew bench ...`: runs sinew-bench (apps/sinew/bench_forward.cpp)
+void setup_bench_commands(CLI::App& bench);  ///< kin, dyn, qp, ik of sinew-bench (apps/sinew/bench.cpp)
 void setup_qp(CLI::App& app);
 void add_bench_qp(CLI::App& bench);  ///< `sinew bench qp FILE` (apps/sinew/qp.cpp)
 void setup_dyn(CLI::App& app);

@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew demo [--duration T] [--out DIR] [--seed N] [--quiet] [--json]`: the main job. A Franka
 // Panda in the simulator at 1 kHz finds a hole by touch and inserts a peg with variable impedance
-// (src/demo, include/sinew/demo/peg_in_hole.hpp); prints the phases, forces, depth, the verdict, the
+// (src/demo, include/tools/peg_in_hole.hpp); prints the phases, forces, depth, the verdict, the
 // controller tick time and the real-time factor, and writes the trajectory, an HTML report and a
 // 3-D replay into --out. The exit code is 0 on success, 3 when the insertion failed.
 #include <unistd.h>
@@ -10,7 +11,7 @@
 #include <iostream>
 
 #include "cli.hpp"
-#include "sinew/demo/peg_in_hole.hpp"
+#include "tools/peg_in_hole.hpp"
 #include "sinew/error.hpp"
 
 namespace sinew::cli {

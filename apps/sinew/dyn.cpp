@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew dyn ROBOT --q ... --v ... --a ... [--tau ...]`: inverse dynamics tau, the mass matrix M,
 // h = C v + G and G at a state; with --tau also the forward dynamics qdd (ABA).
 #include <cstdio>

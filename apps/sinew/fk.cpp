@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew fk ROBOT --q ...`: placements of every frame (or one) at a configuration.
 #include <iostream>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew ik ROBOT --tip FRAME --target x y z qx qy qz qw [--seed ...] [--all]`: numerical IK of one
 // frame, or with --all every closed-form solution (6R spherical wrist / UR family, planar 2R / 3R).
 #include <cstdio>
@@ -32,7 +33,7 @@ void run_all(const IkArgs& a, const Model& m, const SE3& target, const VectorX& 
     Analytic6RSolutions s;
     analytic_6r_ik(*arm, target, seed, s);
     solver = std::string("analytic 6R (") + analytic_6r_kind_name(arm->kind) + ")";
-    status = analytic_6r_status_name(s.status);
+    status = to_string(s.status);
     for (int k = 0; k < s.count; ++k) {
       VectorX q = seed;
       set_chain_configuration(*arm, s.q[k], q);
@@ -106,19 +107,19 @@ void run(const IkArgs& a) {
     const RaceResult& r = race.solve(t, seed);
     const char* winner = r.winner == 0 ? "lm" : r.winner == 1 ? "sqp" : "none";
     if (a.json) {
-      const nlohmann::json out = {{"status", ik_status_name(r.status)}, {"converged", r.status == IkStatus::Converged},
+      const nlohmann::json out = {{"status", to_string(r.status)}, {"converged", r.status == IkStatus::Converged},
                                   {"q", vector_json(r.q)}, {"error", r.error}, {"winner", winner}, {"solutions", r.solutions},
                                   {"distance", r.distance}, {"manipulability", r.manipulability}, {"time_us", r.seconds * 1e6}};
       std::cout << out.dump(2) << "\n";
     } else {
       std::printf("IK of '%s' on '%s' (%s): %s, won by %s, %d converged solution(s) seen, %.0f us\n", a.tip.c_str(),
-                  m.name.c_str(), a.method.c_str(), ik_status_name(r.status), winner, r.solutions, r.seconds * 1e6);
+                  m.name.c_str(), a.method.c_str(), to_string(r.status), winner, r.solutions, r.seconds * 1e6);
       std::printf("largest error component %.3g (m / rad; tolerance %.3g), distance to the seed %.4g\nq = [", r.error,
                   a.tolerance, r.distance);
       for (Eigen::Index i = 0; i < r.q.size(); ++i) std::printf("%s%s", i ? " " : "", fmt(r.q[i], 6).c_str());
       std::printf("]\n");
     }
-    if (r.status != IkStatus::Converged) throw Error(std::string("ik: ") + ik_status_name(r.status) + ", best error " + fmt(r.error, 3));
+    if (r.status != IkStatus::Converged) throw Error(std::string("ik: ") + to_string(r.status) + ", best error " + fmt(r.error, 3));
     return;
   }
   IkOptions opt;
@@ -130,18 +131,18 @@ void run(const IkArgs& a) {
   IkSolver solver(m, opt);
   const IkResult& r = solver.solve(t, seed);
   if (a.json) {
-    const nlohmann::json out = {{"status", ik_status_name(r.status)}, {"converged", r.status == IkStatus::Converged},
+    const nlohmann::json out = {{"status", to_string(r.status)}, {"converged", r.status == IkStatus::Converged},
                                 {"q", vector_json(r.q)}, {"error", r.error}, {"iterations", r.iterations},
                                 {"restarts", r.restarts}, {"time_us", r.seconds * 1e6}};
     std::cout << out.dump(2) << "\n";
   } else {
     std::printf("IK of '%s' on '%s' (%s, %s): %s after %d iterations, %d restarts, %.0f us\n", a.tip.c_str(), m.name.c_str(),
-                a.mode.c_str(), a.method.c_str(), ik_status_name(r.status), r.iterations, r.restarts, r.seconds * 1e6);
+                a.mode.c_str(), a.method.c_str(), to_string(r.status), r.iterations, r.restarts, r.seconds * 1e6);
     std::printf("largest error component %.3g (m / rad; tolerance %.3g)\nq = [", r.error, a.tolerance);
     for (Eigen::Index i = 0; i < r.q.size(); ++i) std::printf("%s%s", i ? " " : "", fmt(r.q[i], 6).c_str());
     std::printf("]\n");
   }
-  if (r.status != IkStatus::Converged) throw Error(std::string("ik: ") + ik_status_name(r.status) + ", best error " + fmt(r.error, 3));
+  if (r.status != IkStatus::Converged) throw Error(std::string("ik: ") + to_string(r.status) + ", best error " + fmt(r.error, 3));
 }
 }  // namespace
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew impedance ROBOT --tip FRAME [--form jt|jinv|os] [--K ...] [--force ...]`: a task-space
 // impedance controller holds the frame of an ABA-simulated arm against an external wrench; prints
 // the deflection against F / K, the settling time, peak torque, saturation and the tick time.
@@ -11,7 +12,7 @@
 #include <iostream>
 
 #include "cli.hpp"
-#include "sinew/control/arm_sim.hpp"
+#include "sinew/sim/arm_simulator.hpp"
 #include "sinew/control/task_impedance.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/analysis.hpp"
@@ -86,7 +87,7 @@ void run(const ImpedanceArgs& a) {
   forward_kinematics(m, d, q0);
   control::TaskReference ref;
   ref.pose = update_frame_placement(m, d, tip);
-  control::ArmSimulator sim(m, a.dt);
+  sim::ArmSimulator sim(m, a.dt);
   sim.reset(q0, VectorX::Zero(m.nv));
   sim.set_external_wrench(tip, F);
   const int steps = static_cast<int>(std::lround(a.duration / a.dt));

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew info ROBOT`: the kinematic tree, sizes, mass and frame names.
 #include <iostream>
 

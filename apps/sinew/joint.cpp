@@ -1,5 +1,6 @@
-// `sinew joint --example [--json] [--csv FILE]`: the worked single-joint example of issue 6
-// (include/sinew/control/joint_example.hpp): pole-placement PD on the geared joint, an unshaped
+// SPDX-License-Identifier: BSD-3-Clause
+// `sinew joint --example [--json] [--csv FILE]`: the worked single-joint example
+// (include/tools/joint_example.hpp): pole-placement PD on the geared joint, an unshaped
 // 1 rad step (which asks for more current than the drive has) and a shaped reference
 // (S-curve by default) with feed-forward, then the same reference through the drive's cascade
 // (PMSM with FOC current PI, velocity PI, position P, each at its own rate; cascade.hpp).
@@ -10,8 +11,8 @@
 #include <sstream>
 
 #include "cli.hpp"
-#include "sinew/control/cascade.hpp"
-#include "sinew/control/joint_example.hpp"
+#include "tools/cascade_run.hpp"
+#include "tools/joint_example.hpp"
 #include "sinew/control/trajectory.hpp"
 #include "sinew/error.hpp"
 
@@ -53,22 +54,22 @@ void print_metrics(const char* title, const control::JointMetrics& m, double I_m
 
 void run(JointArgs& a) {
   control::JointExampleConfig& c = a.c;
-  c.shape = control::shape_from_string(a.shape);
+  c.profile = control::profile_from_string(a.shape);
   c.feedforward = !a.no_ff;
   if (!(a.rate > 0.0)) throw ArgumentError("--rate must be > 0");
   c.Ts = 1.0 / a.rate;
   const control::JointSummary s = control::joint_summary(c);
   control::JointExampleConfig step = c;
-  step.shape = control::Shape::Step;
+  step.profile = control::TrajectoryProfile::Step;
   const control::JointRun rs = control::run_joint(step, false);
   const control::JointRun r = control::run_joint(c, true);
   // the same reference through the drive's cascade: PMSM + FOC current loop, velocity PI, position P
   control::CascadeConfig& cc = a.cascade;
   cc.joint = c.joint, cc.feedforward = c.feedforward, cc.motor.lambda_m = c.joint.K_t / (1.5 * cc.motor.pole_pairs);
-  const bool with_cascade = c.shape != control::Shape::Step;
+  const bool with_cascade = c.profile != control::TrajectoryProfile::Step;
   control::CascadeRun rc;
   if (with_cascade) {
-    const control::Profile ref = c.shape == control::Shape::Trapezoid
+    const control::Profile ref = c.profile == control::TrajectoryProfile::Trapezoid
                                      ? control::Profile::trapezoid(0.0, c.target, c.v_max, c.a_max)
                                      : control::Profile::scurve(0.0, c.target, c.v_max, c.a_max, c.j_max);
     rc = control::run_cascade(cc, ref, c.duration, false);
@@ -93,9 +94,9 @@ void run(JointArgs& a) {
         {"step", metrics_json(rs.metrics)},
         {"shaped", metrics_json(r.metrics)},
         {"params", {{"J_L", j.J_L}, {"J_m", j.J_m}, {"N", j.N}, {"b", j.b}, {"tau_c", j.tau_c}, {"K_t", j.K_t},
-                    {"shape", control::to_string(c.shape)}, {"v_max", c.v_max}, {"a_max", c.a_max}, {"j_max", c.j_max},
+                    {"shape", control::to_string(c.profile)}, {"v_max", c.v_max}, {"a_max", c.a_max}, {"j_max", c.j_max},
                     {"feedforward", c.feedforward}, {"rate", a.rate}, {"dt", c.dt}, {"duration", c.duration}}}};
-    out["shaped"]["shape"] = control::to_string(c.shape);
+    out["shaped"]["shape"] = control::to_string(c.profile);
     if (with_cascade)
       out["cascade"] = {{"peak_current", mc.peak_current}, {"max_tracking_error", mc.max_tracking_error},
                         {"final_error", mc.final_error}, {"max_abs_id", mc.max_abs_id},
@@ -115,7 +116,7 @@ void run(JointArgs& a) {
             << " Nm at the motor, " << num(s.step_current) << " A" << (s.step_current > j.I_max ? " (over I_max = " : " (I_max = ")
             << num(j.I_max) << " A)\n";
   print_metrics("unshaped step:", rs.metrics, j.I_max);
-  print_metrics((std::string(control::to_string(c.shape)) + " reference:").c_str(), r.metrics, j.I_max);
+  print_metrics((std::string(control::to_string(c.profile)) + " reference:").c_str(), r.metrics, j.I_max);
   if (with_cascade)
     std::cout << "cascade (PMSM + FOC, current PI " << num(cc.current_rate / 1000) << " kHz, velocity PI " << num(cc.velocity_rate / 1000)
               << " kHz, position P " << num(cc.position_rate) << " Hz; bandwidths " << num(cc.current_bw) << " / " << num(cc.velocity_bw)
@@ -126,7 +127,7 @@ void run(JointArgs& a) {
               << "  final error      " << fmt(mc.final_error, 6) << " rad\n"
               << "  max |i_d|        " << fmt(mc.max_abs_id, 4) << " A\n"
               << "  current limited  " << fmt(mc.time_current_limited, 4) << " s, voltage limited " << fmt(mc.time_voltage_limited, 4) << " s\n";
-  if (!a.csv.empty()) std::cout << "time series of the " << control::to_string(c.shape) << " run: " << a.csv << "\n";
+  if (!a.csv.empty()) std::cout << "time series of the " << control::to_string(c.profile) << " run: " << a.csv << "\n";
 }
 }  // namespace
 
@@ -134,7 +135,7 @@ void setup_joint(CLI::App& app) {
   auto a = std::make_shared<JointArgs>();
   CLI::App* cmd = app.add_subcommand("joint", "single-joint control: the worked example (PD, geared joint, current limit, shaped reference)");
   control::JointExampleConfig& c = a->c;
-  cmd->add_flag("--example", a->example, "the worked example of issue 6 (the defaults of every option below)");
+  cmd->add_flag("--example", a->example, "the worked example (the defaults of every option below)");
   cmd->add_flag("--json", a->json, "print the figures as JSON");
   cmd->add_option("--csv", a->csv, "write the time series of the shaped run (t, q_ref, q, v, i_cmd, i) to FILE");
   cmd->add_option("--shape", a->shape, "reference: step, trapezoid or scurve")->capture_default_str();

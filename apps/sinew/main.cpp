@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The `sinew` command: robot models, kinematics and benchmarks from a shell.
 //   sinew info ROBOT          kinematic tree, sizes, mass, frames
 //   sinew fk ROBOT --q ...    frame placements
@@ -6,8 +7,6 @@
 //   sinew joint --example     the worked single-joint control example
 //   sinew demo                a simulated Panda finds a hole by touch and inserts a peg
 // Every subcommand takes --json. Errors: one line on stderr, exit code 1 (2 for usage errors).
-#include <iostream>
-
 #include "cli.hpp"
 #include "sinew/error.hpp"
 
@@ -29,13 +28,5 @@ int main(int argc, char** argv) {
   sinew::cli::setup_impedance(app);
   sinew::cli::setup_demo(app);
   sinew::cli::setup_report_example(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "sinew: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  return sinew::cli::run(app, argc, argv);
 }

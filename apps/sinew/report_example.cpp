@@ -1,12 +1,13 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew report-example [--out DIR] [--duration S] [--json]`: the sample run of the report and replay
-// pages (include/sinew/report/example.hpp): a UR5 under joint impedance control, a step in the
+// pages (include/tools/report_example.hpp): a UR5 under joint impedance control, a step in the
 // desired joint position, written as DIR/report.html and DIR/replay.html (default ./sinew-out/).
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "cli.hpp"
-#include "sinew/report/example.hpp"
+#include "tools/report_example.hpp"
 
 namespace sinew::cli {
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Robot lookup for the command line: a path, or the name of a bundled model.
 #include <cmath>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include "cli.hpp"
 #include "sinew/error.hpp"
 #include "sinew/model/configuration.hpp"
+#include "sinew/model/resources.hpp"
 #include "sinew/model/urdf.hpp"
 
 namespace sinew::cli {
@@ -26,8 +28,7 @@ namespace {
 std::vector<fs::path> model_dirs() {
   std::vector<fs::path> dirs;
   if (const char* env = std::getenv("SINEW_MODELS")) dirs.emplace_back(env);
-  dirs.emplace_back(SINEW_BUILD_MODELS_DIR);
-  dirs.emplace_back(SINEW_INSTALL_MODELS_DIR);
+  dirs.emplace_back(resource_dir("models"));
   return dirs;
 }
 }  // namespace
@@ -51,6 +52,18 @@ Model load_robot(const RobotArgs& a, std::string* path_out) {
   const std::string path = resolve_robot(a.robot);
   if (path_out) *path_out = path;
   return load_urdf(path, UrdfOptions{a.free_flyer, a.strict});
+}
+
+int run(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "sinew: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
 }
 
 nlohmann::json vector_json(const Eigen::Ref<const VectorX>& v) {

@@ -1,8 +1,9 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew rt-check`: sinew's real-time loop and cyclictest, same period and priority, same run.
 #include <iostream>
 
 #include "cli.hpp"
-#include "sinew/rt/rt_check.hpp"
+#include "tools/rt_check.hpp"
 
 namespace sinew::cli {
 

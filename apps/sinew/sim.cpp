@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew sim SCENE [--duration T] [--dt H] [--solver NAME] [--integrator NAME] [--set NAME.FIELD=VALUE]...
 //  [--csv FILE] [--log FILE] [--json]`: runs a scene (an MJCF file, or a URDF / bundled robot on a
 // ground plane with a free-flyer base) and prints a summary: final time, status, steps, wall time,
@@ -122,13 +123,13 @@ void run(const SimArgs& a) {
   if (logging) log.reserve(static_cast<std::size_t>(n / a.log_every + 2)), log.record(sim);
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 1; k <= n; ++k) {
-    if (sim.step() != sim::Status::Running) break;
+    if (sim.step() != sim::StepStatus::Running) break;
     if (logging && k % a.log_every == 0) log.record(sim);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.csv.empty()) log.write_csv(a.csv);
   if (!a.log.empty()) log.write_binary(a.log);
-  const bool ok = sim.status() == sim::Status::Running;
+  const bool ok = sim.status() == sim::StepStatus::Running;
   const std::string status = ok ? "ok" : sim.status_message();
   const sim::Scene& s = sim.scene();
   nlohmann::json bodies = nlohmann::json::array();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew singularity ROBOT --tip FRAME --from q... --to q... [--steps N]`: manipulability, condition
 // number, smallest singular value, lost direction and singularity class along a joint-space path.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `sinew workspace ROBOT --tip FRAME --samples N`: Monte-Carlo workspace of a frame (volume, its
 // convergence, dexterous volume, bounding box), with a progress bar on a terminal and PLY / CSV export.
 #include <unistd.h>

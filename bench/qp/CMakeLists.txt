@@ -1,8 +1,9 @@
-# WBC QP benchmark: the .wbcqp loader and the timed runs (used by bench_qp, `sinew bench qp`
-# and the tests), and the Google Benchmark binary bench_qp (built with SINEW_BUILD_BENCH).
-add_library(sinew_qp_bench STATIC wbcqp.cpp run.cpp)
+# SPDX-License-Identifier: BSD-3-Clause
+# WBC QP benchmark: the timed runs over a .wbcqp sequence (used by bench_qp, `sinew bench qp` and
+# the tests; the reader is sinew_wbcqp of apps/tools), and the Google Benchmark binary bench_qp.
+add_library(sinew_qp_bench STATIC run.cpp)
 target_include_directories(sinew_qp_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sinew_qp_bench PUBLIC sinew_qp PRIVATE sinew_flags)
+target_link_libraries(sinew_qp_bench PUBLIC sinew_qp sinew_wbcqp PRIVATE sinew_flags)
 target_compile_definitions(sinew_qp_bench PUBLIC SINEW_QP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 find_package(benchmark QUIET)

@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // bench_qp: sinew's QP solver on the WBC sequences (bench/qp/data), warm-started tick after tick
 // and cold. Google Benchmark times whole sequences; the table printed first follows the anchors'
-// method (qp-anchors.md: per tick, minimum over 5 passes; median and p99 over the 500 ticks) and
+// method (per tick, minimum over 5 passes; median and p99 over the 500 ticks) and
 // sets the anchors' medians beside sinew's. Build with -DSINEW_NATIVE=ON.
 #include <benchmark/benchmark.h>
 
@@ -15,7 +16,7 @@ using namespace sinew::qp;
 namespace {
 struct Anchor {
   const char* name;
-  double fastest_us;     // fastest anchor median (qp-anchors.md, run 2)
+  double fastest_us;     // fastest anchor median (reference run on a 2-vCPU AMD EPYC)
   const char* fastest;
 };
 const Anchor kAnchors[] = {{"A_double", 107.5, "ProxQP warm (1e-5)"},

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "run.hpp"
 
 #include <algorithm>
@@ -38,7 +39,7 @@ RunStats run_sequence(const Sequence& s, bool warm, int passes, const Reference*
       total_iterations += r.iterations;
       st.refactored += r.refinements < 0;
       st.max_iterations = std::max(st.max_iterations, r.iterations);
-      if (r.status != Status::Solved || !(r.primal_residual <= 1e-9) || !(r.dual_residual <= 1e-9)) {
+      if (r.status != SolveStatus::Solved || !(r.primal_residual <= 1e-9) || !(r.dual_residual <= 1e-9)) {
         ++st.failures;
         continue;
       }

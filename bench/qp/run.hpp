@@ -1,12 +1,13 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// One benchmark run of a WBC QP sequence, as the anchors were measured (qp-anchors.md, Method):
+// One benchmark run of a WBC QP sequence, as the reference solvers were measured (bench/README.md, QP):
 // the sequence is solved `passes` times from tick 0 with a fresh solver; a tick's time is its
 // minimum over the passes (steady_clock around solve() only; loading a tick is outside the
 // timer); median and p99 over the ticks. Warm: tick k starts from tick k-1's working set (tick 0
 // is cold). Cold: the working set is forgotten before every tick (the workspace is reused).
 #include <vector>
 
-#include "wbcqp.hpp"
+#include "tools/wbcqp.hpp"
 
 namespace sinew::qp::bench {
 

@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Errors thrown by loaders and builders (never on a control path; see DESIGN.md "Errors").
+// Errors thrown by loaders and builders (never on a control path).
 #include <stdexcept>
 #include <string>
 
@@ -24,9 +25,5 @@ class ArgumentError : public Error {
  public:
   using Error::Error;
 };
-
-/// True when this copy of the library was built with its debug size checks (without NDEBUG): then a
-/// control-path function given vectors of the wrong size aborts with a message naming it.
-bool debug_checks_enabled() noexcept;
 
 }  // namespace sinew

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Box-box contact by the separating axis theorem (Gottschalk, Lin, Manocha 1996, "OBBTree"):
 // the 15 candidate axes are the 3 face normals of each box and the 9 cross products of their
 // edge directions. For an axis L the separation is |T . L| - r_a(L) - r_b(L) with r the

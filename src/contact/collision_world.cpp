@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CollisionWorld: pair filtering, the broad phase and the assembly of ContactPoints
 // (contact/collision.hpp). Broad phase: sweep and prune (Baraff 1992; Cohen et al. 1995,
 // "I-COLLIDE") on world AABBs along the axis where the geom centres spread most, the order kept

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Pairs without a dedicated routine (anything with a cylinder or a convex mesh, box-capsule):
 // GJK / EPA on the cores (gjk_epa.cpp) gives the normal n (from a to b), the deepest point and
 // the depth (core penetration or minus the core distance, plus the radii of spheres and

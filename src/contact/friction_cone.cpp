@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Friction cones, their pyramidal approximations and the contact wrench cone
 // (contact/friction_cone.hpp has the formulas and references).
 #include "sinew/contact/friction_cone.hpp"

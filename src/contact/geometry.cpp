@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Names of the collision shapes (contact/geometry.hpp).
 #include "sinew/contact/geometry.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // GJK and EPA on support functions.
 //   GJK (Gilbert, Johnson, Keerthi 1988; van den Bergen 2003, "Collision Detection in Interactive
 //   3D Environments", 4.3): the point v of the Minkowski difference A - B nearest the origin, by

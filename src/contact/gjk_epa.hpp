@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // GJK distance and EPA penetration depth between two convex "core" shapes given by support
 // functions (internal to the collision layer; see gjk_epa.cpp).

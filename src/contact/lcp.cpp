@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Lemke's complementary pivoting; equations in include/sinew/contact/lcp.hpp (Cottle, Pang and
 // Stone 1992, section 4.4). Tableau rows: w - M z - e z0 = q, i.e. columns [w | z | z0 | rhs].
 // Ratio test: the smallest ratio, the first row among ties unless z0 can leave (then it does).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Contact manifolds of flat contacts: clipping of the incident feature against the reference
 // face (Sutherland and Hodgman 1974, "Reentrant polygon clipping"), as in the box-box routine of
 // ODE and Box2D, and the reduction of a manifold to kMaxPairContacts points that keeps the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Narrow phase of the collision layer (internal): one geom placed in the world, the contact
 // manifold of one pair, and the pair routines. Every routine writes its normal from its first

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Analytic narrow-phase pairs: the plane against every shape, and the round shapes (sphere,
 // capsule) against each other and against a box. Each is closed-form geometry:
 //   plane-X        signed height h = n . (x - o) of X's lowest points (sphere: centre - r;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Assembly of the velocity-level contact problem and the solver dispatch; equations in
 // include/sinew/contact/problem.hpp (Stewart and Trinkle 1996; Anitescu and Potra 1997).
 //
@@ -12,13 +13,14 @@
 #include <functional>
 
 #include "rows.hpp"
+#include "scratch.hpp"
 #include "sinew/dynamics/cholesky.hpp"
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/kinematics/jacobian.hpp"
 
 namespace sinew::contact {
 
-const char* solve_status_name(SolveStatus s) {
+const char* to_string(SolveStatus s) {
   switch (s) {
     case SolveStatus::Converged: return "converged";
     case SolveStatus::MaxIterations: return "max iterations";
@@ -47,9 +49,9 @@ int tree_of(const Model& model, int body) {
   return body == 0 || model.supports[body].empty() ? 0 : model.supports[body].front();
 }
 
-int block_of(const ContactWorkspace& ws, const Model& model, int tree) {
+int block_of(const SolverWorkspace& ws, const Model& model, int tree) {
   if (tree == 0) return -1;
-  const std::vector<int>& b = ws.convex.block_begin;
+  const std::vector<int>& b = ws.scratch->convex.block_begin;
   for (std::size_t t = 0; t + 1 < b.size(); ++t)
     if (b[t] == model.joints[tree].idx_v) return static_cast<int>(t);
   return -1;
@@ -57,7 +59,7 @@ int block_of(const ContactWorkspace& ws, const Model& model, int tree) {
 
 // Adds sign * F^T J_x(p) to the 3 rows of J at `row`, and appends x's dofs to the list.
 void add_body_rows(const Model& model, const Data& data, int body, const Vector3& p, const Matrix3& F,
-                   double sign, int row, ContactWorkspace& ws, int& n) {
+                   double sign, int row, SolverWorkspace& ws, int& n) {
   if (body == 0) return;
   int* dofs = ws.dofs.data() + 2 * ws.nv * (row / 3);
   for (int j : model.supports[body]) {
@@ -74,7 +76,7 @@ void add_body_rows(const Model& model, const Data& data, int body, const Vector3
 }
 
 // The last step's impulse of the nearest contact with the same geom pair (zero if none).
-Vector3 warm_start(const ContactWorkspace& ws, const ContactPoint& c) {
+Vector3 warm_start(const SolverWorkspace& ws, const ContactPoint& c) {
   Vector3 best = Vector3::Zero();
   double best_d2 = 1e300;
   for (int k = 0; k < ws.nc_prev; ++k) {
@@ -88,7 +90,7 @@ Vector3 warm_start(const ContactWorkspace& ws, const ContactPoint& c) {
 
 }  // namespace
 
-ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
+SolverWorkspace::SolverWorkspace(const Model& model, int max_contacts_)
     : nv(model.nv),
       max_contacts(max_contacts_),
       J(MatrixX::Zero(3 * max_contacts_, model.nv)),
@@ -109,8 +111,12 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
       block_b(max_contacts_, -1),
       v_free(VectorX::Zero(model.nv)),
       contacts_prev(max_contacts_),
-      lambda_prev(VectorX::Zero(3 * max_contacts_)) {
+      lambda_prev(VectorX::Zero(3 * max_contacts_)),
+      scratch(std::make_unique<detail::SolverScratch>()) {
   const int m = 3 * max_contacts_, n = model.nv;
+  ConvexScratch& convex = scratch->convex;
+  PgsScratch& pgs = scratch->pgs;
+  LemkeScratch& lemke = scratch->lemke;
   convex.H = MatrixX::Zero(n, n);
   convex.HJ = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, 2 * n);
   convex.v = convex.g = convex.dir = convex.Mdir = convex.tmp = VectorX::Zero(n);
@@ -144,10 +150,28 @@ ContactWorkspace::ContactWorkspace(const Model& model, int max_contacts_)
   set_reference_configuration(model, neutral(model), *this);
 }
 
+SolverWorkspace::~SolverWorkspace() = default;
+SolverWorkspace::SolverWorkspace(SolverWorkspace&&) noexcept = default;
+// A copy is an independent workspace: its own scratch, equal to the original's.
+SolverWorkspace::SolverWorkspace(const SolverWorkspace& o)
+    : nv(o.nv), max_contacts(o.max_contacts), nc(o.nc), dt(o.dt), J(o.J), A(o.A), c(o.c), c_free(o.c_free),
+      lambda(o.lambda), dv(o.dv), contacts(o.contacts), iterations(o.iterations), residual(o.residual),
+      body_weight(o.body_weight), friction_dofs(o.friction_dofs), friction_torque(o.friction_torque),
+      friction_weight(o.friction_weight), friction_lambda(o.friction_lambda), friction_v(o.friction_v),
+      assembled(o.assembled), delassus_ready(o.delassus_ready), dofs(o.dofs), ndofs(o.ndofs), Jc(o.Jc), Y(o.Y),
+      order(o.order), tree_a(o.tree_a), tree_b(o.tree_b), block_a(o.block_a), block_b(o.block_b), v_free(o.v_free),
+      nc_prev(o.nc_prev), contacts_prev(o.contacts_prev), lambda_prev(o.lambda_prev),
+      scratch(std::make_unique<detail::SolverScratch>(*o.scratch)) {}
+SolverWorkspace& SolverWorkspace::operator=(const SolverWorkspace& o) {
+  if (this != &o) *this = SolverWorkspace(o);
+  return *this;
+}
+SolverWorkspace& SolverWorkspace::operator=(SolverWorkspace&&) noexcept = default;
+
 // MuJoCo's body_invweight0 (engine_setconst.c): A = J_c M^-1 J_c^T for the body's centre of
 // mass c (world-aligned, translation rows; J_c = J_lin - c x J_ang from the world joint
 // Jacobians), w = trace(A) / 3; a body with no dofs has 0.
-void set_reference_configuration(const Model& model, ConstVectorRef q, ContactWorkspace& ws) {
+void set_reference_configuration(const Model& model, ConstVectorRef q, SolverWorkspace& ws) {
   model.check_q(q.size());
   Data data(model);
   compute_joint_jacobians(model, data, q);
@@ -155,7 +179,7 @@ void set_reference_configuration(const Model& model, ConstVectorRef q, ContactWo
   ws.body_weight.assign(static_cast<std::size_t>(model.njoints()), 0.0);
   if (model.nv == 0 || !factorize_mass_matrix(model, data)) return;
   MatrixX Minv = MatrixX::Identity(model.nv, model.nv), Jc(model.nv, 3);
-  solve_mass_matrix_columns(data, Minv);
+  solve_mass_matrix_columns(model, data, Minv);
   for (int b = 1; b < model.njoints(); ++b) {
     const Vector3 c = data.oMi[b].act(model.inertias[b].lever);
     Jc.setZero();
@@ -177,7 +201,7 @@ void set_reference_configuration(const Model& model, ConstVectorRef q, ContactWo
 }
 
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
-                     ConstVectorRef v, ConstVectorRef v_free, double dt, ContactWorkspace& ws) noexcept {
+                     ConstVectorRef v, ConstVectorRef v_free, double dt, SolverWorkspace& ws) noexcept {
   // clear the last step's entries of J (only its contacts' supporting dofs were written)
   for (int k = 0; k < ws.nc; ++k) {
     const int* dk = ws.dofs.data() + 2 * ws.nv * k;
@@ -189,8 +213,7 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
   ws.nc_prev = ws.nc;
   ws.nc = 0;
   ws.dt = dt;
-  ws.model = &model;
-  ws.data = &data;
+  ws.assembled = true;
   ws.delassus_ready = false;
   ws.v_free = v_free;
   if (static_cast<int>(contacts.size()) > ws.max_contacts) return SolveStatus::TooManyContacts;
@@ -226,12 +249,11 @@ SolveStatus assemble(const Model& model, const Data& data, std::span<const Conta
 // diagonal): A = Y^T D^-1 Y, Y = U^-T J^T. The solve with U^T runs from the leaves to the root,
 // so a column supported on the contact bodies' root paths P stays on P (Featherstone 2008,
 // section 6.5; MuJoCo's backsubM2): per contact, O(|P| depth), and A_kl sums over P_k only.
-void compute_delassus(ContactWorkspace& ws) noexcept {
+void compute_delassus(const Model& model, const Data& data, SolverWorkspace& ws) noexcept {
   if (ws.delassus_ready) return;
   ws.delassus_ready = true;
   const int nc = ws.nc, m = 3 * nc, nv = ws.nv;
-  if (nc == 0 || ws.model == nullptr || ws.data == nullptr) return;
-  const Data& data = *ws.data;
+  if (nc == 0 || !ws.assembled) return;
   const MatrixX& U = data.Ltdl;
   std::fill(ws.Y.begin(), ws.Y.begin() + static_cast<std::ptrdiff_t>(3) * nv * nc, 0.0);
   for (int k = 0; k < nc; ++k) {
@@ -246,7 +268,7 @@ void compute_delassus(ContactWorkspace& ws) noexcept {
     for (int i = 0; i < n; ++i) {
       const int d = order[i];
       const Vector3 yd = Eigen::Map<const Vector3>(y + 3 * d);
-      for (int a = data.dof_parent[d]; a >= 0; a = data.dof_parent[a]) Eigen::Map<Vector3>(y + 3 * a) -= U(a, d) * yd;
+      for (int a = model.dof_parent[d]; a >= 0; a = model.dof_parent[a]) Eigen::Map<Vector3>(y + 3 * a) -= U(a, d) * yd;
     }
   }
   ws.A.topLeftCorner(m, m).setZero();
@@ -268,11 +290,11 @@ void compute_delassus(ContactWorkspace& ws) noexcept {
 }
 
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
-                     ConstVectorRef v_free, double dt, ContactWorkspace& ws) noexcept {
+                     ConstVectorRef v_free, double dt, SolverWorkspace& ws) noexcept {
   return assemble(model, data, contacts, v_free, v_free, dt, ws);
 }
 
-SolveStatus solve(const SolverOptions& options, ContactWorkspace& ws) noexcept {
+SolveStatus solve(const Model& model, const Data& data, const SolverOptions& options, SolverWorkspace& ws) noexcept {
   if (ws.nc == 0 && !(options.type == SolverType::Convex && options.joint_friction && !ws.friction_dofs.empty())) {
     ws.dv.setZero();
     ws.iterations = 0;
@@ -280,9 +302,9 @@ SolveStatus solve(const SolverOptions& options, ContactWorkspace& ws) noexcept {
     return SolveStatus::Converged;
   }
   switch (options.type) {
-    case SolverType::Convex: return solve_convex(options, ws);
-    case SolverType::PGS: return solve_pgs(options, ws);
-    case SolverType::Lemke: return solve_lemke(options, ws);
+    case SolverType::Convex: return solve_convex(model, data, options, ws);
+    case SolverType::PGS: return solve_pgs(model, data, options, ws);
+    case SolverType::Lemke: return solve_lemke(model, data, options, ws);
   }
   return SolveStatus::NumericalFailure;
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Contact softness and its physical-units mapping; equations in include/sinew/contact/softness.hpp
 // (MuJoCo documentation, "Computation: soft constraints" and "solimp").
 #include "sinew/contact/softness.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Convex soft contact in the manner of MuJoCo (Todorov 2014, "Convex and analytically-invertible
 // dynamics with contacts and constraints", ICRA; MuJoCo documentation, "Computation"), at the
 // velocity level of problem.hpp. The dual problem
@@ -21,7 +22,7 @@
 //   a_ref_t = -max(B |c_t|, min(|c_t| / dt, mu lambda_n,prev w / dt)) c_t / |c_t|
 // MuJoCo's friction reference is -B c_t: below |c_t| = mu g / B (5 cm/s at solref 0.02) it asks
 // for less than Coulomb's deceleration, so the end of a slide decays exponentially (MuJoCo's
-// t(v < 1e-3) is 5.8 % late, SCENARIOS.md 1). Ours asks at least for the deceleration that
+// t(v < 1e-3) is 5.8 % late, scenario 1 of docs/testing.md). Ours asks at least for the deceleration that
 // Coulomb friction produced in the last step (lambda_prev from the warm start), without
 // stopping past zero: the slide ends at mu g, and a fast slide is MuJoCo's.
 //   R_n = (1 - d) / d w,  R_t = R_n / impratio
@@ -37,6 +38,7 @@
 #include <numbers>
 
 #include "rows.hpp"
+#include "scratch.hpp"
 #include "tree_cholesky.hpp"
 #include "sinew/contact/softness.hpp"
 
@@ -104,16 +106,16 @@ double cone_eval(const Vector3& y, const Vector3& S, double mu, int facets, Vect
 
 // The scale w of R_n = (1 - d) / d w (SolverOptions::exact_regularizer): MuJoCo's diagApprox
 // of an elliptic contact, the sum of the two bodies' body_invweight0 (translation), or A_nn.
-double regularizer_scale(const SolverOptions& o, const ContactWorkspace& ws, int k) {
+double regularizer_scale(const SolverOptions& o, const SolverWorkspace& ws, int k) {
   const ContactPoint& cp = ws.contacts[k];
   if (o.exact_regularizer) return std::max(ws.A(3 * k, 3 * k), 1e-12);
   return std::max(ws.body_weight[cp.body_a] + ws.body_weight[cp.body_b], 1e-12);
 }
 
 // Per-contact parameters of this step: mu, R, c_ref.
-void prepare(const SolverOptions& o, ContactWorkspace& ws) {
-  ConvexScratch& s = ws.convex;
-  if (o.exact_regularizer) compute_delassus(ws);
+void prepare(const Model& model, const Data& data, const SolverOptions& o, SolverWorkspace& ws) {
+  ConvexScratch& s = ws.scratch->convex;
+  if (o.exact_regularizer) compute_delassus(model, data, ws);
   for (int k = 0; k < ws.nc; ++k) {
     const ContactPoint& cp = ws.contacts[k];
     const Vector3 c = ws.c.segment<3>(3 * k);
@@ -175,9 +177,9 @@ void mass_times(const ConvexScratch& s, const MatrixX& M, const VectorX& x, Vect
 }
 
 // y = J v - c_ref, lambda(v) and the primal cost f(v) (Hessians into s.Hy when asked).
-double evaluate(ContactWorkspace& ws, const VectorX& v, bool hessian) {
-  ConvexScratch& s = ws.convex;
-  const MatrixX& M = ws.data->M;
+double evaluate(const Data& data, SolverWorkspace& ws, const VectorX& v, bool hessian) {
+  ConvexScratch& s = ws.scratch->convex;
+  const MatrixX& M = data.M;
   s.tmp = v - ws.v_free;
   mass_times(s, M, s.tmp, s.g);  // g is scratch here: the Newton loop recomputes it
   double f = 0.5 * s.tmp.dot(s.g);
@@ -221,8 +223,8 @@ void line_terms(const LineContact& c, double alpha, double& d1, double& d2) {
 // Exact line search: the root of f'(alpha) = a + alpha b + sum_k dl_k/dalpha along dir, by
 // Newton's method safeguarded by bisection on the bracket. The elliptic contacts' line
 // coefficients are formed once (LineContact), so an iteration costs ~30 flops per contact.
-double line_search(ContactWorkspace& ws, double a, double b) {
-  ConvexScratch& s = ws.convex;
+double line_search(SolverWorkspace& ws, double a, double b) {
+  ConvexScratch& s = ws.scratch->convex;
   LineContact* lc = s.line.data();
   if (s.facets == 0)
     for (int k = 0; k < ws.nc; ++k) {
@@ -265,7 +267,7 @@ double line_search(ContactWorkspace& ws, double a, double b) {
 
 // H = M + sum_k J_k^T Hy_k J_k on the lower triangle of the pattern's blocks (all that the
 // factorisation reads).
-void newton_matrix(ConvexScratch& s, const ContactWorkspace& ws, const MatrixX& M) {
+void newton_matrix(ConvexScratch& s, const SolverWorkspace& ws, const MatrixX& M) {
   const int nb = static_cast<int>(s.block_begin.size()) - 1;
   for (int j = 0; j < nb; ++j)
     for (int i = j; i < nb; ++i) {
@@ -296,21 +298,21 @@ void newton_matrix(ConvexScratch& s, const ContactWorkspace& ws, const MatrixX& 
 
 }  // namespace
 
-SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noexcept {
-  ConvexScratch& s = ws.convex;
-  const MatrixX& M = ws.data->M;
+SolveStatus solve_convex(const Model& model, const Data& data, const SolverOptions& options, SolverWorkspace& ws) noexcept {
+  ConvexScratch& s = ws.scratch->convex;
+  const MatrixX& M = data.M;
   s.facets = options.cone == ConeType::Pyramid4 ? 4 : options.cone == ConeType::Pyramid8 ? 8
            : options.cone == ConeType::Pyramid16 ? 16 : 0;
   s.rows_friction = options.joint_friction && s.fR.size() > 0;
-  prepare(options, ws);
+  prepare(model, data, options, ws);
   // start from the better of v_free and the warm start v_free + M^-1 J^T lambda_prev
   s.v = ws.v_free;
-  double f = evaluate(ws, s.v, true);
-  detail::impulse_to_velocity(ws);
+  double f = evaluate(data, ws, s.v, true);
+  detail::impulse_to_velocity(model, data, ws);
   s.dir = ws.v_free + ws.dv;
-  const double fw = evaluate(ws, s.dir, true);
+  const double fw = evaluate(data, ws, s.dir, true);
   if (fw < f) s.v = s.dir, f = fw;
-  else evaluate(ws, s.v, true);
+  else evaluate(data, ws, s.v, true);
   detail::factor_pattern(s, ws);
   mass_times(s, M, ws.v_free, s.tmp);
   const double scale = 1.0 + s.tmp.lpNorm<Eigen::Infinity>();
@@ -339,7 +341,7 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
     const double a = s.Mdir.dot(s.v - ws.v_free), b = s.Mdir.dot(s.dir);
     const double alpha = line_search(ws, a, b);
     s.v += alpha * s.dir;
-    f = evaluate(ws, s.v, true);
+    f = evaluate(data, ws, s.v, true);
     if (!std::isfinite(f)) return SolveStatus::NumericalFailure;
   }
   ws.iterations = it;
@@ -348,5 +350,9 @@ SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noe
   ws.dv = s.v - ws.v_free;  // the primal solution: M^-1 (J^T lambda + friction impulses) at the optimum
   return status;
 }
+
+const VectorX& convex_regularizer(const SolverWorkspace& ws) noexcept { return ws.scratch->convex.R; }
+const VectorX& convex_reference_velocity(const SolverWorkspace& ws) noexcept { return ws.scratch->convex.c_ref; }
+const VectorX& convex_friction(const SolverWorkspace& ws) noexcept { return ws.scratch->convex.mu; }
 
 }  // namespace sinew::contact

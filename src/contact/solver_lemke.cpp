@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Velocity-level time-stepping LCP with a pyramidal friction cone (Stewart and Trinkle 1996,
 // "An implicit time-stepping scheme for rigid body dynamics with inelastic collisions and
 // Coulomb friction"; Anitescu and Potra 1997), solved exactly by Lemke's method (lcp.hpp).
@@ -14,6 +15,7 @@
 #include <numbers>
 
 #include "rows.hpp"
+#include "scratch.hpp"
 #include "sinew/model/configuration.hpp"
 
 namespace sinew::contact {
@@ -31,9 +33,9 @@ int facets(ConeType c) {
 // Groups the contacts into islands, the sets connected through the trees they touch (A couples
 // no two islands, so the LCP splits into one per island): s.perm lists the contacts island by
 // island, island i is s.perm[s.island_begin[i] ... s.island_begin[i + 1]). Returns the count.
-int islands(const ContactWorkspace& ws, LemkeScratch& s) {
+int islands(const SolverWorkspace& ws, LemkeScratch& s) {
   const int nc = ws.nc;
-  const bool dense = ws.model == nullptr || s.tree_root.empty();  // A given by the caller: one island
+  const bool dense = !ws.assembled || s.tree_root.empty();  // A given by the caller: one island
   const auto find = [&](int x) {
     while (s.tree_root[x] != x) x = s.tree_root[x] = s.tree_root[s.tree_root[x]];
     return x;
@@ -80,11 +82,11 @@ SolveStatus lemke_island(const Eigen::Ref<const MatrixX>& M, const Eigen::Ref<co
 
 }  // namespace
 
-SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noexcept {
-  LemkeScratch& s = ws.lemke;
+SolveStatus solve_lemke(const Model& model, const Data& data, const SolverOptions& options, SolverWorkspace& ws) noexcept {
+  LemkeScratch& s = ws.scratch->lemke;
   const int N = facets(options.cone), nk = N + 2, nc = ws.nc, n = nc * nk;
   if (n > s.max_vars) return SolveStatus::TooManyContacts;
-  compute_delassus(ws);
+  compute_delassus(model, data, ws);
   const int ni = islands(ws, s);
   // G (3 x (N + 1)): (lambda_n, beta) -> (lambda_n, lambda_t1, lambda_t2)
   Eigen::Matrix<double, 3, 17> G = Eigen::Matrix<double, 3, 17>::Zero();
@@ -136,7 +138,7 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
   }
   if (status != SolveStatus::Converged) {
     // no verified pivoting solution: projected Gauss-Seidel instead, reported as not exact
-    const SolveStatus pgs = solve_pgs(options, ws);
+    const SolveStatus pgs = solve_pgs(model, data, options, ws);
     ws.iterations = pivots;
     return pgs == SolveStatus::NumericalFailure ? pgs : SolveStatus::MaxIterations;
   }
@@ -150,7 +152,7 @@ SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noex
       res = std::max(res, std::abs(s.z[i] * (M.row(i).segment(b, len).dot(s.z.segment(b, len)) + s.q[i])));
   }
   ws.residual = res;
-  detail::impulse_to_velocity(ws);
+  detail::impulse_to_velocity(model, data, ws);
   return status;
 }
 

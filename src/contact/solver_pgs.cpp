@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Velocity-level time-stepping LCP (Stewart and Trinkle 1996; Anitescu and Potra 1997) by
 // projected Gauss-Seidel on the contacts' 3x3 blocks (Erleben 2007, "Velocity-based shock
 // propagation for multibody dynamics animation"; Catto's sequential impulses). For contact k
@@ -17,13 +18,14 @@
 #include <cmath>
 
 #include "rows.hpp"
+#include "scratch.hpp"
 
 namespace sinew::contact {
 
-SolveStatus solve_pgs(const SolverOptions& options, ContactWorkspace& ws) noexcept {
-  PgsScratch& s = ws.pgs;
+SolveStatus solve_pgs(const Model& model, const Data& data, const SolverOptions& options, SolverWorkspace& ws) noexcept {
+  PgsScratch& s = ws.scratch->pgs;
   const int nc = ws.nc, m = 3 * nc;
-  compute_delassus(ws);
+  compute_delassus(model, data, ws);
   for (int k = 0; k < nc; ++k) {
     s.target[3 * k] = detail::normal_target(options, ws, k);
     s.mu_s[k] = ws.contacts[k].mu_static, s.mu_k[k] = ws.contacts[k].mu_kinetic;
@@ -34,7 +36,7 @@ SolveStatus solve_pgs(const SolverOptions& options, ContactWorkspace& ws) noexce
   auto lambda = ws.lambda.head(m);
   // neighbours: the contacts whose A block with k can be nonzero (they share a tree with k);
   // all of them when the caller filled A (no assembled model)
-  const bool dense = ws.model == nullptr;
+  const bool dense = !ws.assembled;
   int nn = 0;
   for (int k = 0; k < nc; ++k) {
     s.nbr_begin[k] = nn;
@@ -94,7 +96,7 @@ SolveStatus solve_pgs(const SolverOptions& options, ContactWorkspace& ws) noexce
   }
   ws.iterations = sweep;
   if (!lambda.allFinite()) return SolveStatus::NumericalFailure;
-  detail::impulse_to_velocity(ws);
+  detail::impulse_to_velocity(model, data, ws);
   return status;
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Block Cholesky over the kinematic trees; see tree_cholesky.hpp.
 #include "tree_cholesky.hpp"
 
@@ -9,7 +10,7 @@ namespace sinew::contact::detail {
 // The blocks of the Cholesky factor of H over the trees that can be nonzero (s.pattern, lower
 // triangle): M couples no two trees, a contact couples the two it touches, and elimination fills
 // in L_li when L_lj and L_ij are nonzero. Fixed for a solve (the contacts do not change).
-void factor_pattern(ConvexScratch& s, const ContactWorkspace& ws) {
+void factor_pattern(ConvexScratch& s, const SolverWorkspace& ws) {
   const int nb = static_cast<int>(s.block_begin.size()) - 1;
   const auto P = [&](int i, int j) -> char& { return s.pattern[static_cast<std::size_t>(i * nb + j)]; };
   std::fill(s.pattern.begin(), s.pattern.end(), 0);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Admittance filter; equations in include/sinew/control/admittance.hpp.
 #include "sinew/control/admittance.hpp"
 

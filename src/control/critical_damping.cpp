@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Modal critical damping; equations in include/sinew/control/critical_damping.hpp.
 #include "sinew/control/critical_damping.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Clarke, Park, SVPWM and the average inverter; equations in include/sinew/control/foc.hpp.
 #include "sinew/control/foc.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Geared joint with viscous and Coulomb friction; equations in include/sinew/control/joint_plant.hpp.
 #include "sinew/control/joint_plant.hpp"
 

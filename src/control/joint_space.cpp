@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Joint-space model-based control; equations in include/sinew/control/joint_space.hpp.
 #include "sinew/control/joint_space.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Operational-space control; equations in include/sinew/control/operational_space.hpp.
 #include "sinew/control/operational_space.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // PID in positional and incremental forms; equations in include/sinew/control/pid.hpp.
 #include "sinew/control/pid.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // PMSM in d-q and sensor quantisation; equations in include/sinew/control/pmsm.hpp.
 #include "sinew/control/pmsm.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared task-space quantities; see task_frame.hpp.
 #include "task_frame.hpp"
 
@@ -35,7 +36,7 @@ bool TaskFrame::dynamics(ConstVectorRef q, ConstVectorRef qd, double lambda, Vec
   crba(model, data, q);
   if (!factorize_mass_matrix(model, data)) return false;
   MinvJt = J.transpose();
-  solve_mass_matrix_columns(data, MinvJt);
+  solve_mass_matrix_columns(model, data, MinvJt);
   Ainv.noalias() = J * MinvJt;
   Ainv.diagonal().array() += lambda * lambda;
   llt.compute(Ainv);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The per-tick quantities every task-space controller of one frame needs (private to control):
 //   pose T = (R, p) of the frame, J (LOCAL_WORLD_ALIGNED, [linear; angular]), the bias Jdot qd,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Task-space impedance control; equations in include/sinew/control/task_impedance.hpp.
 #include "sinew/control/task_impedance.hpp"
 
@@ -97,7 +98,7 @@ bool TaskImpedanceController::tick(ConstVectorRef q, ConstVectorRef qd, const Ta
       }
       // qdd = J# (xdd - Jdot qd) + (I - J# J) M^-1 tau0,  J# = J^T (J J^T + lambda^2 I)^-1
       y_ = tau0;
-      solve_mass_matrix(t.data, y_);
+      solve_mass_matrix(t.model, t.data, y_);
       f_ = y_;
       f_.noalias() += t.J.transpose() * jj.solve(Vector6(xdd - t.bias - t.J * y_));
       tau.noalias() += t.data.M * f_;

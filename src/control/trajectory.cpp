@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Trapezoidal and S-curve profiles, polynomials and time synchronisation; equations in
 // include/sinew/control/trajectory.hpp.
 #include "sinew/control/trajectory.hpp"

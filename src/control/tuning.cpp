@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Ziegler-Nichols, relay auto-tuning and PD pole placement; equations in
 // include/sinew/control/tuning.hpp.
 #include "sinew/control/tuning.hpp"
@@ -83,6 +84,15 @@ double RelayTuner::tick(double r, double y) noexcept {
     u_ = -d_;
   }
   return status_ == Status::Running ? u_ : 0.0;
+}
+
+const char* to_string(TuneStatus s) noexcept {
+  switch (s) {
+    case TuneStatus::Running: return "running";
+    case TuneStatus::Done: return "done";
+    case TuneStatus::Failed: return "failed";
+  }
+  return "?";
 }
 
 }  // namespace sinew::control

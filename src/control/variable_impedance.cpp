@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Variable impedance: phase schedule, phase detection and hand guiding; see
 // include/sinew/control/variable_impedance.hpp.
 #include "sinew/control/variable_impedance.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Articulated-body algorithm; equations in include/sinew/dynamics/aba.hpp (Featherstone 2008, table 7.1).
 #include "sinew/dynamics/aba.hpp"
 
@@ -9,7 +10,7 @@
 #include "sinew/dynamics/rnea.hpp"
 #include "spatial_matrix.hpp"
 
-#include "checks.hpp"
+#include "sinew/detail/check.hpp"
 
 namespace sinew {
 namespace {
@@ -36,7 +37,7 @@ void aba_impl(const Model& model, Data& data, const double* q, const double* v, 
     Motion& vi = data.v[i];
     const Motion vJ = detail::velocity_step(j, liMi, j.parent == 0 ? nullptr : &data.v[j.parent], v, vi);
     data.c[i] = vi.cross(vJ);
-    const OriginInertia& I = data.Ibody[i];
+    const OriginInertia& I = model.origin_inertias[i];
     data.Yaba[i] = I.matrix();
     data.pA[i] = vi.cross(I * vi);
     if constexpr (kExt) data.pA[i] = data.pA[i] - (*f_ext)[i];
@@ -127,7 +128,7 @@ bool forward_dynamics_crba(const Model& model, Data& data, ConstVectorRef q, Con
     return false;
   }
   data.ddq = tau - data.nle;
-  solve_mass_matrix(data, data.ddq);
+  solve_mass_matrix(model, data, data.ddq);
   return true;
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Armature, friction and flexible-joint models; equations in include/sinew/dynamics/actuators.hpp.
 #include "sinew/dynamics/actuators.hpp"
 

@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Centroidal momentum matrix and its time variation; equations in include/sinew/dynamics/centroidal.hpp.
 #include "sinew/dynamics/centroidal.hpp"
 
 #include "../kinematics/joint_kernels.hpp"
 #include "sinew/kinematics/forward.hpp"
 
-#include "checks.hpp"
+#include "sinew/detail/check.hpp"
 
 namespace sinew {
 namespace {
@@ -18,8 +19,8 @@ const Matrix6X& centroidal_momentum_matrix(const Model& model, Data& data, Const
   SINEW_CHECK_STATE(model, data, q, v);
   const int n = model.njoints();
   forward_kinematics(model, data, q);
-  for (int i = 1; i < n; ++i) data.oYcrb[i] = data.Ibody[i].transformed(data.oMi[i]);
-  OriginInertia total = data.Ibody[0];  // bodies merged into the world: they shift G, carry no momentum
+  for (int i = 1; i < n; ++i) data.oYcrb[i] = model.origin_inertias[i].transformed(data.oMi[i]);
+  OriginInertia total = model.origin_inertias[0];  // bodies merged into the world: they shift G, carry no momentum
   for (int i = n - 1; i >= 1; --i) {
     const int p = model.joints[i].parent;
     if (p == 0) total += data.oYcrb[i];
@@ -52,7 +53,7 @@ const Force& centroidal_momentum_time_variation(const Model& model, Data& data, 
     const Motion vJ = detail::velocity_step(j, data.liMi[i], j.parent == 0 ? nullptr : &data.v[j.parent], v.data(), data.v[i]);
     data.a[i] = j.parent == 0 ? Motion() : data.liMi[i].actInv(data.a[j.parent]);
     data.a[i] += data.v[i].cross(vJ);
-    const OriginInertia& I = data.Ibody[i];
+    const OriginInertia& I = model.origin_inertias[i];
     sum += data.oMi[i].act(I * data.a[i] + data.v[i].cross(I * data.v[i]));
   }
   data.dAg_v = about(data.com[0], sum);

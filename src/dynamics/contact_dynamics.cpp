@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Rigid-contact forward dynamics and impulse dynamics; equations in
 // include/sinew/dynamics/contact_dynamics.hpp (Featherstone 2008, section 8.1).
 #include "sinew/dynamics/contact_dynamics.hpp"
@@ -12,12 +13,12 @@
 
 namespace sinew {
 
-const char* contact_status_name(ContactStatus s) {
+const char* to_string(ContactDynamicsStatus s) {
   switch (s) {
-    case ContactStatus::Ok: return "ok";
-    case ContactStatus::SingularContactSet: return "singular contact set";
-    case ContactStatus::SingularMassMatrix: return "singular mass matrix";
-    case ContactStatus::TooManyRows: return "too many contact rows";
+    case ContactDynamicsStatus::Ok: return "ok";
+    case ContactDynamicsStatus::SingularContactSet: return "singular contact set";
+    case ContactDynamicsStatus::SingularMassMatrix: return "singular mass matrix";
+    case ContactDynamicsStatus::TooManyRows: return "too many contact rows";
   }
   return "?";
 }
@@ -59,16 +60,16 @@ bool contact_jacobian(const Model& model, Data& data, ConstVectorRef q, ConstVec
 namespace {
 
 // MinvJt = M^-1 Jc^T and S = Jc M^-1 Jc^T + rho I, factorised in place; M factor must be in data.
-ContactStatus delassus(Data& data, ContactWorkspace& ws, double damping) {
+ContactDynamicsStatus delassus(const Model& model, Data& data, ContactWorkspace& ws, double damping) {
   const int m = ws.rows;
   auto Y = ws.MinvJt.leftCols(m);
   Y = ws.Jc.topRows(m).transpose();
-  solve_mass_matrix_columns(data, Y);
+  solve_mass_matrix_columns(model, data, Y);
   auto S = ws.S.topLeftCorner(m, m);
   S.noalias() = ws.Jc.topRows(m) * Y;
   S.diagonal().array() += damping;
   Eigen::LLT<Eigen::Ref<MatrixX>> llt(S);  // in place: no allocation
-  return llt.info() == Eigen::Success ? ContactStatus::Ok : ContactStatus::SingularContactSet;
+  return llt.info() == Eigen::Success ? ContactDynamicsStatus::Ok : ContactDynamicsStatus::SingularContactSet;
 }
 
 // x = S^-1 x with the in-place Cholesky factor (lower triangle of ws.S).
@@ -80,39 +81,39 @@ void delassus_solve(ContactWorkspace& ws, Eigen::Ref<VectorX> x) {
 
 }  // namespace
 
-ContactStatus contact_forward_dynamics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
+ContactDynamicsStatus contact_forward_dynamics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
                                        ConstVectorRef tau, ContactWorkspace& ws, double damping) noexcept {
-  if (ws.rows > ws.max_rows) return ContactStatus::TooManyRows;
+  if (ws.rows > ws.max_rows) return ContactDynamicsStatus::TooManyRows;
   nonlinear_effects(model, data, q, v);
   crba(model, data, q);
-  if (!factorize_mass_matrix(model, data)) return ContactStatus::SingularMassMatrix;
+  if (!factorize_mass_matrix(model, data)) return ContactDynamicsStatus::SingularMassMatrix;
   data.ddq = tau - data.nle;
-  solve_mass_matrix(data, data.ddq);  // unconstrained qdd0
-  const ContactStatus st = delassus(data, ws, damping);
-  if (st != ContactStatus::Ok) return st;
+  solve_mass_matrix(model, data, data.ddq);  // unconstrained qdd0
+  const ContactDynamicsStatus st = delassus(model, data, ws, damping);
+  if (st != ContactDynamicsStatus::Ok) return st;
   const int m = ws.rows;
   auto f = ws.f.head(m);
   f.noalias() = -ws.Jc.topRows(m) * data.ddq;
   f -= ws.gamma.head(m);
   delassus_solve(ws, f);
   data.ddq.noalias() += ws.MinvJt.leftCols(m) * f;
-  return ContactStatus::Ok;
+  return ContactDynamicsStatus::Ok;
 }
 
-ContactStatus impulse_dynamics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v_minus,
+ContactDynamicsStatus impulse_dynamics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v_minus,
                                double restitution, ContactWorkspace& ws, VectorRef v_plus, double damping) noexcept {
-  if (ws.rows > ws.max_rows) return ContactStatus::TooManyRows;
+  if (ws.rows > ws.max_rows) return ContactDynamicsStatus::TooManyRows;
   crba(model, data, q);
-  if (!factorize_mass_matrix(model, data)) return ContactStatus::SingularMassMatrix;
-  const ContactStatus st = delassus(data, ws, damping);
-  if (st != ContactStatus::Ok) return st;
+  if (!factorize_mass_matrix(model, data)) return ContactDynamicsStatus::SingularMassMatrix;
+  const ContactDynamicsStatus st = delassus(model, data, ws, damping);
+  if (st != ContactDynamicsStatus::Ok) return st;
   const int m = ws.rows;
   auto L = ws.f.head(m);
   L.noalias() = -(1.0 + restitution) * (ws.Jc.topRows(m) * v_minus);
   delassus_solve(ws, L);
   v_plus = v_minus;
   v_plus.noalias() += ws.MinvJt.leftCols(m) * L;
-  return ContactStatus::Ok;
+  return ContactDynamicsStatus::Ok;
 }
 
 }  // namespace sinew

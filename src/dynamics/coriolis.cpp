@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Coriolis matrix by composite body factorisations; equations in include/sinew/dynamics/coriolis.hpp.
 #include "sinew/dynamics/coriolis.hpp"
 
 #include "sinew/kinematics/jacobian.hpp"
 #include "spatial_matrix.hpp"
 
-#include "checks.hpp"
+#include "sinew/detail/check.hpp"
 
 namespace sinew {
 
@@ -13,7 +14,7 @@ const MatrixX& coriolis_matrix(const Model& model, Data& data, ConstVectorRef q,
   compute_joint_jacobians_time_variation(model, data, q, v);  // data.oMi, data.ov, data.J, data.dJ
   const int n = model.njoints();
   for (int i = 1; i < n; ++i) {
-    const OriginInertia oI = data.Ibody[i].transformed(data.oMi[i]);
+    const OriginInertia oI = model.origin_inertias[i].transformed(data.oMi[i]);
     const Motion& V = data.ov[i];
     const Matrix6 Vx = V.cross_matrix();
     const Matrix6 Y = oI.matrix();

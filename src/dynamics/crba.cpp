@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Composite rigid-body algorithm; equations in include/sinew/dynamics/crba.hpp
 // (Featherstone 2008, table 6.2).
 #include "sinew/dynamics/crba.hpp"
 
 #include "../kinematics/joint_kernels.hpp"
 
-#include "checks.hpp"
+#include "sinew/detail/check.hpp"
 
 namespace sinew {
 
@@ -14,7 +15,7 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) noexcept {
   for (int i = 1; i < n; ++i) {
     const JointModel& j = model.joints[i];
     detail::joint_transform(j, q.data() + j.idx_q, data.liMi[i]);
-    data.Ycrb[i] = data.Ibody[i];
+    data.Ycrb[i] = model.origin_inertias[i];
   }
   MatrixX& M = data.M;
   double col[6];

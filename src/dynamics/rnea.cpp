@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Recursive Newton-Euler algorithm; equations in include/sinew/dynamics/rnea.hpp
 // (Featherstone 2008, table 5.1). One forward and one backward pass over the tree.
 #include "sinew/dynamics/rnea.hpp"
 
 #include "../kinematics/joint_kernels.hpp"
 
-#include "checks.hpp"
+#include "sinew/detail/check.hpp"
 
 namespace sinew {
 namespace {
@@ -25,7 +26,7 @@ void rnea_impl(const Model& model, Data& data, const double* q, const double* v,
     Motion& ai = data.a[i];
     ai = liMi.actInv(j.parent == 0 ? minus_g : data.a[j.parent]);
     if constexpr ((T & kAcc) != 0) detail::add_subspace_motion(j, a + j.idx_v, ai);
-    const OriginInertia& I = data.Ibody[i];
+    const OriginInertia& I = model.origin_inertias[i];
     if constexpr ((T & kVel) != 0) {
       Motion& vi = data.v[i];
       const Motion vJ = detail::velocity_step(j, liMi, j.parent == 0 ? nullptr : &data.v[j.parent], v, vi);

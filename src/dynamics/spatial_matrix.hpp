@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // 6x6 spatial-matrix kernels of the dynamics algorithms (internal header).
 #include "sinew/spatial/se3.hpp"

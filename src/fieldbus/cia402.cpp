@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CiA 402 power drive state machine (CiA 402-2 figure 11; statusword masks table 29,
 // controlword commands table 30). Quick stop option 2: decelerate, then switch on disabled.
 #include "sinew/fieldbus/cia402.hpp"

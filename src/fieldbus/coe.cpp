@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CoE SDO expedited transfer encoding (ETG.1000.6 section 5.6.2.1-5.6.2.4; CiA 301 7.2.4.3).
 // Command byte: ccs/scs in bits 5..7 (download request 1, upload request 2, upload response 2,
 // download response 3, abort 4), n = 4 - size in bits 2..3, expedited bit 1, size-indicated bit 0.

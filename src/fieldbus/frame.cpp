@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // EtherCAT frame and datagram encoding and decoding (ETG.1000.4 section 5.3, tables 10-11).
 #include "sinew/fieldbus/frame.hpp"
 

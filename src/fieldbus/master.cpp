@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Master bring-up: scan, addresses, SII identity, AL state machine, CoE SDO over the mailbox,
 // PDO assignment / mapping, process image, FMMU / SM setup, distributed clocks. Follows the
 // start-up sequence of ETG.1000.6 section 6.4 and ETG.1020 (the order SOEM uses as well).

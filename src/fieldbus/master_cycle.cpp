@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The master's cycle: one frame [FRMW DC sync][LRW process image][BRD AL status] (and, while a
 // fault is being handled, per-slave FPRD AL status and FPWR AL control to acknowledge errors
 // and request OP). Working counters expected: FRMW N, LRW sum of 2 (outputs) + 1 (inputs) per

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Distributed clocks on the master side (ETG.1000.4 section 9.1.3; ETG.1020 section 21):
 // 1. BWR to 0x0900 latches every slave's port receive times as the frame passes out and back;
 // 2. the loop time behind slave i is t1 - t0 (port 1 minus port 0), so its propagation delay

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Object dictionary lookups and SDO access checks (CiA 301 section 7.4, abort codes table 22).
 #include "sinew/fieldbus/object_dictionary.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // AF_PACKET transport (packet(7)): SOCK_RAW bound to (ifindex, ETH_P 0x88A4), our own outgoing
 // frames ignored (PACKET_IGNORE_OUTGOING, Linux 4.20), qdisc bypassed, ppoll for sub-ms timeouts.
 #include "sinew/fieldbus/raw_socket.hpp"

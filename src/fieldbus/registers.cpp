@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // AL state names and AL status code texts (ETG.1000.6 table 11).
 #include "sinew/fieldbus/registers.hpp"
 

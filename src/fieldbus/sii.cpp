@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SII EEPROM image (ETG.2010): identity at words 0x08..0x0F, standard mailbox at 0x18..0x1C,
 // categories from word 0x40: Strings (type 10: count, then length-prefixed strings) and General
 // (type 30: byte 3 is NameIdx, 1-based into Strings).

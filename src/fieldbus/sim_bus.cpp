@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The simulated line and the in-process transport.
 #include "sinew/fieldbus/sim_bus.hpp"
 

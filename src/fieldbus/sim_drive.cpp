@@ -1,8 +1,9 @@
-// Simulated CiA 402 drive. Loops (per drive period, 4 sub-steps of control::JointPlant):
+// SPDX-License-Identifier: BSD-3-Clause
+// Simulated CiA 402 drive. Loops (per drive period, 4 sub-steps of the motor):
 //   CSP: tau = Kp (q* - q) + Kd (dq*_ff - dq), dq*_ff from the change of the target position
 //   CSV: tau = Kd (dq* - dq)        CST: tau = 0x6071 / 1000 * rated torque
-// with Kp = J w^2, Kd = 2 J w (critically damped at the position bandwidth w, J = J_total); the
-// motor current i = tau / (N K_t) is clamped to I_max by the plant. Quick stop (option 2):
+// with Kp = J w^2, Kd = 2 J w (critically damped at the position bandwidth w, J the motor's
+// inertia at the joint); tau is clamped to the motor's peak torque. Quick stop (option 2):
 // decelerate at quick_stop_decel, then switch on disabled.
 #include "sinew/fieldbus/sim_drive.hpp"
 
@@ -13,7 +14,7 @@ namespace sinew::fieldbus {
 
 using namespace cia402;
 
-SimDrive::SimDrive(const MotorParams& p) : p_(p), plant_(p.joint) {
+SimDrive::SimDrive(const MotorParams& p) : p_(p), load_(p.load) {
   od.add(0x1000, 0, 32, false, false, 0x00020192);  // device type: CiA 402 servo drive
   od.add_string(0x1008, 0, "sinew simulated CiA 402 drive");  // manufacturer device name
   od.add_string(0x1009, 0, "sim-1");                          // hardware version
@@ -74,9 +75,10 @@ void SimDrive::step(double dt) noexcept {
     if (before == State::Fault && state_ != State::Fault) err_code_->value = 0;
   }
   prev_cw_ = cw;
-  const double J = p_.joint.J_total();
+  DriveMotor& motor = this->motor();
+  const double J = motor.inertia();
   const double w = 2 * M_PI * p_.bandwidth_hz, Kp = J * w * w, Kd = 2 * J * w;
-  const double peak = p_.joint.torque_for(p_.joint.I_max);
+  const double peak = motor.peak_torque();
   const auto mode = static_cast<Mode>(static_cast<std::int8_t>(mode_->value));
   const double target = static_cast<std::int32_t>(tpos_->value) / p_.counts_per_rad;
   const double dq_ff = have_prev_target_ && dt > 0 ? (target - prev_target_) / dt : 0.0;
@@ -84,27 +86,27 @@ void SimDrive::step(double dt) noexcept {
   have_prev_target_ = enabled && mode == Mode::CSP;
   prev_target_ = target;
   if (enabled && mode == Mode::CSP) {
-    err_ = std::abs(target - plant_.q());
+    err_ = std::abs(target - motor.position());
     max_err_ = std::max(max_err_, err_);
   }
   const int sub = 4;
   const double h = dt / sub;
   for (int i = 0; i < sub; ++i) {
-    const double q = plant_.q(), v = plant_.v();
+    const double q = motor.position(), v = motor.velocity();
     double tau = 0;
     if (enabled && mode == Mode::CSP) tau = Kp * (target - q) + Kd * (dq_ff - v);
     else if (enabled && mode == Mode::CSV) tau = Kd * (static_cast<std::int32_t>(tvel_->value) / p_.counts_per_rad - v);
     else if (enabled && mode == Mode::CST) tau = static_cast<std::int16_t>(ttrq_->value) * 1e-3 * p_.rated_torque;
     else if (state_ == State::QuickStopActive) tau = -std::copysign(std::min(peak, J * p_.quick_stop_decel), v);
     tau_ = std::clamp(tau, -peak, peak);
-    plant_.step_current(p_.joint.current_for(tau_), h);
-    if (state_ == State::QuickStopActive && plant_.v() * v <= 0) plant_.reset(plant_.q(), 0.0);  // stopped
+    motor.step(tau_, h);
+    if (state_ == State::QuickStopActive && motor.velocity() * v <= 0) motor.set_state(motor.position(), 0.0);  // stopped
   }
-  if (state_ == State::QuickStopActive && plant_.v() == 0) state_ = State::SwitchOnDisabled;
+  if (state_ == State::QuickStopActive && motor.velocity() == 0) state_ = State::SwitchOnDisabled;
   sw_->value = statusword_for(state_);
   mode_disp_->value = mode_->value;
-  apos_->value = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(plant_.q() * p_.counts_per_rad)));
-  avel_->value = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(plant_.v() * p_.counts_per_rad)));
+  apos_->value = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(motor.position() * p_.counts_per_rad)));
+  avel_->value = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(motor.velocity() * p_.counts_per_rad)));
   atrq_->value = static_cast<std::uint16_t>(static_cast<std::int16_t>(std::lround(tau_ / p_.rated_torque * 1e3)));
 }
 

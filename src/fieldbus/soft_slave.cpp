@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Soft EtherCAT slave: datagram addressing and working counters (ETG.1000.4 5.4), AL state machine
 // (ETG.1000.6 6.4.1: upward one state at a time, error indicator cleared by acknowledge), SII
 // EEPROM read (ESC datasheet II, 0x0502-0x050F), CoE mailbox on SM0 / SM1, FMMU process data,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A veth pair into a namespace of its own (ip-netns(8), veth(4)) and the slave-side server thread.
 #include <unistd.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Closed-form 6R IK (spherical wrist and UR family): detection from the Model's geometry and
 // the solver; equations in include/sinew/ik/analytic6r.hpp.
 #include "sinew/ik/analytic6r.hpp"
@@ -10,6 +11,9 @@
 #include "sinew/model/data.hpp"
 
 namespace sinew {
+
+static_assert(static_cast<int>(JointType::RevoluteX) == 0 && static_cast<int>(JointType::RevoluteZ) == 2,
+              "the x, y, z revolute joints are 0, 1, 2 in JointType (axis index)");
 namespace {
 
 using namespace ik_detail;
@@ -42,7 +46,7 @@ std::optional<Analytic6RArm> read_chain(const Model& model, int tip_frame) {
   for (int k = 0; k < 6; ++k) {
     const JointModel& j = model.joints[chain[k]];
     if (!is_revolute(j.type) || j.nq != 1) return std::nullopt;
-    const Vector3 local = j.type == JointType::Revolute ? j.axis : Vector3::Unit(static_cast<int>(j.type));
+    const Vector3 local = j.type == JointType::Revolute ? j.axis : Vector3::Unit(static_cast<int>(j.type) & 3);
     arm.axis[k] = (d.oMi[chain[k]].rotation * local).normalized();
     arm.point[k] = d.oMi[chain[k]].translation;
     arm.idx_q[k] = j.idx_q;
@@ -74,7 +78,7 @@ const char* analytic_6r_kind_name(Analytic6RKind k) {
   return k == Analytic6RKind::SphericalWrist ? "spherical wrist" : "universal robots";
 }
 
-const char* analytic_6r_status_name(Analytic6RStatus s) {
+const char* to_string(Analytic6RStatus s) {
   switch (s) {
     case Analytic6RStatus::Solved: return "solved";
     case Analytic6RStatus::Singular: return "singular";

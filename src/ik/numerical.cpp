@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Numerical IK by damped least squares and Levenberg-Marquardt; equations in
 // include/sinew/ik/numerical.hpp.
 #include "sinew/ik/numerical.hpp"
@@ -7,7 +8,6 @@
 #include <cmath>
 #include <limits>
 
-#include "attempt.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/forward.hpp"
 #include "sinew/kinematics/jacobian.hpp"
@@ -16,7 +16,7 @@
 
 namespace sinew {
 
-const char* ik_status_name(IkStatus s) {
+const char* to_string(IkStatus s) {
   switch (s) {
     case IkStatus::Converged: return "converged";
     case IkStatus::NotConverged: return "not converged";
@@ -119,65 +119,32 @@ double IkSolver::evaluate(const IkTarget& t, ConstVectorRef q, bool with_jacobia
 }
 
 void IkSolver::start(const IkTarget& t, ConstVectorRef q_seed) noexcept {
-  start_time_ = std::chrono::steady_clock::now();
   target_ = t;
-  IkResult& r = result_;
-  r.iterations = 0;
-  r.restarts = 0;
-  r.status = IkStatus::NotConverged;
-  r.error = std::numeric_limits<double>::infinity();
-  r.seconds = 0.0;
-  done_ = false;
-  const bool target_ok = t.frame >= 0 && t.frame < model_.nframes() && t.pose.rotation.allFinite() &&
-                         t.pose.translation.allFinite() && t.weights.allFinite() && (t.weights.array() > 0).all() &&
-                         q_seed.size() == model_.nq && q_seed.allFinite();
-  if (!target_ok) {
-    r.status = IkStatus::InvalidTarget;
-    r.q.setZero();
-    done_ = true;
-    return;
-  }
+  const bool valid = t.frame >= 0 && t.frame < model_.nframes() && t.pose.rotation.allFinite() &&
+                     t.pose.translation.allFinite() && t.weights.allFinite() && (t.weights.array() > 0).all() &&
+                     q_seed.size() == model_.nq && q_seed.allFinite();
+  attempts_.start(result_, valid);
+  if (!valid) return;
   q_ = q_seed;
   project(q_);
   q_seed_ = q_;
-  r.q = q_;
+  result_.q = q_;
   begin_attempt();
 }
 
 void IkSolver::begin_attempt() noexcept {
   mu_ = options_.mu0;
   cost_ = evaluate(target_, q_, true);
-  last_check_ = cost_;
-  it_ = 0;
+  attempts_.begin_attempt(cost_);
 }
 
-double IkSolver::elapsed() const noexcept {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time_).count();
-}
-
-bool IkSolver::finish(IkStatus status) noexcept {
-  result_.status = status;
-  result_.seconds = elapsed();
-  done_ = true;
-  return true;
-}
-
-void IkSolver::keep_if_best() noexcept {
-  const double err = e_.cwiseAbs().maxCoeff();
-  if (err < result_.error) {
-    result_.error = err;
-    result_.q = q_;
-  }
+IkAttemptLimits IkSolver::limits() const noexcept {
+  return {options_.tolerance, options_.max_iterations, options_.time_budget, options_.random_restarts,
+          options_.max_restarts};
 }
 
 bool IkSolver::restart() noexcept {
-  if (result_.status == IkStatus::InvalidTarget) return false;
-  if (done_) {  // a new search after a finished one (the racing solver's Distance mode)
-    done_ = false;
-    result_.status = IkStatus::NotConverged;
-    result_.error = std::numeric_limits<double>::infinity();
-  }
-  ++result_.restarts;
+  if (!attempts_.restart(result_)) return false;
   random_configuration(model_, rng_, q_);
   // joints outside the chain keep their seed values (1-dof joints: q index = their only coordinate)
   for (int i = 1; i < model_.njoints(); ++i) {
@@ -189,12 +156,8 @@ bool IkSolver::restart() noexcept {
 }
 
 bool IkSolver::step() noexcept {
-  if (done_) return true;
-  IkResult& r = result_;
-  const double tol = options_.tolerance;
-  ++r.iterations;
-  keep_if_best();
-  if (e_.cwiseAbs().maxCoeff() < tol) return finish(IkStatus::Converged);
+  const IkAttemptLimits lim = limits();
+  if (attempts_.begin_step(result_, e_.cwiseAbs().maxCoeff(), q_, lim)) return true;
   // Joints resting on a limit that the Gauss-Newton direction pushes further out are frozen for
   // this step (their columns removed), so the others make progress instead of zig-zagging
   // against the projection: a one-pass active set on the bounds.
@@ -235,16 +198,11 @@ bool IkSolver::step() noexcept {
       evaluate(target_, q_, true);  // restore e and J at q
     }
   }
-  ++it_;
-  const ik_detail::AttemptEnd end = ik_detail::end_of_iteration(it_, cost_, last_check_, options_.max_iterations, stop_,
-                                                               options_.time_budget, [this] { return elapsed(); });
-  if (!end.over) return false;
-  keep_if_best();
-  if (r.error < tol) return finish(IkStatus::Converged);
-  if (!ik_detail::restart_allowed(end, options_.random_restarts, r.restarts, options_.max_restarts,
-                                  elapsed() > options_.time_budget))
-    return finish(IkStatus::NotConverged);
-  restart();
+  switch (attempts_.end_step(result_, cost_, e_.cwiseAbs().maxCoeff(), q_, lim)) {
+    case IkAttempts::Next::Continue: return false;
+    case IkAttempts::Next::Finished: return true;
+    case IkAttempts::Next::Restart: restart(); return false;
+  }
   return false;
 }
 

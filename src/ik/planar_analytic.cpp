@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Closed-form IK of planar 2R / 3R arms; equations in include/sinew/ik/planar_analytic.hpp.
 #include "sinew/ik/planar_analytic.hpp"
 
@@ -8,6 +9,9 @@
 #include "sinew/model/data.hpp"
 
 namespace sinew {
+
+static_assert(static_cast<int>(JointType::RevoluteX) == 0 && static_cast<int>(JointType::RevoluteZ) == 2,
+              "the x, y, z revolute joints are 0, 1, 2 in JointType (axis index)");
 namespace {
 
 double wrap(double a) { return std::remainder(a, 2 * M_PI); }
@@ -28,7 +32,7 @@ std::optional<PlanarArm> detect_planar_arm(const Model& model, int tip_frame) {
   for (int k = 0; k < arm.dof; ++k) {
     const JointModel& j = model.joints[chain[k]];
     if (!is_revolute(j.type) || j.nq != 1) return std::nullopt;
-    const Vector3 axis = d.oMi[chain[k]].rotation * (j.type == JointType::Revolute ? j.axis : Vector3::Unit(static_cast<int>(j.type)));
+    const Vector3 axis = d.oMi[chain[k]].rotation * (j.type == JointType::Revolute ? j.axis : Vector3::Unit(static_cast<int>(j.type) & 3));
     if (k == 0) n = axis;
     else if (n.cross(axis).norm() > 1e-9) return std::nullopt;  // not parallel
     arm.joints[k] = chain[k];

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Racing IK (LM with restarts against SQP); design in include/sinew/ik/race.hpp.
 #include "sinew/ik/race.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Null-space redundancy resolution and secondary-objective gradients; equations in
 // include/sinew/ik/redundancy.hpp.
 #include "sinew/ik/redundancy.hpp"

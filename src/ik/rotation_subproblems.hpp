@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Rotation building blocks of the closed-form 6R solvers (include/sinew/ik/analytic6r.hpp):
 // Rodrigues' formula and the two one-angle subproblems (Paden 1986; Murray, Li, Sastry 1994, 3.2).

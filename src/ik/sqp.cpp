@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SQP inverse kinematics on sinew::qp; equations in include/sinew/ik/sqp.hpp.
 #include "sinew/ik/sqp.hpp"
 
@@ -5,7 +6,6 @@
 #include <cmath>
 #include <limits>
 
-#include "attempt.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/forward.hpp"
 #include "sinew/kinematics/jacobian.hpp"
@@ -81,60 +81,37 @@ double SqpIkSolver::evaluate(ConstVectorRef q, bool with_jacobian) noexcept {
   return e_.squaredNorm();
 }
 
-double SqpIkSolver::elapsed() const noexcept {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time_).count();
-}
-
-bool SqpIkSolver::finish(IkStatus status) noexcept {
-  result_.status = status;
-  result_.seconds = elapsed();
-  done_ = true;
-  return true;
-}
-
 void SqpIkSolver::begin_attempt() noexcept {
   mu_ = options_.mu0;
   radius_ = options_.max_step;
   cost_ = evaluate(q_, true);
-  last_check_ = cost_;
-  it_ = 0;
+  attempts_.begin_attempt(cost_);
+}
+
+IkAttemptLimits SqpIkSolver::limits() const noexcept {
+  return {options_.tolerance, options_.max_iterations, options_.time_budget, options_.random_restarts,
+          options_.max_restarts};
 }
 
 void SqpIkSolver::start(const IkTarget& t, ConstVectorRef q_seed) noexcept {
-  start_time_ = std::chrono::steady_clock::now();
   target_ = t;
-  IkResult& r = result_;
-  r.iterations = 0;
-  r.restarts = 0;
-  r.seconds = 0;
-  r.status = IkStatus::NotConverged;
-  r.error = std::numeric_limits<double>::infinity();
-  done_ = false;
-  const bool ok = t.frame >= 0 && t.frame < model_.nframes() && t.mode == IkTarget::Mode::Pose && t.pose.rotation.allFinite() &&
-                  t.pose.translation.allFinite() && q_seed.size() == model_.nq && q_seed.allFinite();
-  if (!ok) {
-    r.q.setZero();
-    finish(IkStatus::InvalidTarget);
-    return;
-  }
+  const bool valid = t.frame >= 0 && t.frame < model_.nframes() && t.mode == IkTarget::Mode::Pose &&
+                     t.pose.rotation.allFinite() && t.pose.translation.allFinite() && q_seed.size() == model_.nq &&
+                     q_seed.allFinite();
+  attempts_.start(result_, valid);
+  if (!valid) return;
   q_ = q_seed;
   for (int k = 0; k < n_; ++k) {
     const int i = idx_q_[k];
     q_[i] = std::clamp(q_[i], model_.lower_position_limit[i], model_.upper_position_limit[i]);
   }
   q_seed_ = q_;
-  r.q = q_;
+  result_.q = q_;
   begin_attempt();
 }
 
 bool SqpIkSolver::restart() noexcept {
-  if (result_.status == IkStatus::InvalidTarget) return false;
-  if (done_) {  // a new search after a finished one (the racing solver's Distance mode)
-    done_ = false;
-    result_.status = IkStatus::NotConverged;
-    result_.error = std::numeric_limits<double>::infinity();
-  }
-  ++result_.restarts;
+  if (!attempts_.restart(result_)) return false;
   random_configuration(model_, rng_, q_try_);
   q_ = q_seed_;
   for (int k = 0; k < n_; ++k) q_[idx_q_[k]] = q_try_[idx_q_[k]];
@@ -160,23 +137,16 @@ bool SqpIkSolver::qp_step(bool equality) noexcept {
     P.g.noalias() = Jc_.transpose() * e_;
   }
   qp::Result& R = equality ? qp_->eq_r : qp_->pen_r;
-  const qp::Status s = (equality ? qp_->eq : qp_->pen).solve(P, R);
-  if (s != qp::Status::Solved) return false;
+  const qp::SolveStatus s = (equality ? qp_->eq : qp_->pen).solve(P, R);
+  if (s != qp::SolveStatus::Solved) return false;
   p_ = R.x;
   return true;
 }
 
 bool SqpIkSolver::step() noexcept {
-  if (done_) return true;
-  IkResult& r = result_;
-  const double tol = options_.tolerance;
-  ++r.iterations;
+  const IkAttemptLimits lim = limits();
   const double err = e_.cwiseAbs().maxCoeff();
-  if (err < r.error) {
-    r.error = err;
-    r.q = q_;
-  }
-  if (err < tol) return finish(IkStatus::Converged);
+  if (attempts_.begin_step(result_, err, q_, lim)) return true;
   bool ok = err < options_.near && qp_step(true);
   if (!ok) ok = qp_step(false);
   bool taken = false;
@@ -202,20 +172,11 @@ bool SqpIkSolver::step() noexcept {
     mu_ = std::min(mu_ * 4.0, 1e6);
     radius_ = std::max(0.5 * radius_, 1e-6);
   }
-  ++it_;
-  const ik_detail::AttemptEnd end = ik_detail::end_of_iteration(it_, cost_, last_check_, options_.max_iterations, stop_,
-                                                               options_.time_budget, [this] { return elapsed(); });
-  if (!end.over) return false;
-  const double e_end = e_.cwiseAbs().maxCoeff();
-  if (e_end < r.error) {
-    r.error = e_end;
-    r.q = q_;
+  switch (attempts_.end_step(result_, cost_, e_.cwiseAbs().maxCoeff(), q_, lim)) {
+    case IkAttempts::Next::Continue: return false;
+    case IkAttempts::Next::Finished: return true;
+    case IkAttempts::Next::Restart: restart(); return false;
   }
-  if (r.error < tol) return finish(IkStatus::Converged);
-  if (!ik_detail::restart_allowed(end, options_.random_restarts, r.restarts, options_.max_restarts,
-                                  elapsed() > options_.time_budget))
-    return finish(IkStatus::NotConverged);
-  restart();
   return false;
 }
 

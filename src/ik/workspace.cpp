@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Monte-Carlo workspace; see include/sinew/ik/workspace.hpp.
 #include "sinew/ik/workspace.hpp"
 

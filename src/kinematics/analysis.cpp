@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Manipulability, condition number, ellipsoid and singularity classes; see
 // include/sinew/kinematics/analysis.hpp. Singular values come from the eigenvalues of J J^T
 // (m x m, m <= 6) so that storage is fixed and nothing allocates.

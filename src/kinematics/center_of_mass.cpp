@@ -1,5 +1,8 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Centre of mass, its velocity and Jacobian; equations in include/sinew/kinematics/center_of_mass.hpp.
 #include "sinew/kinematics/center_of_mass.hpp"
+
+#include "sinew/detail/check.hpp"
 
 #include "joint_kernels.hpp"
 #include "sinew/kinematics/forward.hpp"
@@ -29,12 +32,16 @@ void subtree_coms(const Model& model, Data& data) {
 }  // namespace
 
 const Vector3& center_of_mass(const Model& model, Data& data, ConstVectorRef q) noexcept {
+  SINEW_CHECK_DATA(model, data);
+  SINEW_CHECK_SIZES(model, q);
   forward_kinematics(model, data, q);
   subtree_coms(model, data);
   return data.com[0];
 }
 
 const Vector3& center_of_mass(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) noexcept {
+  SINEW_CHECK_DATA(model, data);
+  SINEW_CHECK_SIZES(model, q, v);
   forward_kinematics(model, data, q, v);
   subtree_coms(model, data);
   // momentum route: vc = sum_i m_i R_i (v_i + w_i x c_i) / m
@@ -48,6 +55,8 @@ const Vector3& center_of_mass(const Model& model, Data& data, ConstVectorRef q, 
 }
 
 const Matrix3X& jacobian_center_of_mass(const Model& model, Data& data, ConstVectorRef q) noexcept {
+  SINEW_CHECK_DATA(model, data);
+  SINEW_CHECK_SIZES(model, q);
   compute_joint_jacobians(model, data, q);
   subtree_coms(model, data);
   const double m = data.mass[0];

@@ -1,12 +1,17 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Forward kinematics: placements, velocities, accelerations; equations in
 // include/sinew/kinematics/forward.hpp (Featherstone 2008, section 4.4 and table 5.1).
 #include "sinew/kinematics/forward.hpp"
+
+#include "sinew/detail/check.hpp"
 
 #include "joint_kernels.hpp"
 
 namespace sinew {
 
 void forward_kinematics(const Model& model, Data& data, ConstVectorRef q) noexcept {
+  SINEW_CHECK_DATA(model, data);
+  SINEW_CHECK_SIZES(model, q);
   const double* qd = q.data();
   for (int i = 1; i < model.njoints(); ++i) {
     const JointModel& j = model.joints[i];
@@ -17,6 +22,8 @@ void forward_kinematics(const Model& model, Data& data, ConstVectorRef q) noexce
 }
 
 void forward_kinematics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) noexcept {
+  SINEW_CHECK_DATA(model, data);
+  SINEW_CHECK_SIZES(model, q, v);
   const double* qd = q.data();
   for (int i = 1; i < model.njoints(); ++i) {
     const JointModel& j = model.joints[i];
@@ -49,6 +56,7 @@ void forward_kinematics(const Model& model, Data& data, ConstVectorRef q, ConstV
 }
 
 void update_frame_placements(const Model& model, Data& data) noexcept {
+  SINEW_CHECK_DATA(model, data);
   for (int f = 0; f < model.nframes(); ++f) {
     const Frame& fr = model.frames[f];
     data.oMf[f] = data.oMi[fr.parent_joint] * fr.placement;
@@ -56,6 +64,8 @@ void update_frame_placements(const Model& model, Data& data) noexcept {
 }
 
 const SE3& update_frame_placement(const Model& model, Data& data, int f) noexcept {
+  SINEW_CHECK_DATA(model, data);
+  SINEW_CHECK_INDEX(f, model.nframes(), "frame");
   const Frame& fr = model.frames[f];
   data.oMf[f] = data.oMi[fr.parent_joint] * fr.placement;
   return data.oMf[f];
@@ -74,14 +84,17 @@ Motion express(const Model& model, const Data& data, int f, ReferenceFrame rf, c
 }  // namespace
 
 Motion frame_velocity(const Model& model, const Data& data, int f, ReferenceFrame rf) noexcept {
+  SINEW_CHECK_INDEX(f, model.nframes(), "frame");
   return express(model, data, f, rf, data.v[model.frames[f].parent_joint]);
 }
 
 Motion frame_acceleration(const Model& model, const Data& data, int f, ReferenceFrame rf) noexcept {
+  SINEW_CHECK_INDEX(f, model.nframes(), "frame");
   return express(model, data, f, rf, data.a[model.frames[f].parent_joint]);
 }
 
 Motion frame_classical_acceleration(const Model& model, const Data& data, int f, ReferenceFrame rf) noexcept {
+  SINEW_CHECK_INDEX(f, model.nframes(), "frame");
   // Point acceleration of the frame origin: a_lin + w x v_lin (same in any axes), WORLD = world-aligned.
   const ReferenceFrame axes = rf == ReferenceFrame::Local ? ReferenceFrame::Local : ReferenceFrame::LocalWorldAligned;
   const Motion v = frame_velocity(model, data, f, axes);

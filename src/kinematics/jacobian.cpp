@@ -1,5 +1,8 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Joint and frame Jacobians and their time variation; equations in include/sinew/kinematics/jacobian.hpp.
 #include "sinew/kinematics/jacobian.hpp"
+
+#include "sinew/detail/check.hpp"
 
 #include "joint_kernels.hpp"
 #include "sinew/kinematics/forward.hpp"
@@ -7,10 +10,13 @@
 namespace sinew {
 
 void compute_joint_jacobians(const Model& model, Data& data) noexcept {
+  SINEW_CHECK_DATA(model, data);
   for (int i = 1; i < model.njoints(); ++i) detail::world_columns(model.joints[i], data.oMi[i], data.J);
 }
 
 void compute_joint_jacobians(const Model& model, Data& data, ConstVectorRef q) noexcept {
+  SINEW_CHECK_DATA(model, data);
+  SINEW_CHECK_SIZES(model, q);
   const double* qd = q.data();
   for (int i = 1; i < model.njoints(); ++i) {
     const JointModel& j = model.joints[i];
@@ -21,6 +27,8 @@ void compute_joint_jacobians(const Model& model, Data& data, ConstVectorRef q) n
 }
 
 void compute_joint_jacobians_time_variation(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) noexcept {
+  SINEW_CHECK_DATA(model, data);
+  SINEW_CHECK_SIZES(model, q, v);
   forward_kinematics(model, data, q, v);
   for (int i = 1; i < model.njoints(); ++i) {
     const JointModel& j = model.joints[i];
@@ -49,10 +57,14 @@ void jacobian_at(const Model& model, const Data& data, int joint, const SE3& oMf
 }  // namespace
 
 void joint_jacobian(const Model& model, const Data& data, int joint, ReferenceFrame rf, MatrixRef J) noexcept {
+  SINEW_CHECK_INDEX(joint, model.njoints(), "joint");
+  SINEW_DEBUG_CHECK(J.rows() == 6 && J.cols() == model.nv, "%s: J must be 6 x nv", __func__);
   jacobian_at(model, data, joint, data.oMi[joint], rf, J);
 }
 
 void frame_jacobian(const Model& model, const Data& data, int frame, ReferenceFrame rf, MatrixRef J) noexcept {
+  SINEW_CHECK_INDEX(frame, model.nframes(), "frame");
+  SINEW_DEBUG_CHECK(J.rows() == 6 && J.cols() == model.nv, "%s: J must be 6 x nv", __func__);
   const Frame& f = model.frames[frame];
   jacobian_at(model, data, f.parent_joint, data.oMi[f.parent_joint] * f.placement, rf, J);
 }

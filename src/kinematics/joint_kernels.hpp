@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Per-joint kernels shared by the kinematics algorithms (internal header): the joint transform
 // liMi = placement * X_J(q), the joint velocity S qd and the columns of S. One switch per call.
@@ -12,6 +13,15 @@ namespace sinew::detail {
 #define SINEW_ALWAYS_INLINE inline __attribute__((always_inline))
 
 SINEW_ALWAYS_INLINE void sin_cos(double x, double& s, double& c) { fast_sincos(x, s, c); }
+
+// The kernels index an axis by the joint type: RevoluteX, Y, Z are 0, 1, 2 and PrismaticX, Y, Z
+// are 4, 5, 6 (axis_of gives 0, 1, 2 for both).
+static_assert(static_cast<int>(JointType::RevoluteX) == 0 && static_cast<int>(JointType::RevoluteY) == 1 &&
+              static_cast<int>(JointType::RevoluteZ) == 2 && static_cast<int>(JointType::PrismaticX) == 4 &&
+              static_cast<int>(JointType::PrismaticY) == 5 && static_cast<int>(JointType::PrismaticZ) == 6,
+              "joint_kernels.hpp computes axis indices from the JointType order");
+/// 0, 1, 2 for the x, y, z variants of a revolute or prismatic joint.
+constexpr int axis_of(JointType t) { return static_cast<int>(t) & 3; }
 
 /// Sets a Jacobian-shaped output to zero (Eigen zeroes a Ref<MatrixX> column by column).
 template <class Mat>
@@ -37,7 +47,7 @@ SINEW_ALWAYS_INLINE void joint_transform(const JointModel& j, const double* q, S
     case JointType::RevoluteZ: {
       double s, c;
       sin_cos(q[0], s, c);
-      rotate_columns(P, static_cast<int>(j.type), s, c, liMi.rotation);
+      rotate_columns(P, axis_of(j.type), s, c, liMi.rotation);
       liMi.translation = t;
       break;
     }
@@ -55,7 +65,7 @@ SINEW_ALWAYS_INLINE void joint_transform(const JointModel& j, const double* q, S
     case JointType::PrismaticY:
     case JointType::PrismaticZ:
       liMi.rotation = P;
-      liMi.translation = t + q[0] * P.col(static_cast<int>(j.type) - 4);
+      liMi.translation = t + q[0] * P.col(axis_of(j.type));
       break;
     case JointType::Prismatic:
       liMi.rotation = P;
@@ -85,11 +95,11 @@ SINEW_ALWAYS_INLINE void add_subspace_motion(const JointModel& j, const double* 
   switch (j.type) {
     case JointType::RevoluteX:
     case JointType::RevoluteY:
-    case JointType::RevoluteZ: m.angular[static_cast<int>(j.type)] += x[0]; break;
+    case JointType::RevoluteZ: m.angular[axis_of(j.type)] += x[0]; break;
     case JointType::Revolute: m.angular += x[0] * j.axis; break;
     case JointType::PrismaticX:
     case JointType::PrismaticY:
-    case JointType::PrismaticZ: m.linear[static_cast<int>(j.type) - 4] += x[0]; break;
+    case JointType::PrismaticZ: m.linear[axis_of(j.type)] += x[0]; break;
     case JointType::Prismatic: m.linear += x[0] * j.axis; break;
     case JointType::Spherical: m.angular += Vector3(x[0], x[1], x[2]); break;
     case JointType::FreeFlyer:
@@ -110,11 +120,11 @@ SINEW_ALWAYS_INLINE void subspace_transpose(const JointModel& j, const Force& f,
   switch (j.type) {
     case JointType::RevoluteX:
     case JointType::RevoluteY:
-    case JointType::RevoluteZ: out[0] = f.angular[static_cast<int>(j.type)]; break;
+    case JointType::RevoluteZ: out[0] = f.angular[axis_of(j.type)]; break;
     case JointType::Revolute: out[0] = j.axis.dot(f.angular); break;
     case JointType::PrismaticX:
     case JointType::PrismaticY:
-    case JointType::PrismaticZ: out[0] = f.linear[static_cast<int>(j.type) - 4]; break;
+    case JointType::PrismaticZ: out[0] = f.linear[axis_of(j.type)]; break;
     case JointType::Prismatic: out[0] = j.axis.dot(f.linear); break;
     case JointType::Spherical:
       out[0] = f.angular.x();
@@ -182,7 +192,7 @@ template <class Mat>
 inline void world_columns(const JointModel& j, const SE3& oMi, Mat& J) {
   if (is_revolute(j.type)) {
     const Vector3 w = j.type == JointType::Revolute ? Vector3(oMi.rotation * j.axis)
-                                                    : Vector3(oMi.rotation.col(static_cast<int>(j.type)));
+                                                    : Vector3(oMi.rotation.col(axis_of(j.type)));
     J.template block<3, 1>(0, j.idx_v) = oMi.translation.cross(w);
     J.template block<3, 1>(3, j.idx_v) = w;
     return;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Screw axes of a serial chain read off a model at q = 0 (the inverse of build_poe):
 //   revolute  S = [-w x p; w],  prismatic  S = [u; 0],  M = oMf(0)       (Lynch & Park 2017, 4.1.1)
 #include "sinew/kinematics/screws.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // sin and cos of one angle together, to within 1-2 ulp, without a library call (internal header).
 //

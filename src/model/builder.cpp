@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ModelBuilder: assembles a Model joint by joint (see include/sinew/model/builder.hpp).
 #include "sinew/model/builder.hpp"
 
@@ -137,16 +138,7 @@ Model ModelBuilder::build() {
         m.armature[iv] = L.armature;
     }
   }
-  m.subtree_end.assign(n, 0);
-  for (int i = n - 1; i >= 0; --i) {
-    m.subtree_end[i] = std::max(m.subtree_end[i], i + 1);
-    if (i > 0) m.subtree_end[m.joints[i].parent] = std::max(m.subtree_end[m.joints[i].parent], m.subtree_end[i]);
-  }
-  m.supports.assign(n, {});
-  for (int i = 1; i < n; ++i) {
-    m.supports[i] = m.supports[m.joints[i].parent];
-    m.supports[i].push_back(i);
-  }
+  m.finalize();
   m.mimics.clear();
   for (const auto& pm : mimics_) {
     const int a = m.find_joint(pm.joint), b = m.find_joint(pm.mimicked);

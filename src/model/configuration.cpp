@@ -1,5 +1,8 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Configuration-space operations, joint by joint; equations in include/sinew/model/configuration.hpp.
 #include "sinew/model/configuration.hpp"
+
+#include "sinew/detail/check.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -51,6 +54,8 @@ Eigen::Vector3d planar_difference(const double* q0, const double* q1) {
 }  // namespace
 
 void integrate(const Model& model, ConstVectorRef q, ConstVectorRef v, VectorRef out) noexcept {
+  SINEW_CHECK_SIZES(model, q, v);
+  SINEW_DEBUG_CHECK(out.size() == model.nq, "%s: out must have nq entries", __func__);
   for (int i = 1; i < model.njoints(); ++i) {
     const JointModel& j = model.joints[i];
     const int iq = j.idx_q, iv = j.idx_v;
@@ -76,6 +81,8 @@ void integrate(const Model& model, ConstVectorRef q, ConstVectorRef v, VectorRef
 }
 
 void difference(const Model& model, ConstVectorRef q0, ConstVectorRef q1, VectorRef out) noexcept {
+  SINEW_CHECK_SIZES(model, q0, out);
+  SINEW_DEBUG_CHECK(q1.size() == model.nq, "%s: q1 must have nq entries", __func__);
   for (int i = 1; i < model.njoints(); ++i) {
     const JointModel& j = model.joints[i];
     const int iq = j.idx_q, iv = j.idx_v;
@@ -97,6 +104,8 @@ void difference(const Model& model, ConstVectorRef q0, ConstVectorRef q1, Vector
 }
 
 void interpolate(const Model& model, ConstVectorRef q0, ConstVectorRef q1, double u, VectorRef out) noexcept {
+  SINEW_CHECK_SIZES(model, q0);
+  SINEW_DEBUG_CHECK(q1.size() == model.nq && out.size() == model.nq, "%s: q1 and out must have nq entries", __func__);
   // Joint by joint, so no buffer of size nv is needed (and nothing allocates).
   for (int i = 1; i < model.njoints(); ++i) {
     const JointModel& j = model.joints[i];
@@ -139,6 +148,7 @@ void neutral(const Model& model, VectorRef out) noexcept {
 }
 
 void normalize(const Model& model, VectorRef q) noexcept {
+  SINEW_CHECK_SIZES(model, q);
   for (const JointModel& j : model.joints) {
     const int k = j.type == JointType::Spherical ? j.idx_q : j.type == JointType::FreeFlyer ? j.idx_q + 3 : -1;
     if (k < 0) continue;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Denavit-Hartenberg builder; conventions in include/sinew/model/dh.hpp.
 //
 // Rz and Tz commute, so with the joint variable applied as Rz(q) (or Tz(q)) in the joint frame:

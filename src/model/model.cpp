@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Model queries, joint-type tables and the Data constructor.
 #include "sinew/model/model.hpp"
 
@@ -144,6 +145,53 @@ bool debug_checks_enabled() noexcept {
 #endif
 }
 
+void Model::refresh_inertias() {
+  origin_inertias.clear();
+  origin_inertias.reserve(inertias.size());
+  for (const Inertia& Y : inertias) origin_inertias.emplace_back(Y);
+}
+
+void Model::finalize() {
+  const int n = njoints();
+  subtree_end.assign(n, 0);
+  for (int i = n - 1; i >= 0; --i) {
+    subtree_end[i] = std::max(subtree_end[i], i + 1);
+    if (i > 0) subtree_end[joints[i].parent] = std::max(subtree_end[joints[i].parent], subtree_end[i]);
+  }
+  supports.assign(n, {});
+  for (int i = 1; i < n; ++i) {
+    supports[i] = supports[joints[i].parent];
+    supports[i].push_back(i);
+  }
+  dof_parent.assign(nv, -1);
+  dof_subtree_end.assign(nv, nv);
+  for (int i = 1; i < n; ++i) {
+    const JointModel& j = joints[i];
+    const JointModel& p = joints[j.parent];
+    const int end_joint = subtree_end[i];
+    const int end_dof = end_joint < n ? joints[end_joint].idx_v : nv;
+    for (int k = 0; k < j.nv; ++k) {
+      dof_parent[j.idx_v + k] = k > 0 ? j.idx_v + k - 1 : (j.parent == 0 ? -1 : p.idx_v + p.nv - 1);
+      dof_subtree_end[j.idx_v + k] = end_dof;
+    }
+  }
+  refresh_inertias();
+}
+
+DerivativeData::DerivativeData(const Model& model)
+    : dVdq(Matrix6X::Zero(6, model.nv)),
+      dAdq(Matrix6X::Zero(6, model.nv)),
+      dAdv(Matrix6X::Zero(6, model.nv)),
+      dFdq(Matrix6X::Zero(6, model.nv)),
+      dFdv(Matrix6X::Zero(6, model.nv)),
+      dFda(Matrix6X::Zero(6, model.nv)),
+      oa_gf(model.njoints(), Vector6::Zero()),
+      of(model.njoints(), Vector6::Zero()),
+      dtau_dq(MatrixX::Zero(model.nv, model.nv)),
+      dtau_dv(MatrixX::Zero(model.nv, model.nv)),
+      ddq_dq(MatrixX::Zero(model.nv, model.nv)),
+      ddq_dv(MatrixX::Zero(model.nv, model.nv)) {}
+
 Data::Data(const Model& model)
     : liMi(model.njoints()),
       oMi(model.njoints()),
@@ -163,9 +211,8 @@ Data::Data(const Model& model)
       M(MatrixX::Zero(model.nv, model.nv)),
       Ycrb(model.njoints()),
       Ltdl(MatrixX::Zero(model.nv, model.nv)),
-      dof_parent(model.nv, -1),
-      dof_subtree_end(model.nv, model.nv),
       Minv(MatrixX::Zero(model.nv, model.nv)),
+      Wt(MatrixX::Zero(model.nv, model.nv)),
       ddq(VectorX::Zero(model.nv)),
       Yaba(model.njoints(), Matrix6::Zero()),
       pA(model.njoints()),
@@ -179,31 +226,13 @@ Data::Data(const Model& model)
       C(MatrixX::Zero(model.nv, model.nv)),
       oB(model.njoints(), Matrix6::Zero()),
       oYmat(model.njoints(), Matrix6::Zero()),
-      tmp(VectorX::Zero(model.nv)),
-      dVdq(Matrix6X::Zero(6, model.nv)),
-      dAdq(Matrix6X::Zero(6, model.nv)),
-      dAdv(Matrix6X::Zero(6, model.nv)),
-      dFdq(Matrix6X::Zero(6, model.nv)),
-      dFdv(Matrix6X::Zero(6, model.nv)),
-      dFda(Matrix6X::Zero(6, model.nv)),
-      oa_gf(model.njoints(), Vector6::Zero()),
-      of(model.njoints(), Vector6::Zero()),
-      dtau_dq(MatrixX::Zero(model.nv, model.nv)),
-      dtau_dv(MatrixX::Zero(model.nv, model.nv)),
-      ddq_dq(MatrixX::Zero(model.nv, model.nv)),
-      ddq_dv(MatrixX::Zero(model.nv, model.nv)) {
-  Ibody.reserve(model.inertias.size());
-  for (const Inertia& Y : model.inertias) Ibody.emplace_back(Y);
-  for (int i = 1; i < model.njoints(); ++i) {
-    const JointModel& j = model.joints[i];
-    const JointModel& p = model.joints[j.parent];
-    const int end_joint = model.subtree_end[i];
-    const int end_dof = end_joint < model.njoints() ? model.joints[end_joint].idx_v : model.nv;
-    for (int k = 0; k < j.nv; ++k) {
-      dof_parent[j.idx_v + k] = k > 0 ? j.idx_v + k - 1 : (j.parent == 0 ? -1 : p.idx_v + p.nv - 1);
-      dof_subtree_end[j.idx_v + k] = end_dof;
-    }
-  }
+      tmp(VectorX::Zero(model.nv)) {}
+
+DerivativeData& Data::reserve_derivatives(const Model& model) {
+  if (!derivatives || derivatives->dtau_dq.rows() != model.nv) derivatives.emplace(model);
+  return *derivatives;
 }
+
+Layout layout_of_library() noexcept { return layout_here(); }
 
 }  // namespace sinew

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Product-of-exponentials builder and extractor; equations in include/sinew/model/poe.hpp.
 //
 // exp([S] q) = T(p) X(q) T(-p) for a screw through p, so the chain

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // URDF loader: urdfdom parses the XML, this file checks every value and builds a sinew Model.
 //
 // Joint order (and so q order) is the order of the <joint> elements in the document, depth-first

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Goldfarb-Idnani dual active-set method (Goldfarb and Idnani 1983, Math. Prog. 27, 1-33;
 // the same factorisation as Powell's ZQPCVX and quadprog).
 //
@@ -213,14 +214,14 @@ bool Solver::out_of_time() const noexcept {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > settings.time_limit;
 }
 
-Status Solver::iterate() noexcept {
+SolveStatus Solver::iterate() noexcept {
   const int n = n_;
   for (;;) {
-    if (iterations_ >= settings.max_iterations) return Status::MaxIterations;
-    if (out_of_time()) return Status::TimeLimit;
+    if (iterations_ >= settings.max_iterations) return SolveStatus::MaxIterations;
+    if (out_of_time()) return SolveStatus::TimeLimit;
     Cx_.head(mi_).noalias() = p_->C * x_.head(n);
     int k = -1, side = 1;
-    if (!most_violated(k, side)) return Status::Solved;
+    if (!most_violated(k, side)) return SolveStatus::Solved;
     double up = 0;  // multiplier of the candidate
     for (;;) {
       const int q = q_;
@@ -234,7 +235,7 @@ Status Solver::iterate() noexcept {
         if (r_[j] > 0 && u_[j] / r_[j] < t1) t1 = u_[j] / r_[j], block = j;
       const bool dependent = q >= n || !(d_.segment(q, n - q).norm() > settings.dependency_tol * d_.head(n).norm());
       const double t2 = dependent ? kInf : -slack(k, side) / normal_dot(k, side, zdir_);
-      if (block < 0 && dependent) return Status::Infeasible;
+      if (block < 0 && dependent) return SolveStatus::Infeasible;
       const double t = std::min(t1, t2);
       if (!dependent) x_.head(n) += t * zdir_.head(n);
       u_.head(q) -= t * r_.head(q);
@@ -246,7 +247,7 @@ Status Solver::iterate() noexcept {
         break;
       }
       remove_from_factor(block);  // partial step: the blocking constraint leaves
-      if (iterations_ >= settings.max_iterations) return Status::MaxIterations;
+      if (iterations_ >= settings.max_iterations) return SolveStatus::MaxIterations;
     }
   }
 }
@@ -266,7 +267,7 @@ void Solver::fill_result(Result& r) const noexcept {
   }
 }
 
-Status Solver::solve(const Problem& p, Result& r) noexcept {
+SolveStatus Solver::solve(const Problem& p, Result& r) noexcept {
   start_ = std::chrono::steady_clock::now();
   iterations_ = 0;
   r.iterations = r.prox_iterations = 0;
@@ -278,31 +279,31 @@ Status Solver::solve(const Problem& p, Result& r) noexcept {
   r.refinements = -1;
   if (!fits || p.H.rows() != n_ || p.A.cols() != n_ || p.C.cols() != n_ || (p.has_bounds() && p.x_min.size() != n_)) {
     warm_valid_ = factor_valid_ = false;
-    return r.status = Status::InvalidInput;
+    return r.status = SolveStatus::InvalidInput;
   }
   if (warm && factor_valid_ && settings.max_refinements > 0 && hot_start(r)) {
     fill_result(r);
-    r.status = Status::Solved;
+    r.status = SolveStatus::Solved;
     kkt_residuals(p, r, work_);
     return r.status;
   }
   r.refinements = -1;  // refactored
   if (!factor(p)) {
     warm_valid_ = factor_valid_ = false;
-    return r.status = Status::NotConvex;
+    return r.status = SolveStatus::NotConvex;
   }
   if (!warm) xprev_.head(n_).setZero();
   else xprev_.head(n_) = x_.head(n_);
   gk_.head(n_) = p.g;
   if (rho_ > 0) gk_.head(n_) -= rho_ * xprev_.head(n_);
-  Status s = build_working_set(warm) ? Status::Solved : Status::Infeasible;
-  while (s == Status::Solved) {
+  SolveStatus s = build_working_set(warm) ? SolveStatus::Solved : SolveStatus::Infeasible;
+  while (s == SolveStatus::Solved) {
     s = iterate();
-    if (rho_ == 0 || s != Status::Solved) break;
+    if (rho_ == 0 || s != SolveStatus::Solved) break;
     ++r.prox_iterations;
     if (rho_ * (x_.head(n_) - xprev_.head(n_)).lpNorm<Eigen::Infinity>() <= settings.dual_tol) break;
     if (r.prox_iterations >= settings.max_prox_iterations) {
-      s = Status::MaxIterations;
+      s = SolveStatus::MaxIterations;
       break;
     }
     xprev_.head(n_) = x_.head(n_);
@@ -311,8 +312,8 @@ Status Solver::solve(const Problem& p, Result& r) noexcept {
     drop_negative_multipliers();
   }
   save_warm_set();  // the inequalities of the working set start the next solve
-  warm_valid_ = s != Status::InvalidInput && s != Status::NotConvex;
-  factor_valid_ = s == Status::Solved && rho_ == 0;
+  warm_valid_ = s != SolveStatus::InvalidInput && s != SolveStatus::NotConvex;
+  factor_valid_ = s == SolveStatus::Solved && rho_ == 0;
   history_ = 0;
   fill_result(r);
   r.iterations = iterations_;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cascade of QPs for strict priorities (equations in include/sinew/qp/hierarchy.hpp).
 // Variables of level k: [x (n); v (m_in(k))]. Rows of its QP, in order:
 //   equalities:    hard A;  A_j (j < k) at b_j + e_j*
@@ -34,7 +35,7 @@ void Hierarchy::reset() noexcept {
   for (Solver& s : solvers_) s.reset();
 }
 
-Status Hierarchy::solve() noexcept {
+SolveStatus Hierarchy::solve() noexcept {
   const int n = n_, me0 = hard.m_eq(), mi0 = hard.m_in();
   for (std::size_t k = 0; k < levels.size(); ++k) {
     const Level& L = levels[k];
@@ -73,15 +74,15 @@ Status Hierarchy::solve() noexcept {
     }
     solvers_[k].settings = settings;
     Result& r = results[k];
-    const Status s = solvers_[k].solve(p, r);
-    if (s != Status::Solved) return s;
+    const SolveStatus s = solvers_[k].solve(p, r);
+    if (s != SolveStatus::Solved) return s;
     x = r.x.head(n);
     residual[k].noalias() = L.A * x;
     residual[k] -= L.b;
     slack[k] = r.x.tail(mk);
     level_objective[k] = 0.5 * (residual[k].squaredNorm() + slack[k].squaredNorm());
   }
-  return Status::Solved;
+  return SolveStatus::Solved;
 }
 
 Vector nullspace_hierarchy(int n, const std::vector<Level>& levels, double rank_tol) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Hot start of the dual active-set solver (Solver::solve with warm_start): consecutive 1 kHz WBC
 // problems differ little, so the factor of the previous tick's working set W (J, R for H_old,
 // N_old) preconditions iterative refinement (Wilkinson 1963; Higham 2002, ch. 12) of the new

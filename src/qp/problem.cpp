@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Problem and Result construction, input checks, and the KKT residuals of a solution:
 //   primal: max |A x - b|,  max(l - C x, C x - u, 0),  max(x_min - x, x - x_max, 0)
 //   dual:   max |H x + g + A^T y + C^T z + w|
@@ -45,14 +46,14 @@ void Problem::check() const {
            "bound " + std::to_string(i) + " has x_min > x_max");
 }
 
-const char* to_string(Status s) noexcept {
+const char* to_string(SolveStatus s) noexcept {
   switch (s) {
-    case Status::Solved: return "solved";
-    case Status::Infeasible: return "infeasible";
-    case Status::MaxIterations: return "max_iterations";
-    case Status::TimeLimit: return "time_limit";
-    case Status::NotConvex: return "not_convex";
-    case Status::InvalidInput: return "invalid_input";
+    case SolveStatus::Solved: return "solved";
+    case SolveStatus::Infeasible: return "infeasible";
+    case SolveStatus::MaxIterations: return "max_iterations";
+    case SolveStatus::TimeLimit: return "time_limit";
+    case SolveStatus::NotConvex: return "not_convex";
+    case SolveStatus::InvalidInput: return "invalid_input";
   }
   return "unknown";
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Self-contained pages: the bundle and the data inlined into one HTML file (page.hpp).
 #include "page.hpp"
 
@@ -10,18 +11,15 @@
 #include <sstream>
 
 #include "sinew/error.hpp"
+#include "sinew/model/resources.hpp"
 #include "sinew/report/report.hpp"
 
 namespace sinew::report {
 
-// $SINEW_WEB_DIR, else the first of the build tree's and the installed directory that has the
-// bundles, else the build tree's (so that the error names the target that makes them).
+// $SINEW_WEB_DIR, else share/sinew/web beside the libraries (resource_dir).
 std::string web_dir() {
   if (const char* env = std::getenv("SINEW_WEB_DIR"); env && *env) return env;
-  const std::vector<std::string> dirs = {SINEW_BUILD_WEB_DIR, SINEW_INSTALL_WEB_DIR};
-  for (const std::string& d : dirs)
-    if (std::filesystem::exists(std::filesystem::path(d) / "report.bundle.js")) return d;
-  return dirs.front();
+  return resource_dir("web");
 }
 
 namespace detail {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What the report and the replay page share: the bundled script, base64 float arrays, and one
 // self-contained HTML page (script and data inlined, nothing loaded from anywhere).

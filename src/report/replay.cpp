@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Replay: bodies, shapes and recorded poses as one self-contained page (include/sinew/report/replay.hpp).
 // The data block read by web/src/replay.js:
 //   {kind: "replay", title, bodies: [name], shapes: [{type, size: [3], body, position: [3],

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Report: plots, phases and a summary as one self-contained page (include/sinew/report/report.hpp).
 // The data block read by web/src/report.js:
 //   {kind: "report", title, summary: [[key, value]], phases: [{name, t_start, t_end}],

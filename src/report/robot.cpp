@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A robot drawn with primitive shapes for the replay (include/sinew/report/replay.hpp, add_robot):
 // links as cylinders between joint origins, joints as spheres, and the model's own box, cylinder
 // and sphere geometries (visual, else collision), each fixed to the body of its joint.

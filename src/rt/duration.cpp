@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Durations on the command line: a number and a unit (ns, us, ms, s, min).
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fixed-bin histogram and percentiles read from cumulative counts.
 #include "sinew/rt/histogram.hpp"
 

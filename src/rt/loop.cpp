@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The periodic loop: absolute deadlines, accounting, overrun policy and watchdog.
 #include "sinew/rt/loop.hpp"
 

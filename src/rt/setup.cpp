@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Thread real-time setup (sched_setscheduler(7), sched_setaffinity(2), mlockall(2), Linux PM QoS
 // /dev/cpu_dma_latency). Refusals are collected as sentences, never fatal.
 #include "sinew/rt/setup.hpp"
@@ -30,8 +31,13 @@ __attribute__((noinline)) void prefault_stack(std::size_t n) {
 
 RtSetup::RtSetup(const RtOptions& opt) {
   if (opt.lock_memory) {
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer reserves terabytes of shadow memory: locking it would exhaust RAM
+    warnings_.push_back("mlockall refused: not under AddressSanitizer; page faults may add latency");
+#else
     if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) applied_.push_back("memory locked");
     else warnings_.push_back("mlockall refused" + why(errno) + "; page faults may add latency");
+#endif
     prefault_stack(opt.prefault_stack_bytes);
   }
   if (opt.cpu >= 0) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cycle accounting and the budget table of a periodic controller.
 #include "sinew/rt/stats.hpp"
 

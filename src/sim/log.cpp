@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Trajectory logs (include/sinew/sim/log.hpp; the binary layout is include/sinew/sim/log_format.md).
 #include "sinew/sim/log.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MJCF scenes: MuJoCo compiles the file, this file converts the compiled mjModel into a sinew
 // Scene (the rules are in include/sinew/sim/mjcf.hpp).
 #include "sinew/sim/mjcf.hpp"

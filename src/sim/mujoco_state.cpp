@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // qpos / qvel <-> q / v for MJCF-converted models (include/sinew/sim/mujoco_state.hpp).
 #include "sinew/sim/mujoco_state.hpp"
 

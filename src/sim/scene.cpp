@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Scene helpers (include/sinew/sim/scene.hpp).
 #include "sinew/sim/scene.hpp"
 

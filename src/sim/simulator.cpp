@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The time-stepping simulator (include/sinew/sim/simulator.hpp): one step of semi-implicit Euler
 // with contacts (Stewart and Trinkle 1996; Anitescu and Potra 1997; the contact problem of
 // contact/problem.hpp), and RK4 / implicit-in-velocity steps for contact-free scenes.
@@ -19,14 +20,14 @@
 
 namespace sinew::sim {
 
-const char* status_name(Status s) {
+const char* to_string(StepStatus s) {
   switch (s) {
-    case Status::Running: return "running";
-    case Status::NonFinite: return "non-finite state";
-    case Status::MassMatrix: return "mass matrix not positive definite";
-    case Status::EnergyGrowth: return "energy growth";
-    case Status::SolverFailure: return "contact solver failure";
-    case Status::TooManyContacts: return "too many contacts";
+    case StepStatus::Running: return "running";
+    case StepStatus::NonFinite: return "non-finite state";
+    case StepStatus::MassMatrix: return "mass matrix not positive definite";
+    case StepStatus::EnergyGrowth: return "energy growth";
+    case StepStatus::SolverFailure: return "contact solver failure";
+    case StepStatus::TooManyContacts: return "too many contacts";
   }
   return "?";
 }
@@ -39,16 +40,15 @@ Simulator::Simulator(Scene scene)
     : scene_((scene.validate(), std::move(scene))),
       data_(scene_.model),
       world_(scene_.model, scene_.geoms, scene_.meshes, nonzero_or(scene_.options.max_contacts, 1), scene_.filter_parent),
-      ws_(scene_.model, scene_.options.max_contacts) {
+      ws_(scene_.model, scene_.options.max_contacts),
+      stepper_(scene_.model) {
   const Model& m = scene_.model;
   for (const auto& [a, b] : scene_.excluded_bodies) world_.exclude_body_pair(a, b);
   if (scene_.q_ref.size() == m.nq) contact::set_reference_configuration(m, scene_.q_ref, ws_);
-#ifdef SINEW_SIM_HAVE_SOLVERS
   // joint dry friction as constraints of the convex solver (SolverOptions::joint_friction)
   const contact::SolverOptions& so = scene_.options.solver;
   solver_friction_ = scene_.options.integrator == Integrator::Euler && so.type == contact::SolverType::Convex &&
                      so.joint_friction && !ws_.friction_dofs.empty();
-#endif
   if (scene_.options.contacts)
     for (int i = 0; i < world_.ngeoms() && !collide_; ++i)
       for (int j = i + 1; j < world_.ngeoms() && !collide_; ++j) collide_ = world_.may_collide(i, j);
@@ -65,7 +65,7 @@ Simulator::Simulator(Scene scene)
   ctrl_ = VectorX::Zero(static_cast<Eigen::Index>(scene_.actuators.size()));
   tau_user_ = VectorX::Zero(nv);
   f_.resize(nv), D_.resize(nv), v_free_.resize(nv), dv_.resize(nv), q_next_.resize(nq);
-  rk_q_.resize(nq), rk_v_.resize(nv), rk_kq_.resize(nv), rk_kv_.resize(nv), rk_sum_q_.resize(nv), rk_sum_v_.resize(nv);
+  v_next_.resize(nv), a0_.resize(nv);
   A_.resize(nv, nv);
   lu_ = Eigen::PartialPivLU<MatrixX>(nv);
   // soft joint limits act on the joint's diagonal mass at the initial configuration
@@ -83,7 +83,7 @@ void Simulator::reset() {
   t_ = 0.0;
   steps_ = 0, failed_step_ = -1, total_contacts_ = 0, nc_ = 0;
   max_penetration_ = 0.0;
-  status_ = Status::Running;
+  status_ = StepStatus::Running;
   ws_.nc = 0, ws_.nc_prev = 0;
   energy0_ = energy();
   energy_bound_ = scene_.options.energy_growth *
@@ -94,29 +94,29 @@ void Simulator::set_state(ConstVectorRef q, ConstVectorRef v, double t) {
   scene_.model.check_q(q.size());
   scene_.model.check_v(v.size(), "v");
   q_ = q, v_ = v, t_ = t;
-  status_ = Status::Running, failed_step_ = -1;
+  status_ = StepStatus::Running, failed_step_ = -1;
   energy0_ = energy();
 }
 
 bool Simulator::passive() const noexcept { return scene_.actuators.empty() && tau_user_.isZero(0.0); }
 
-Status Simulator::fail(Status s) noexcept {
+StepStatus Simulator::fail(StepStatus s) noexcept {
   status_ = s;
   failed_step_ = steps_ + 1;
   return s;
 }
 
 std::string Simulator::status_message() const {
-  if (status_ == Status::Running) return "running";
+  if (status_ == StepStatus::Running) return "running";
   char buf[200];
-  std::snprintf(buf, sizeof(buf), "%s at step %ld (t = %.6g s)", status_name(status_), failed_step_,
+  std::snprintf(buf, sizeof(buf), "%s at step %ld (t = %.6g s)", to_string(status_), failed_step_,
                 static_cast<double>(failed_step_) * scene_.options.dt);
   std::string s = buf;
-  if (status_ == Status::SolverFailure) s += std::string(": ") + contact::solve_status_name(solve_status_);
-  if (status_ == Status::TooManyContacts)
+  if (status_ == StepStatus::SolverFailure) s += std::string(": ") + contact::to_string(solve_status_);
+  if (status_ == StepStatus::TooManyContacts)
     s += solve_status_ == contact::SolveStatus::TooManyContacts ? " (beyond the contact solver's capacity)"
                                                                 : " (beyond SimOptions::max_contacts)";
-  if (status_ == Status::EnergyGrowth) s += ": a passive scene gained more energy than SimOptions::energy_growth allows";
+  if (status_ == StepStatus::EnergyGrowth) s += ": a passive scene gained more energy than SimOptions::energy_growth allows";
   return s;
 }
 
@@ -166,34 +166,34 @@ void Simulator::applied_forces(ConstVectorRef q, ConstVectorRef v) noexcept {
   }
 }
 
-Status Simulator::step(ConstVectorRef ctrl) noexcept {
+StepStatus Simulator::step(ConstVectorRef ctrl) noexcept {
   ctrl_ = ctrl;
   return step();
 }
 
-Status Simulator::step() noexcept {
-  if (status_ != Status::Running) return status_;
-  Status s = Status::Running;
+StepStatus Simulator::step() noexcept {
+  if (status_ != StepStatus::Running) return status_;
+  StepStatus s = StepStatus::Running;
   switch (scene_.options.integrator) {
     case Integrator::Euler: s = step_euler(); break;
     case Integrator::RK4: s = step_rk4(); break;
     case Integrator::Implicit: s = step_implicit(); break;
   }
-  if (s != Status::Running) return s;
-  if (!q_next_.allFinite() || !v_.allFinite()) return fail(Status::NonFinite);
+  if (s != StepStatus::Running) return s;
+  if (!q_next_.allFinite() || !v_.allFinite()) return fail(StepStatus::NonFinite);
   q_ = q_next_;
   t_ += scene_.options.dt;
   ++steps_;
   if (scene_.options.energy_growth > 0 && steps_ % 10 == 0 && passive() && energy() - energy0_ > energy_bound_) {
     failed_step_ = steps_;
-    status_ = Status::EnergyGrowth;
+    status_ = StepStatus::EnergyGrowth;
     return status_;
   }
-  return Status::Running;
+  return StepStatus::Running;
 }
 
 // Semi-implicit Euler with contacts; leaves v+ in v_ and q+ in q_next_.
-Status Simulator::step_euler() noexcept {
+StepStatus Simulator::step_euler() noexcept {
   const Model& m = scene_.model;
   const double dt = scene_.options.dt;
   compute_joint_jacobians(m, data_, q_);
@@ -202,65 +202,48 @@ Status Simulator::step_euler() noexcept {
   applied_forces(q_, v_);
   f_ -= data_.nle;
   data_.M.diagonal().noalias() += dt * D_;
-  if (!factorize_mass_matrix(m, data_)) return fail(Status::MassMatrix);
+  if (!factorize_mass_matrix(m, data_)) return fail(StepStatus::MassMatrix);
   dv_ = dt * f_;
-  solve_mass_matrix(data_, dv_);
+  solve_mass_matrix(m, data_, dv_);
   v_free_ = v_ + dv_;
   nc_ = 0;
   solve_status_ = contact::SolveStatus::Converged;
   if (collide_) {
     nc_ = world_.detect(m, data_, contacts_);
-    if (world_.overflowed()) return fail(Status::TooManyContacts);
+    if (world_.overflowed()) return fail(StepStatus::TooManyContacts);
     total_contacts_ += nc_;
     for (int k = 0; k < nc_; ++k) max_penetration_ = std::max(max_penetration_, contacts_[static_cast<std::size_t>(k)].depth);
   }
   if (nc_ > 0 || solver_friction_) {
-#ifdef SINEW_SIM_HAVE_SOLVERS
     const std::span<const contact::ContactPoint> cs(contacts_.data(), static_cast<std::size_t>(nc_));
     contact::SolveStatus st = contact::assemble(m, data_, cs, v_, v_free_, dt, ws_);
-    if (st == contact::SolveStatus::Converged) st = contact::solve(scene_.options.solver, ws_);
+    if (st == contact::SolveStatus::Converged) st = contact::solve(m, data_, scene_.options.solver, ws_);
     solve_status_ = st;
-    if (st == contact::SolveStatus::TooManyContacts) return fail(Status::TooManyContacts);
-    if (st != contact::SolveStatus::Converged && st != contact::SolveStatus::MaxIterations) return fail(Status::SolverFailure);
+    if (st == contact::SolveStatus::TooManyContacts) return fail(StepStatus::TooManyContacts);
+    if (st != contact::SolveStatus::Converged && st != contact::SolveStatus::MaxIterations) return fail(StepStatus::SolverFailure);
     v_free_ += ws_.dv;
-#else
-    solve_status_ = contact::SolveStatus::NumericalFailure;
-    return fail(Status::SolverFailure);  // this build has no contact solvers
-#endif
   }
   v_ = v_free_;
   dv_ = dt * v_;
   integrate(m, q_, dv_, q_next_);
-  return Status::Running;
+  return StepStatus::Running;
 }
 
-// Classical RK4 on (q, v) with ABA; configuration stages by integrate() from q with the stage
-// velocity (exact for scalar joints; first-order in the Lie-group correction otherwise, as MuJoCo).
-Status Simulator::step_rk4() noexcept {
+// RK4 with ABA (integrators.hpp), the applied forces evaluated at each stage.
+StepStatus Simulator::step_rk4() noexcept {
   const Model& m = scene_.model;
-  const double dt = scene_.options.dt;
-  static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0}, w[4] = {1.0, 2.0, 2.0, 1.0};
-  rk_sum_q_.setZero(), rk_sum_v_.setZero();
-  rk_kq_.setZero(), rk_kv_.setZero();
-  for (int s = 0; s < 4; ++s) {
-    dv_ = (c[s] * dt) * rk_kq_;
-    integrate(m, q_, dv_, rk_q_);
-    rk_v_ = v_ + (c[s] * dt) * rk_kv_;
-    applied_forces(rk_q_, rk_v_);
-    rk_kv_ = aba(m, data_, rk_q_, rk_v_, f_);
-    rk_kq_ = rk_v_;
-    rk_sum_q_ += w[s] * rk_kq_;
-    rk_sum_v_ += w[s] * rk_kv_;
-  }
-  dv_ = (dt / 6.0) * rk_sum_q_;
-  integrate(m, q_, dv_, q_next_);
-  v_ += (dt / 6.0) * rk_sum_v_;
+  const auto accel = [&](ConstVectorRef q, ConstVectorRef v, VectorX& qdd) {
+    applied_forces(q, v);
+    qdd = aba(m, data_, q, v, f_);
+  };
+  stepper_.step(Integrator::RK4, m, q_, v_, scene_.options.dt, accel, q_next_, v_next_, a0_);
+  v_ = v_next_;
   nc_ = 0;
-  return Status::Running;
+  return StepStatus::Running;
 }
 
 // Implicit in velocity: (M + dt (dh/dv + D)) (v+ - v) = dt f, then q+ = q (+) dt v+.
-Status Simulator::step_implicit() noexcept {
+StepStatus Simulator::step_implicit() noexcept {
   const Model& m = scene_.model;
   const double dt = scene_.options.dt;
   crba(m, data_, q_);
@@ -270,23 +253,23 @@ Status Simulator::step_implicit() noexcept {
   applied_forces(q_, v_);
   f_ -= data_.nle;
   A_ = data_.M;
-  A_.noalias() += dt * data_.dtau_dv;
+  A_.noalias() += dt * data_.derivatives->dtau_dv;
   A_.diagonal().noalias() += dt * D_;
   lu_.compute(A_);
   dv_ = dt * f_;
   v_free_ = lu_.solve(dv_);
-  if (!v_free_.allFinite()) return fail(Status::MassMatrix);
+  if (!v_free_.allFinite()) return fail(StepStatus::MassMatrix);
   v_ += v_free_;
   dv_ = dt * v_;
   integrate(m, q_, dv_, q_next_);
   nc_ = 0;
-  return Status::Running;
+  return StepStatus::Running;
 }
 
-Status Simulator::run(double duration) noexcept {
+StepStatus Simulator::run(double duration) noexcept {
   const long n = std::lround(duration / scene_.options.dt);
   for (long k = 0; k < n; ++k)
-    if (step() != Status::Running) break;
+    if (step() != StepStatus::Running) break;
   return status_;
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A URDF robot on a ground plane (include/sinew/sim/urdf_scene.hpp).
 #include "sinew/sim/urdf_scene.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Matrix forms of the spatial operators and the parallel-axis sum of inertias.
 #include "sinew/spatial/inertia.hpp"
 #include "sinew/spatial/so3.hpp"

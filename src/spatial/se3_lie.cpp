@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SE(3) exponential, logarithm and Jacobians; equations in include/sinew/spatial/se3_lie.hpp.
 #include "sinew/spatial/se3_lie.hpp"
 

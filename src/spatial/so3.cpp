@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SO(3) exponential, logarithm and Jacobians; see include/sinew/spatial/so3.hpp for equations.
 #include "sinew/spatial/so3.hpp"
 

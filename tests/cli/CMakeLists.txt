@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_test(NAME cli_pytest
   COMMAND ${PYTHON_EXECUTABLE} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

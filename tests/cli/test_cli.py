@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The `sinew` command: JSON fields scripts rely on, human output, one-line errors."""
 import glob
 import json

@@ -1,4 +1,5 @@
-"""`sinew demo`: the JSON summary has the fields of issue 8 and says success; a hole out of reach
+# SPDX-License-Identifier: BSD-3-Clause
+"""`sinew demo`: the JSON summary has the fields and says success; a hole out of reach
 exits with code 3 and says failure; the outputs are written."""
 import json
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """sinew ik --all: every closed-form solution of the UR5, each reproducing the target by FK."""
 import json
 import os

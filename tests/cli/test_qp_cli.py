@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """`sinew qp FILE` and `sinew bench qp FILE`: the JSON fields of the issue, errors on one line."""
 import json
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """`sinew report-example`: writes report.html and replay.html into --out, JSON fields, one-line errors
 (without the page bundles too: the error names the missing bundle). Pages with a fake bundle here;
 the real ones are opened in Chromium by the web_browser test."""

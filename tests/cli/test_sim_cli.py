@@ -1,4 +1,5 @@
-"""`sinew sim`: the JSON summary fields of issue 7, --set overrides, logs, a bundled robot, errors."""
+# SPDX-License-Identifier: BSD-3-Clause
+"""`sinew sim`: the JSON summary fields, --set overrides, logs, a bundled robot, errors."""
 import json
 import os
 import subprocess

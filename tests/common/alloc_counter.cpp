@@ -1,7 +1,9 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Counting allocator for the no-allocation tests (alloc_counter.hpp). It counts at the bottom:
 // this binary interposes malloc, calloc, realloc and the aligned variants (glibc's __libc_*
 // functions do the work), which catches Eigen (it allocates with malloc, not operator new) as well
-// as operator new, which is routed through malloc here.
+// as operator new, which is routed through malloc here. Under AddressSanitizer, whose allocator
+// must see every block, the count comes from its malloc hook instead.
 #include "alloc_counter.hpp"
 
 #include <atomic>
@@ -15,6 +17,18 @@ inline void count() {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+// compiler-rt's allocator interface (libasan exports it; GCC ships no header for it)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                        void (*free_hook)(const volatile void*));
+
+namespace {
+void on_malloc(const volatile void*, std::size_t) { count(); }
+void on_free(const volatile void*) {}
+const int g_hooks = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}  // namespace
+#else
 
 extern "C" {
 void* __libc_malloc(std::size_t);
@@ -67,9 +81,13 @@ void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#endif
 
 namespace sinew::test {
 Counter::Counter() {
+#if defined(__SANITIZE_ADDRESS__)
+  (void)g_hooks;
+#endif
   g_allocations = 0;
   g_counting = true;
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Helpers of the collision tests: two geoms on two free bodies placed directly in the world.
 #include <vector>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A tiny fixed-step simulator for the contact-solver tests, independent of collision and sim:
 // free-flyer cubes and spheres built with ModelBuilder, hand-written contacts (the 8 corners of
@@ -112,11 +113,11 @@ struct Sim {
     crba(model, data, q);
     factorize_mass_matrix(model, data);
     tmp = -nonlinear_effects(model, data, q, v);
-    solve_mass_matrix(data, tmp);
+    solve_mass_matrix(model, data, tmp);
     v_free = v + dt * tmp;
     const int nc = detect();
     SolveStatus st = assemble(model, data, std::span<const ContactPoint>(contacts.data(), nc), v, v_free, dt, ws);
-    if (st == SolveStatus::Converged) st = solve(options, ws);
+    if (st == SolveStatus::Converged) st = solve(model, data, options, ws);
     v = v_free + ws.dv;
     tmp = dt * v;
     integrate(model, q, tmp, qn);
@@ -128,7 +129,7 @@ struct Sim {
   Scene scene;
   Model model;
   Data data;
-  ContactWorkspace ws;
+  SolverWorkspace ws;
   SolverOptions options;
   double dt = 1e-3;
   VectorX q, v, v_free, tmp, qn;

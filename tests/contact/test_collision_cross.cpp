@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The analytic pair routines against the generic GJK / EPA route on random poses: the same depth
 // (to 1e-6) and normal for sphere-sphere, sphere-capsule, sphere-box, capsule-capsule and box-box,
 // penetrating or separated within the margin. Uses the collision layer's internal narrow-phase

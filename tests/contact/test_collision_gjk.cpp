@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // GJK / EPA pairs: the box as a convex mesh against the separating-axis routine on random poses,
 // known configurations of cylinders, capsules and meshes, and manifolds of face contacts.
 #include <gtest/gtest.h>

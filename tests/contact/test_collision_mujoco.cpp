@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cross-check against MuJoCo 2.2's collision on tiny MJCF scenes: the geoms' world poses are taken
 // from mj_forward and given to a CollisionWorld; count, depth and normal must agree. MuJoCo's
 // signs: mjContact.dist < 0 is penetration, frame[0..2] the normal from geom1 to geom2.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Narrow-phase pairs against closed-form configurations: depth, normal (from a to b), contact
 // points, the manifold of flat contacts, and the frame convention.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CollisionWorld: pair filters, overflow, the broad phase against brute force, symmetry of the
 // pair order, invariance under a rigid motion of the whole scene, and no allocation in detect().
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// Bouncing ball (SCENARIOS.md 3) on the fixed-step loop of solver_fixture.hpp: the convex
+// SPDX-License-Identifier: BSD-3-Clause
+// Bouncing ball (scenario 3 of docs/testing.md) on the fixed-step loop of solver_fixture.hpp: the convex
 // solver's rebound for MuJoCo's solref rows against MuJoCo 2.2 run on the scenario's MJCF in the
 // same test, and Newton restitution e of the LCP solvers.
 #include <gtest/gtest.h>
@@ -25,7 +26,7 @@ std::vector<double> sinew_apexes(const SolverOptions& o, const Softness& soft, d
   double vz_prev = 0.0;
   for (int k = 0; k < 6000 && h.size() < 3; ++k) {
     const SolveStatus st = sim.step();
-    EXPECT_TRUE(st == SolveStatus::Converged || st == SolveStatus::MaxIterations) << solve_status_name(st);
+    EXPECT_TRUE(st == SolveStatus::Converged || st == SolveStatus::MaxIterations) << to_string(st);
     const double vz = sim.velocity(0).z();
     if (vz_prev > 0.0 && vz <= 0.0) h.push_back(sim.position(0).z() - 0.05);
     vz_prev = vz;
@@ -72,7 +73,7 @@ TEST_P(ConvexBounce, ReboundMatchesMuJoCo) {
               hm[0], hm[1], e1(hm));
 }
 
-// The rows of SCENARIOS.md 3 that MuJoCo runs stably (the default (0.02, 1) does not bounce).
+// The rows of scenario 3 of docs/testing.md that MuJoCo runs stably (the default (0.02, 1) does not bounce).
 INSTANTIATE_TEST_SUITE_P(Rows, ConvexBounce,
                          ::testing::Values(std::pair{0.02, 0.5}, std::pair{0.02, 0.2}, std::pair{0.02, 0.1},
                                            std::pair{0.02, 0.05}, std::pair{0.005, 0.5}, std::pair{0.002, 1.0},

@@ -1,4 +1,5 @@
-// Scenario tests of the contact solvers (SCENARIOS.md sections 1-4) on the fixed-step loop of
+// SPDX-License-Identifier: BSD-3-Clause
+// Scenario tests of the contact solvers (scenarios 1-4 of docs/testing.md) on the fixed-step loop of
 // solver_fixture.hpp: sliding box, incline stick and slip, resting box and stack.
 #include <gtest/gtest.h>
 
@@ -20,7 +21,7 @@ struct Slide {
   double decel, t_stop01, d_stop, d_end, drift, pitch;
 };
 
-// SCENARIOS.md 1: settle 0.5 s, push to 2 m/s along x, run 2 s.
+// scenario 1 of docs/testing.md: settle 0.5 s, push to 2 m/s along x, run 2 s.
 Slide slide(const SolverOptions& o) {
   Sim sim(Scene{}, o);
   for (int k = 0; k < 500; ++k) EXPECT_EQ(sim.step(), SolveStatus::Converged);
@@ -31,7 +32,7 @@ Slide slide(const SolverOptions& o) {
   double v_prev = 2.0;
   for (int k = 1; k <= 2000; ++k) {
     const SolveStatus st = sim.step();
-    EXPECT_TRUE(st == SolveStatus::Converged || st == SolveStatus::MaxIterations) << solve_status_name(st);
+    EXPECT_TRUE(st == SolveStatus::Converged || st == SolveStatus::MaxIterations) << to_string(st);
     const double t = k * sim.dt, vx = sim.velocity(0).x(), x = sim.position(0).x() - p0.x();
     if (vx >= 0.2 && vx <= 1.8) ts.push_back(t), vs.push_back(vx);
     if (r.t_stop01 < 0 && vx < 0.01) r.t_stop01 = t - sim.dt * (0.01 - vx) / (v_prev - vx);
@@ -81,7 +82,7 @@ TEST(SlidingBoxConvexPyramid, DeceleratesAtMuG) {
 INSTANTIATE_TEST_SUITE_P(Solvers, SlidingBox, ::testing::Values(SolverType::Convex, SolverType::PGS, SolverType::Lemke),
                          [](const auto& info) { return std::string(solver_type_name(info.param)); });
 
-// SCENARIOS.md 2: incline; released at rest, 5 s. 25 degrees sticks, 30 degrees slides.
+// scenario 2 of docs/testing.md: incline; released at rest, 5 s. 25 degrees sticks, 30 degrees slides.
 namespace {
 
 struct Incline {
@@ -99,7 +100,7 @@ Incline incline(const SolverOptions& o, double degrees) {
   double s1 = 0.0;
   for (int k = 1; k <= 5000; ++k) {
     const SolveStatus st = sim.step();
-    EXPECT_TRUE(st == SolveStatus::Converged || st == SolveStatus::MaxIterations) << solve_status_name(st);
+    EXPECT_TRUE(st == SolveStatus::Converged || st == SolveStatus::MaxIterations) << to_string(st);
     const double t = k * sim.dt;
     if (t >= 0.5 && t <= 3.0) ts.push_back(t), vs.push_back(sim.velocity(0).dot(u));
     if (k == 1000) s1 = (sim.position(0) - p0).dot(u);
@@ -129,7 +130,7 @@ TEST_P(InclineTest, Sticks25AndSlides30) {
 INSTANTIATE_TEST_SUITE_P(Solvers, InclineTest, ::testing::Values(SolverType::Convex, SolverType::PGS, SolverType::Lemke),
                          [](const auto& info) { return std::string(solver_type_name(info.param)); });
 
-// SCENARIOS.md 4: a resting box and a stack of five, 10 s at rest.
+// scenario 4 of docs/testing.md: a resting box and a stack of five, 10 s at rest.
 namespace {
 
 struct Rest {
@@ -146,7 +147,7 @@ Rest rest(const SolverOptions& o, int n, double seconds) {
   const int steps = static_cast<int>(seconds / sim.dt);
   for (int k = 1; k <= steps; ++k) {
     const SolveStatus st = sim.step();
-    EXPECT_TRUE(st == SolveStatus::Converged || st == SolveStatus::MaxIterations) << solve_status_name(st) << " at " << k;
+    EXPECT_TRUE(st == SolveStatus::Converged || st == SolveStatus::MaxIterations) << to_string(st) << " at " << k;
     const double pen = sc.half - sim.position(0).z();
     if (k > steps - 1000) lo = std::min(lo, pen), hi = std::max(hi, pen);
     for (int i = 0; i < n; ++i) {

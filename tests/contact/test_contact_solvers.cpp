@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the contact problem and its solvers: the assembled Jacobian against the body's
 // point velocity, A against a dense J M^-1 J^T, the optimality conditions of each solver's
 // solution, Lemke against PGS on random LCPs, Lemke's ray, the softness mapping, no allocation.
@@ -41,7 +42,7 @@ void prepare(Sim& sim) {
   crba(sim.model, sim.data, sim.q);
   factorize_mass_matrix(sim.model, sim.data);
   sim.tmp = -nonlinear_effects(sim.model, sim.data, sim.q, sim.v);
-  solve_mass_matrix(sim.data, sim.tmp);
+  solve_mass_matrix(sim.model, sim.data, sim.tmp);
   sim.v_free = sim.v + sim.dt * sim.tmp;
   const int nc = sim.detect();
   ASSERT_EQ(assemble(sim.model, sim.data, std::span<const ContactPoint>(sim.contacts.data(), nc), sim.v, sim.v_free,
@@ -54,7 +55,7 @@ void prepare(Sim& sim) {
 TEST(ContactProblem, JacobianGivesThePointVelocities) {
   Sim sim = tumbling(SolverOptions{});
   prepare(sim);
-  ContactWorkspace& ws = sim.ws;
+  SolverWorkspace& ws = sim.ws;
   ASSERT_GE(ws.nc, 5);
   const VectorX c = ws.J.topRows(3 * ws.nc) * sim.v;
   for (int k = 0; k < ws.nc; ++k) {
@@ -71,7 +72,7 @@ TEST(ContactProblem, JacobianGivesThePointVelocities) {
   }
   // A = J M^-1 J^T, dense (formed on demand: the convex solver does not need it), c_free = J v_free
   EXPECT_FALSE(ws.delassus_ready);
-  compute_delassus(ws);
+  compute_delassus(sim.model, sim.data, ws);
   const int m = 3 * ws.nc;
   const MatrixX Jd = ws.J.topRows(m);
   const MatrixX A = Jd * sim.data.M.inverse() * Jd.transpose();
@@ -83,17 +84,17 @@ TEST(ContactProblem, TooManyContacts) {
   Sim sim(Scene{}, SolverOptions{});
   prepare(sim);
   ASSERT_EQ(sim.ws.nc, 4);  // four corners touch
-  ContactWorkspace small(sim.model, 3);
+  SolverWorkspace small(sim.model, 3);
   EXPECT_EQ(assemble(sim.model, sim.data, std::span<const ContactPoint>(sim.contacts.data(), 4), sim.v, sim.v, 1e-3, small),
             SolveStatus::TooManyContacts);
   EXPECT_EQ(small.nc, 0);
-  EXPECT_STREQ(solve_status_name(SolveStatus::TooManyContacts), "too many contacts");
+  EXPECT_STREQ(to_string(SolveStatus::TooManyContacts), "too many contacts");
   EXPECT_STREQ(solver_type_name(SolverType::Lemke), "lemke");
 }
 
 // Hard-contact conditions: lambda_n >= 0, c_n+ >= target, complementarity, friction in the cone
 // and, for a sliding contact, opposite to the slip at the cone's limit.
-void expect_lcp_solution(const ContactWorkspace& ws, const SolverOptions& o, double tol) {
+void expect_lcp_solution(const SolverWorkspace& ws, const SolverOptions& o, double tol) {
   const int m = 3 * ws.nc;
   const VectorX c = ws.c_free.head(m) + ws.A.topLeftCorner(m, m) * ws.lambda.head(m);
   for (int k = 0; k < ws.nc; ++k) {
@@ -124,7 +125,7 @@ TEST(ContactSolvers, PgsSolutionIsComplementary) {
   o.pgs_tolerance = 1e-13;
   Sim sim = tumbling(o);
   prepare(sim);
-  ASSERT_EQ(solve(o, sim.ws), SolveStatus::Converged);
+  ASSERT_EQ(solve(sim.model, sim.data, o, sim.ws), SolveStatus::Converged);
   expect_lcp_solution(sim.ws, o, 1e-8);
 }
 
@@ -133,7 +134,7 @@ TEST(ContactSolvers, LemkeSolutionIsComplementary) {
   o.type = SolverType::Lemke, o.cone = ConeType::Pyramid8;
   Sim sim = tumbling(o);
   prepare(sim);
-  ASSERT_EQ(solve(o, sim.ws), SolveStatus::Converged);
+  ASSERT_EQ(solve(sim.model, sim.data, o, sim.ws), SolveStatus::Converged);
   expect_lcp_solution(sim.ws, o, 1e-8);
   EXPECT_LT(sim.ws.residual, 1e-8);
 }
@@ -144,17 +145,17 @@ TEST(ContactSolvers, ConvexSolutionIsTheDualOptimum) {
   SolverOptions o;
   Sim sim = tumbling(o);
   prepare(sim);
-  ASSERT_EQ(solve(o, sim.ws), SolveStatus::Converged);
-  ContactWorkspace& ws = sim.ws;
+  ASSERT_EQ(solve(sim.model, sim.data, o, sim.ws), SolveStatus::Converged);
+  SolverWorkspace& ws = sim.ws;
   const VectorX dv = ws.dv;  // M^-1 J^T lambda by a solve with M's factor
-  compute_delassus(ws);
+  compute_delassus(sim.model, sim.data, ws);
   const int m = 3 * ws.nc;
-  const VectorX g = (ws.A.topLeftCorner(m, m) + MatrixX(ws.convex.R.head(m).asDiagonal())) * ws.lambda.head(m) +
-                    ws.c_free.head(m) - ws.convex.c_ref.head(m);
+  const VectorX g = (ws.A.topLeftCorner(m, m) + MatrixX(convex_regularizer(ws).head(m).asDiagonal())) * ws.lambda.head(m) +
+                    ws.c_free.head(m) - convex_reference_velocity(ws).head(m);
   int active = 0;
   for (int k = 0; k < ws.nc; ++k) {
     const Vector3 l = ws.lambda.segment<3>(3 * k), gk = g.segment<3>(3 * k);
-    const double mu = ws.convex.mu[k];
+    const double mu = convex_friction(ws)[k];
     EXPECT_GE(l[0], 0.0);
     EXPECT_LE(l.tail<2>().norm(), mu * l[0] * (1 + 1e-9) + 1e-12);
     EXPECT_GE(gk[0] / mu - gk.tail<2>().norm(), -1e-9);
@@ -175,8 +176,9 @@ TEST(ContactSolvers, LemkeAndPgsAgreeOnRandomLcps) {
   for (int trial = 0; trial < 20; ++trial) {
     const int nc = 1 + trial % 8;
     Model model = make_model(Scene{});
-    ContactWorkspace a(model, nc), b(model, nc);
-    for (ContactWorkspace* ws : {&a, &b}) {
+    Data data(model);
+    SolverWorkspace a(model, nc), b(model, nc);
+    for (SolverWorkspace* ws : {&a, &b}) {
       ws->nc = nc, ws->dt = 1e-3;
       for (int k = 0; k < nc; ++k) {
         ws->contacts[k] = ContactPoint{};
@@ -188,7 +190,7 @@ TEST(ContactSolvers, LemkeAndPgsAgreeOnRandomLcps) {
     const MatrixX A = Jr * Jr.transpose() / (3 * nc) + 0.05 * MatrixX::Identity(3 * nc, 3 * nc);
     VectorX cf(3 * nc);
     for (int i = 0; i < cf.size(); ++i) cf[i] = n01(rng);
-    for (ContactWorkspace* ws : {&a, &b}) {
+    for (SolverWorkspace* ws : {&a, &b}) {
       ws->A.topLeftCorner(3 * nc, 3 * nc) = A;
       ws->c_free.head(3 * nc) = cf;
     }
@@ -196,8 +198,8 @@ TEST(ContactSolvers, LemkeAndPgsAgreeOnRandomLcps) {
     pgs.type = SolverType::PGS, pgs.pgs_tolerance = 1e-14, pgs.max_sweeps = 200000;
     SolverOptions lemke;
     lemke.type = SolverType::Lemke;
-    ASSERT_EQ(solve(pgs, a), SolveStatus::Converged) << trial;
-    ASSERT_EQ(solve(lemke, b), SolveStatus::Converged) << trial;
+    ASSERT_EQ(solve(model, data, pgs, a), SolveStatus::Converged) << trial;
+    ASSERT_EQ(solve(model, data, lemke, b), SolveStatus::Converged) << trial;
     for (int k = 0; k < nc; ++k) EXPECT_NEAR(a.lambda[3 * k], b.lambda[3 * k], 1e-8) << "trial " << trial;
   }
 }
@@ -281,18 +283,18 @@ TEST(ContactSolvers, ConvexRegulariserScale) {
     o.exact_regularizer = exact;
     Sim sim = tumbling(o);
     prepare(sim);
-    ContactWorkspace& ws = sim.ws;
-    ASSERT_EQ(solve(o, ws), SolveStatus::Converged);
+    SolverWorkspace& ws = sim.ws;
+    ASSERT_EQ(solve(sim.model, sim.data, o, ws), SolveStatus::Converged);
     EXPECT_EQ(ws.delassus_ready, exact);  // the default never forms A
     EXPECT_NEAR(ws.body_weight[1], 1.0 / sim.scene.mass, 1e-12);
     EXPECT_EQ(ws.body_weight[0], 0.0);
-    compute_delassus(ws);
+    compute_delassus(sim.model, sim.data, ws);
     for (int k = 0; k < ws.nc; ++k) {
       const ContactPoint& cp = ws.contacts[k];
       const double d = impedance(cp.softness, -cp.depth);
       const double w = exact ? ws.A(3 * k, 3 * k) : ws.body_weight[cp.body_a] + ws.body_weight[cp.body_b];
-      EXPECT_NEAR(ws.convex.R[3 * k], (1 - d) / d * w, 1e-12 * ws.convex.R[3 * k]) << k;
-      EXPECT_NEAR(ws.convex.R[3 * k + 1], ws.convex.R[3 * k] / o.impratio, 1e-12 * ws.convex.R[3 * k]);
+      EXPECT_NEAR(convex_regularizer(ws)[3 * k], (1 - d) / d * w, 1e-12 * convex_regularizer(ws)[3 * k]) << k;
+      EXPECT_NEAR(convex_regularizer(ws)[3 * k + 1], convex_regularizer(ws)[3 * k] / o.impratio, 1e-12 * convex_regularizer(ws)[3 * k]);
     }
   }
 }
@@ -310,7 +312,7 @@ TEST(ContactSolvers, AssembleAndSolveDoNotAllocate) {
     for (int s = 0; s < 5; ++s) {
       const SolveStatus a = assemble(sim.model, sim.data, std::span<const ContactPoint>(sim.contacts.data(), nc),
                                      sim.v, sim.v_free, sim.dt, sim.ws);
-      const SolveStatus b = solve(o, sim.ws);
+      const SolveStatus b = solve(sim.model, sim.data, o, sim.ws);
       EXPECT_EQ(a, SolveStatus::Converged);
       EXPECT_TRUE(b == SolveStatus::Converged || b == SolveStatus::MaxIterations);
     }

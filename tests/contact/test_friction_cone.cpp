@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Friction cones: pyramid generators and facets, inscribed and circumscribed fits against the exact
 // cone, the cone projection against its defining properties, and the contact wrench cone against
 // wrenches of forces applied at points of the rectangle.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Shared pieces of the arm-control tests: bundled models, a well-conditioned UR5 posture, frame
 // poses and the displacement of a frame from a reference pose.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // No allocation on a control path: every tick of the control layer under the counting
 // operator new of tests/common.
 #include <gtest/gtest.h>

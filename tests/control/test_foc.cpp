@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // FOC transforms, SVPWM and the bus limit, the PMSM torque constant, sensor quantisation, and the
 // multirate cascade on PMSM + geared joint (scenario: tracks the worked example's S-curve within
 // I_max, loop separation checked).
@@ -6,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sinew/control/cascade.hpp"
+#include "tools/cascade_run.hpp"
 #include "sinew/control/foc.hpp"
 #include "sinew/control/pmsm.hpp"
 #include "sinew/error.hpp"

@@ -1,11 +1,12 @@
-// The worked single-joint example of issue 6 (scenario tests on the joint plant): the numbers,
+// SPDX-License-Identifier: BSD-3-Clause
+// The worked single-joint example (scenario tests on the joint plant): the numbers,
 // the second-order step response, and the shaped references within the current limit.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "sinew/control/joint_example.hpp"
+#include "tools/joint_example.hpp"
 #include "sinew/control/tuning.hpp"
 #include "sinew/error.hpp"
 
@@ -27,7 +28,7 @@ TEST(JointExample, WorkedNumbers) {
 
 TEST(JointExample, UnshapedStepSaturates) {
   JointExampleConfig c;
-  c.shape = Shape::Step;
+  c.profile = TrajectoryProfile::Step;
   const JointRun r = run_joint(c);
   EXPECT_NEAR(r.metrics.peak_command, 90.0, 1e-6);  // the first tick asks for Kp * 1 rad / (N K_t)
   EXPECT_NEAR(r.metrics.peak_current, 10.0, 1e-9);  // the drive gives I_max
@@ -35,9 +36,9 @@ TEST(JointExample, UnshapedStepSaturates) {
 }
 
 TEST(JointExample, ShapedReferencesStayWithinCurrentLimit) {
-  for (Shape shape : {Shape::Trapezoid, Shape::SCurve}) {
+  for (TrajectoryProfile shape : {TrajectoryProfile::Trapezoid, TrajectoryProfile::SCurve}) {
     JointExampleConfig c;
-    c.shape = shape;
+    c.profile = shape;
     const JointRun r = run_joint(c);
     SCOPED_TRACE(to_string(shape));
     EXPECT_LT(r.metrics.peak_command, c.joint.I_max);
@@ -59,7 +60,7 @@ TEST(JointExample, ShapedReferencesStayWithinCurrentLimit) {
 TEST(JointExample, SmallStepMatchesSecondOrder) {
   for (double zeta : {0.5, 0.7, 0.9}) {
     JointExampleConfig c;
-    c.zeta = zeta, c.shape = Shape::Step, c.target = 0.05;  // 45 Nm: below the 100 Nm limit
+    c.zeta = zeta, c.profile = TrajectoryProfile::Step, c.target = 0.05;  // 45 Nm: below the 100 Nm limit
     c.Ts = 1e-3, c.duration = 1.5;
     const JointRun r = run_joint(c, false);
     SCOPED_TRACE(zeta);
@@ -89,5 +90,5 @@ TEST(JointExample, BadParametersThrow) {
   c = {};
   c.zeta = 0.001;  // Kd = 2 zeta w_n J - b < 0
   EXPECT_THROW(joint_summary(c), ArgumentError);
-  EXPECT_THROW(shape_from_string("sine"), ArgumentError);
+  EXPECT_THROW(profile_from_string("sine"), ArgumentError);
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The geared joint: reflected inertia, current limit, viscous and Coulomb friction (stick-slip).
 #include <gtest/gtest.h>
 

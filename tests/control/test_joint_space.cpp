@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Joint-space model-based control of a UR5 simulated by ABA (the exact model): computed torque
 // gives the designed second-order error, impedance deflects by K^-1 tau_ext, gravity compensation
 // holds the arm still, and tick() does not allocate.
@@ -6,7 +7,7 @@
 #include <cmath>
 
 #include "alloc_counter.hpp"
-#include "sinew/control/arm_sim.hpp"
+#include "sinew/sim/arm_simulator.hpp"
 #include "sinew/control/joint_space.hpp"
 #include "sinew/dynamics/aba.hpp"
 #include "sinew/error.hpp"
@@ -19,9 +20,9 @@ namespace {
 
 Model ur5() { return load_urdf(std::string(SINEW_MODELS_DIR) + "/ur5_robot.urdf"); }
 
-// semi-implicit Euler on ABA (control::ArmSimulator) with a joint-space external torque
+// semi-implicit Euler on ABA (sim::ArmSimulator) with a joint-space external torque
 struct Plant {
-  control::ArmSimulator sim;
+  sim::ArmSimulator sim;
   VectorX tau_ext;
   Plant(const Model& model, const VectorX& q0, double dt = 1e-3) : sim(model, dt), tau_ext(VectorX::Zero(model.nv)) {
     sim.reset(q0, VectorX::Zero(model.nv));

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Operational-space control on the exact model: the frame accelerates exactly as commanded (the
 // task is decoupled), a null-space torque changes nothing of it, and a pure pose error along one
 // axis asks for acceleration along that axis only.

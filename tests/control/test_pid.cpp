@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // PID: the two forms agree below the limits, the limits and saturation reporting, the derivative
 // filter, reset, and anti-windup on the saturated joint (scenario: overshoot and settling time
 // against no anti-windup, with margins).

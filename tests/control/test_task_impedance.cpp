@@ -1,4 +1,5 @@
-// Task-space impedance on arms simulated by ABA (control::ArmSimulator, the exact model):
+// SPDX-License-Identifier: BSD-3-Clause
+// Task-space impedance on arms simulated by ABA (sim::ArmSimulator, the exact model):
 // steady-state deflection K^-1 F in every form, the designed impedance dynamics with a measured
 // force, decoupling with inertia shaping, a null-space torque that does not move the end
 // effector, the matrix critical damping, and no allocation.
@@ -9,7 +10,7 @@
 
 #include "alloc_counter.hpp"
 #include "arm_fixtures.hpp"
-#include "sinew/control/arm_sim.hpp"
+#include "sinew/sim/arm_simulator.hpp"
 #include "sinew/control/critical_damping.hpp"
 #include "sinew/control/task_impedance.hpp"
 #include "sinew/error.hpp"
@@ -19,6 +20,7 @@
 
 using namespace sinew;
 using namespace sinew::control;
+using sinew::sim::ArmSimulator;
 using test::displacement;
 using test::pose_of;
 using test::ur5_q0;
@@ -95,7 +97,7 @@ TEST(TaskImpedance, MeasuredForceGivesTheDesiredImpedanceDynamics) {
     ctl.set_desired_inertia(Md);
     TaskReference ref;
     ref.pose = pose_of(m, ur5_q0(), ee);
-    ArmSimulator sim(m, 1e-4, ArmSimulator::Integrator::RK4);
+    ArmSimulator sim(m, 1e-4, sim::Integrator::RK4);
     sim.reset(ur5_q0(), VectorX::Zero(6));
     sim.set_external_wrench(ee, F);
     double t = 0;
@@ -125,7 +127,7 @@ TEST(TaskImpedance, InertiaShapingDecouplesTheTask) {
   TaskReference ref;
   ref.pose = start;
   ref.pose.translation.x() += 0.05;
-  ArmSimulator sim(m, 1e-4, ArmSimulator::Integrator::RK4);
+  ArmSimulator sim(m, 1e-4, sim::Integrator::RK4);
   sim.reset(ur5_q0(), VectorX::Zero(6));
   double worst_off_axis = 0, t = 0;
   for (int k = 1; k <= 10; ++k) {
@@ -259,7 +261,7 @@ TEST(TaskImpedance, TickAndSimulatorStepDoNotAllocate) {
   ref.pose.translation.x() += 0.01;
   const VectorX v = VectorX::Constant(m.nv, 0.1), tau0 = VectorX::Constant(m.nv, 0.5);
   VectorX tau(m.nv);
-  ArmSimulator euler(m, 1e-3), rk4(m, 1e-3, ArmSimulator::Integrator::RK4);
+  ArmSimulator euler(m, 1e-3), rk4(m, 1e-3, sim::Integrator::RK4);
   euler.reset(q, v);
   rk4.reset(q, v);
   euler.set_external_wrench(ee, Vector6::Ones());

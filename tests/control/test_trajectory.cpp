@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Trajectories sampled densely: limits honoured exactly, boundary conditions, consistency of
 // q, v, a, j by finite differences, multi-axis synchronisation.
 #include <gtest/gtest.h>

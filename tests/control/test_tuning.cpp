@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tuning: the Ziegler-Nichols rows, the relay experiment on a plant with a known critical point,
 // pole placement of the worked example.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Admittance (exact virtual dynamics, commanded compliance on a simulated arm) and variable
 // impedance (phase schedule blends, phase detection, the hand-guiding state machine, and an arm
 // guided by hand that stays where it is left).
@@ -8,7 +9,7 @@
 #include "alloc_counter.hpp"
 #include "arm_fixtures.hpp"
 #include "sinew/control/admittance.hpp"
-#include "sinew/control/arm_sim.hpp"
+#include "sinew/sim/arm_simulator.hpp"
 #include "sinew/control/variable_impedance.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/forward.hpp"
@@ -17,6 +18,7 @@
 
 using namespace sinew;
 using namespace sinew::control;
+using sinew::sim::ArmSimulator;
 using test::displacement;
 using test::pose_of;
 using test::ur5_q0;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The main job, as scenario tests: the simulated Panda inserts the peg to the required depth within
 // the time with bounded contact forces, wherever the hole is within the random offset; it reports
 // failure (never success) when the hole is out of reach or not where it searches; the outputs are
@@ -7,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sinew/demo/peg_in_hole.hpp"
+#include "tools/peg_in_hole.hpp"
 #include "sinew/error.hpp"
 
 using namespace sinew;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Models and random states shared by the dynamics tests: every bundled model, fixed base and
 // free-flyer, with fixed seeds.

@@ -1,11 +1,12 @@
-// No allocation on a control path (house rule 3): every dynamics algorithm, after Data exists,
+// SPDX-License-Identifier: BSD-3-Clause
+// No allocation on a control path: every dynamics algorithm, after Data exists,
 // under the counting operator new of tests/common.
 #include <gtest/gtest.h>
 
 #include "alloc_counter.hpp"
 #include "dyn_cases.hpp"
 #include "sinew/dynamics/aba.hpp"
-#include "sinew/dynamics/aba_derivatives.hpp"
+#include "sinew/dynamics/forward_dynamics_derivatives.hpp"
 #include "sinew/dynamics/actuators.hpp"
 #include "sinew/dynamics/centroidal.hpp"
 #include "sinew/dynamics/cholesky.hpp"
@@ -28,6 +29,7 @@ TEST(AllocationDynamics, EveryAlgorithmIsAllocationFree) {
     std::vector<Force> fext(m.njoints(), Force(Vector6::Constant(0.5)));
     VectorX x = a, out(m.nv);
     MatrixX X = MatrixX::Identity(m.nv, m.nv), dM(m.nv, m.nv);
+    d.reserve_derivatives(m);  // the derivative buffers are made on request, before the loop
     Counter counter;
     rnea(m, d, q, v, a);
     rnea(m, d, q, v, a, fext);
@@ -36,9 +38,9 @@ TEST(AllocationDynamics, EveryAlgorithmIsAllocationFree) {
     static_torque(m, d, q, fext);
     crba(m, d, q);
     factorize_mass_matrix(m, d);
-    solve_mass_matrix(d, x);
-    solve_mass_matrix_columns(d, X);
-    minverse_from_factor(d);
+    solve_mass_matrix(m, d, x);
+    solve_mass_matrix_columns(m, d, X);
+    minverse_from_factor(m, d);
     compute_minverse(m, d, q);
     aba(m, d, q, v, a);
     aba(m, d, q, v, a, fext);
@@ -51,7 +53,27 @@ TEST(AllocationDynamics, EveryAlgorithmIsAllocationFree) {
     centroidal_momentum_time_variation(m, d, q, v);
     joint_friction_torque(m, v, out, 0.01);
     rnea_derivatives(m, d, q, v, a);
-    aba_derivatives(m, d, q, v, a);
+    forward_dynamics_derivatives(m, d, q, v, a);
     EXPECT_EQ(counter.count(), 0) << c.name();
   }
+}
+
+TEST(AllocationDynamics, DerivativeBuffersAreMadeOnceOnFirstUse) {
+  const Model m = test::load_case(test::dyn_cases().front());
+  Data d(m);
+  EXPECT_FALSE(d.derivatives.has_value());  // a Data for kinematics and dynamics carries no nv x nv derivative buffers
+  std::uint64_t seed = 5;
+  const VectorX q = random_configuration(m, 9);
+  const VectorX v = test::random_vector(m.nv, seed), a = test::random_vector(m.nv, seed);
+  {
+    Counter first;
+    rnea_derivatives(m, d, q, v, a);
+    EXPECT_GT(first.count(), 0);  // the first call makes them
+  }
+  ASSERT_TRUE(d.derivatives.has_value());
+  EXPECT_EQ(d.derivatives->dtau_dq.rows(), m.nv);
+  Counter later;
+  rnea_derivatives(m, d, q, v, a);
+  forward_dynamics_derivatives(m, d, q, v, a);
+  EXPECT_EQ(later.count(), 0);
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Rigid-contact forward dynamics and impulses: the KKT conditions hold, the result equals a dense
 // KKT solve, the contact drift term matches finite differences of the contact point, a redundant
 // contact set is handled by damping, and restitution does what Newton's law says.
@@ -42,7 +43,7 @@ void check_kkt(const ContactCase& s, std::uint64_t seed) {
   const VectorX q = random_configuration(m, seed);
   const VectorX v = random_vector(m.nv, seed), tau = random_vector(m.nv, seed, 10.0);
   ASSERT_TRUE(contact_jacobian(m, d, q, v, s.contacts, ws));
-  ASSERT_EQ(contact_forward_dynamics(m, d, q, v, tau, ws), ContactStatus::Ok);
+  ASSERT_EQ(contact_forward_dynamics(m, d, q, v, tau, ws), ContactDynamicsStatus::Ok);
   const int r = ws.rows;
   const MatrixX J = ws.Jc.topRows(r);
   const VectorX f = ws.f.head(r), qdd = d.ddq;
@@ -101,7 +102,7 @@ TEST(ContactDynamics, RedundantContactsNeedDampingAndShareTheForce) {
   const VectorX v = random_vector(m.nv, seed), tau = random_vector(m.nv, seed, 10.0);
   ASSERT_TRUE(contact_jacobian(m, d, q, v, s.contacts, ws));
   const double rho = 1e-8;
-  ASSERT_EQ(contact_forward_dynamics(m, d, q, v, tau, ws, rho), ContactStatus::Ok);
+  ASSERT_EQ(contact_forward_dynamics(m, d, q, v, tau, ws, rho), ContactDynamicsStatus::Ok);
   ASSERT_TRUE(d.ddq.allFinite());
   const VectorX f = ws.f.head(ws.rows);
   EXPECT_LT((f.segment<3>(0) - f.segment<3>(9)).norm(), 1e-6 * (1 + f.norm()));  // split evenly
@@ -111,7 +112,7 @@ TEST(ContactDynamics, RedundantContactsNeedDampingAndShareTheForce) {
   s3.contacts.resize(3);
   ContactWorkspace ws3(m, 12);
   ASSERT_TRUE(contact_jacobian(m, d2, q, v, s3.contacts, ws3));
-  ASSERT_EQ(contact_forward_dynamics(m, d2, q, v, tau, ws3), ContactStatus::Ok);
+  ASSERT_EQ(contact_forward_dynamics(m, d2, q, v, tau, ws3), ContactDynamicsStatus::Ok);
   EXPECT_LT(rel_err(d.ddq, d2.ddq), 1e-6);
   EXPECT_LT((f.segment<3>(0) + f.segment<3>(9) - ws3.f.segment<3>(0)).norm(), 1e-5 * (1 + f.norm()));
 }
@@ -137,7 +138,7 @@ TEST(ImpulseDynamics, RestitutionLaw) {
   const double T0 = kinetic_energy(m, d, q, vm);
   for (double e : {0.0, 0.5, 1.0}) {
     VectorX vp(m.nv);
-    ASSERT_EQ(impulse_dynamics(m, d, q, vm, e, ws, vp), ContactStatus::Ok);
+    ASSERT_EQ(impulse_dynamics(m, d, q, vm, e, ws, vp), ContactDynamicsStatus::Ok);
     EXPECT_LT((J * vp + e * J * vm).cwiseAbs().maxCoeff(), 1e-10) << "e = " << e;
     const double T1 = kinetic_energy(m, d, q, vp);
     if (e == 1.0) EXPECT_NEAR(T1, T0, 1e-10 * (1 + T0));

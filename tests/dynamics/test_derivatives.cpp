@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Analytic derivatives of RNEA and of forward dynamics against central finite differences on the
 // configuration space (through integrate), on every bundled model, fixed base and free flyer.
 #include <gtest/gtest.h>
 
 #include "dyn_cases.hpp"
 #include "sinew/dynamics/aba.hpp"
-#include "sinew/dynamics/aba_derivatives.hpp"
+#include "sinew/dynamics/forward_dynamics_derivatives.hpp"
 #include "sinew/dynamics/cholesky.hpp"
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/dynamics/rnea.hpp"
@@ -62,8 +63,8 @@ TEST_P(Derivatives, RneaAgainstFiniteDifferences) {
     EXPECT_LT(rel(d.tau, rnea(model, dfd, q, v, a)), 1e-13);
     const MatrixX dq = fd_q(model, q, [&](const VectorX& x) { return VectorX(rnea(model, dfd, x, v, a)); });
     const MatrixX dv = fd_x(v, [&](const VectorX& x) { return VectorX(rnea(model, dfd, q, x, a)); });
-    EXPECT_LT(rel(d.dtau_dq, dq), 1e-6) << "sample " << s << "\nanalytic\n" << d.dtau_dq << "\nfd\n" << dq;
-    EXPECT_LT(rel(d.dtau_dv, dv), 1e-6) << "sample " << s;
+    EXPECT_LT(rel(d.derivatives->dtau_dq, dq), 1e-6) << "sample " << s << "\nanalytic\n" << d.derivatives->dtau_dq << "\nfd\n" << dq;
+    EXPECT_LT(rel(d.derivatives->dtau_dv, dv), 1e-6) << "sample " << s;
   }
 }
 
@@ -73,13 +74,13 @@ TEST_P(Derivatives, ForwardDynamicsAgainstFiniteDifferences) {
   for (int s = 0; s < 3; ++s) {
     const VectorX q = random_configuration(model, seed + 5 * s);
     const VectorX v = random_vector(model.nv, seed), tau = random_vector(model.nv, seed, 5.0);
-    ASSERT_TRUE(aba_derivatives(model, d, q, v, tau));
+    ASSERT_TRUE(forward_dynamics_derivatives(model, d, q, v, tau));
     EXPECT_LT(rel(d.ddq, aba(model, dfd, q, v, tau)), 1e-12);
     const MatrixX dq = fd_q(model, q, [&](const VectorX& x) { return VectorX(aba(model, dfd, x, v, tau)); });
     const MatrixX dv = fd_x(v, [&](const VectorX& x) { return VectorX(aba(model, dfd, q, x, tau)); });
     const MatrixX dtau = fd_x(tau, [&](const VectorX& x) { return VectorX(aba(model, dfd, q, v, x)); });
-    EXPECT_LT(rel(d.ddq_dq, dq), 1e-6) << "sample " << s;
-    EXPECT_LT(rel(d.ddq_dv, dv), 1e-6) << "sample " << s;
+    EXPECT_LT(rel(d.derivatives->ddq_dq, dq), 1e-6) << "sample " << s;
+    EXPECT_LT(rel(d.derivatives->ddq_dv, dv), 1e-6) << "sample " << s;
     EXPECT_LT(rel(d.Minv, dtau), 1e-6) << "sample " << s;
   }
 }

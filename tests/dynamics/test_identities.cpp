@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Identities between the dynamics algorithms on every bundled model, fixed base and free flyer:
 // ABA inverts RNEA, CRBA + L^T D L agrees with ABA, CRBA equals RNEA column by column, M^-1 M = I,
 // RNEA(q, v, 0) = h, RNEA(q, 0, 0) = G, C v = h - G, C + C^T = Mdot by finite differences,
@@ -79,7 +80,7 @@ TEST_P(Identities, FactorSolveAndInverse) {
     EXPECT_LT((Minv - Minv.transpose()).cwiseAbs().maxCoeff(), 1e-10 * (1 + Minv.cwiseAbs().maxCoeff()));
     const VectorX b = random_vector(model.nv, seed);
     VectorX x = b;
-    solve_mass_matrix(d, x);
+    solve_mass_matrix(model, d, x);
     EXPECT_LT(rel_err(d.M * x, b), 1e-10);
     EXPECT_LT(rel_err(x, VectorX(d.M.ldlt().solve(b))), 1e-8);
   }

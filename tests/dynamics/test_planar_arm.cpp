@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A 2-link planar arm against the Lagrange-Euler equations written out by hand
 // (Spong, Hutchinson, Vidyasagar, "Robot Modeling and Control", 2006, section 7.4.1):
 //   M11 = I1 + I2 + m1 lc1^2 + m2 (l1^2 + lc2^2 + 2 l1 lc2 cos q2)

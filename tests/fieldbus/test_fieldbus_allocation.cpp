@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // No allocation in a bus cycle: the master's cycle (healthy, and while detecting and recovering
 // from faults) and the simulated slaves run under a counting global operator new.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // EtherCAT frames against byte vectors worked out by hand from ETG.1000.4 section 5.3, and CoE SDO
 // messages against ETG.1000.6 section 5.6.2 / CiA 301 7.2.4.3.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Master against the in-process simulated bus on a manual clock: bring-up, SDO, AL errors, PDO
 // exchange and working counters, distributed clocks, and each fault with its reaction and recovery.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """`sinew rt-check` and `sinew bus` (JSON fields the issue specifies) and their Python bindings.
 Short runs: no timing is asserted, only that the measurements are there and the bus is healthy."""
 import json

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The master and the simulated slaves over real Linux Ethernet: a veth pair whose slave end is in
 // a network namespace this test creates, AF_PACKET raw sockets on both ends. Skips without root.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Closed-form 6R IK (spherical wrist and UR family): detection from the geometry, every
 // solution reproduces the target by FK, 8 solutions at generic poses without limits, the
 // original configuration among them, limits filter, singular / unreachable / invalid targets

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Numerical IK: random round trips FK -> IK -> FK on real arms (success verified by FK and the
 // joint limits), partial targets, unreachable and invalid targets, no allocation in solve().
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Closed-form planar 2R / 3R IK: detection from the geometry, every solution reproduces the
 // target by FK, the original configuration is among the solutions, limits filter, others refused.
 #include <gtest/gtest.h>

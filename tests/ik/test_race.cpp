@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SQP IK and the racing solver: round trips FK -> IK -> FK on UR5 and panda within limits, each
 // mode returns what it promises (on the deterministic interleaved variant with restart caps),
 // the loser is stopped, invalid input gives a status, no allocation in solve().

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Null-space redundancy resolution: the task velocity is met exactly whatever the secondary
 // motion, the secondary motion lowers its objective, and the gradients match finite differences.
 #include <gtest/gtest.h>

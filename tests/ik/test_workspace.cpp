@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Monte-Carlo workspace: a spherical-shell arm whose reachable volume is known in closed form,
 // convergence, dexterity, and the exported files.
 #include <gtest/gtest.h>

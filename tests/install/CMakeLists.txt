@@ -1,7 +1,13 @@
-# Installs sinew into a scratch prefix, then builds and runs a separate project that uses
-# find_package(sinew) and links sinew::sinew: the CMake package works for a downstream user.
+# SPDX-License-Identifier: BSD-3-Clause
+# The install, relocated, used by a downstream project with two sets of flags, by pkg-config, by
+# the command and by Python (run_install_test.sh). The -march=native library combination is
+# skipped under the sanitizers (a second instrumented build would add nothing but time).
+if(SINEW_SANITIZE)
+  set(_native 0)
+else()
+  set(_native 1)
+endif()
 add_test(NAME install_downstream
-  COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work -DMODELS_DIR=${PROJECT_SOURCE_DIR}/models
-          -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
-set_tests_properties(install_downstream PROPERTIES TIMEOUT 600)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/work ${CMAKE_GENERATOR} ${PYTHON_EXECUTABLE} ${_native})
+set_tests_properties(install_downstream PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // No allocation on a control path: after Data exists, every kinematics and configuration call runs
-// with a global operator new that counts (house rule 3).
+// with a global operator new that counts.
 #include <gtest/gtest.h>
 
 #include <vector>

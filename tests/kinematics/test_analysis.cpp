@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Manipulability, condition number, ellipsoid against an SVD; singularity classes on the UR5.
 #include <gtest/gtest.h>
 

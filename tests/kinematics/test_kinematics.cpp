@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Kinematics against finite differences through integrate(), on every bundled model (free-flyer
 // variants included): Jacobians in all three conventions, their time derivative, velocities,
 // accelerations, centre of mass and its Jacobian.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The kinematics' own sincos against the C library, to within 2 ulp over joint-angle ranges and beyond.
 #include <gtest/gtest.h>
 

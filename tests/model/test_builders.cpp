@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // DH (standard and modified), PoE and URDF descriptions of the same robot (UR5) agree.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Configuration space: integrate / difference / interpolate are consistent on every joint type.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // URDF loading: every bundled model loads; bad input gives an error naming file, element, problem.
 #include <gtest/gtest.h>
 
@@ -94,7 +95,7 @@ TEST(Urdf, EveryBundledModelLoads) {
 }
 
 TEST(Urdf, ReferenceMassesOfTheBenchmarkModels) {
-  // dynamics-anchors.md: mass of the moving bodies (the fixed base excluded) is 16.9939 kg for ur5
+  // Reference: mass of the moving bodies (the fixed base excluded) is 16.9939 kg for ur5
   const Model ur5 = load_urdf(models("ur5_robot.urdf"));
   EXPECT_NEAR(ur5.total_mass() - ur5.inertias[0].mass, 16.9939, 1e-4);
   const Model talos = load_urdf(models("talos_reduced.urdf"), {.free_flyer = true});

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Oracle tests: sinew kinematics against Orocos KDL, MuJoCo 2.2 and finite differences.
 # The reference targets (sinew_kdl_reference, sinew_mujoco) are defined in reference/CMakeLists.txt.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Shared helpers of the oracle tests (sinew against KDL, MuJoCo and finite differences).
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Oracle: sinew Jacobians against central finite differences of its own forward kinematics, the
 // configuration moving only through sinew::integrate (so free-flyer models are covered too).
 //

@@ -1,8 +1,9 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Oracle: sinew forward kinematics and frame Jacobians against Orocos KDL (Debian's 1.5 build)
 // on the bundled UR5 and Panda, 1000 random configurations each, tolerance 1e-12.
 //
 // KDL is reached only through reference/kdl_reference.hpp (plain doubles; the KDL translation
-// unit is compiled without -march=native, see dynamics-anchors.md section 3). KDL's chain
+// unit is compiled without -march=native, see docs/building.md). KDL's chain
 // Jacobian is the twist [linear; angular] of the segment frame origin in the chain base axes,
 // i.e. sinew's LOCAL_WORLD_ALIGNED rotated into the base frame. Joints are matched by name.
 #include <gtest/gtest.h>

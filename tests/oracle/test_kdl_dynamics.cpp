@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Oracle: sinew dynamics against Orocos KDL (Debian's 1.5 build) on the bundled UR5 and Panda,
 // 1000 random states (q, v, a, tau, external wrenches) per chain, fixed seeds, 1e-9 relative:
 //   rnea (no wrenches and with a wrench on every chain segment)  vs ChainIdSolver_RNE::CartToJnt
@@ -7,7 +8,7 @@
 //   aba                                                           vs ChainFdSolver_RNE::CartToJnt
 //
 // KDL is reached only through reference/kdl_reference.hpp (plain doubles; the KDL translation unit
-// is compiled without -march=native, dynamics-anchors.md section 3). A KDL chain models only its
+// is compiled without -march=native, see docs/building.md). A KDL chain models only its
 // own segments, so sinew loads a URDF with exactly those bodies: the panda without its fingers
 // (the 7-DoF arm + hand of the anchors, chain panda_link0 -> panda_hand), and the panda without
 // its right finger (chain panda_link0 -> panda_leftfinger: 7 revolute joints and a prismatic one).

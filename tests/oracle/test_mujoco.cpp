@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Oracle: sinew kinematics against MuJoCo 2.2 (Debian build) on every bundled model, fixed base
 // and, for the legged and humanoid robots, with a free-flyer root.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Oracle: sinew dynamics against MuJoCo 2.2 (Debian build) on every bundled model, fixed base and,
 // for the legged and humanoid robots, with a free-flyer root; 1000 random states each, fixed seeds:
 //   rnea(q, v, a)          vs mj_rne(flg_acc = 1)  after mj_kinematics, mj_comPos, mj_comVel
@@ -137,6 +138,7 @@ class MujocoDynamicsOracle : public testing::TestWithParam<ModelCase> {
       inertia_change_ = std::max(inertia_change_, d);
       model_mj_.inertias[i] = merged[i];
     }
+    model_mj_.refresh_inertias();
     std::printf("[ inertia   ] %-28s MuJoCo's inertias vs the URDF's: max relative change %.3e\n", c.label().c_str(),
                 inertia_change_);
   }

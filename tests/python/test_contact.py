@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """sinew.contact from Python: collision of geoms, contact dicts, filters, friction cones."""
 import math
 

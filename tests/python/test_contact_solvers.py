@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """sinew.contact solvers: the physical-units softness mapping, Lemke's method, the hard-contact LCP solvers."""
 import numpy as np
 import pytest

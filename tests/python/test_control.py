@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """sinew.control from Python: the worked single-joint example, PID, tuning, trajectories, FOC."""
 import math
 import os as _os

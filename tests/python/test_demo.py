@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """sinew.demo from Python: the peg-in-hole insertion succeeds, its series are consistent, and a
 hole out of reach is reported as a failure."""
 import os

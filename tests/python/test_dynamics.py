@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Dynamics from Python: identities between the algorithms, against numpy, and error handling."""
 import os
 
@@ -150,3 +151,19 @@ def test_flexible_joint_energy_exchange():
         q += dt * qd
     assert abs(energy() - E0) < 1e-3 * E0
     assert fj.spring_torque(1.0, 0.0, 0.5, 0.0) == pytest.approx(200.0)
+
+
+def test_derivative_buffers_are_made_on_request():
+    m = sinew.load_urdf(os.path.join(MODELS, "ur5_robot.urdf"))
+    d = sinew.Data(m)
+    assert not d.has_derivatives
+    q = sinew.neutral(m)
+    z = np.zeros(m.nv)
+    fq, fv, M = sinew.rnea_derivatives(m, d, q, z, z)
+    assert d.has_derivatives and fq.shape == (m.nv, m.nv)
+    d2 = sinew.Data(m)
+    d2.reserve_derivatives(m)
+    assert d2.has_derivatives
+    np.testing.assert_array_equal(sinew.forward_dynamics_derivatives(m, d2, q, z, z)[2],
+                                  sinew.aba_derivatives(m, d2, q, z, z)[2])
+    assert m.dof_parent[0] == -1 and all(m.dof_parent[k] < k for k in range(m.nv))

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Numerical IK from Python: round trips FK -> IK -> FK, partial targets, errors."""
 import os
 

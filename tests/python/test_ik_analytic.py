@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Closed-form 6R IK from Python: every UR5 solution reproduces the target, the original is among them."""
 import os
 

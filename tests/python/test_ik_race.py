@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """SQP and racing IK from Python: round trips within limits, the modes' promises."""
 import os
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The qp module from Python: numpy in and out, KKT conditions, warm start, statuses, hierarchy."""
 import numpy as np
 import pytest

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """sinew.report from Python: a report and a replay from numpy arrays, written as pages that are
 self-contained (no http(s) src or href, no external script) and hold the data."""
 import base64

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """sinew.sim from Python: load a scene, step, read the state and contacts, logs."""
 import math
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Python module: same results as the C++ API, numpy in and out, errors as exceptions."""
 import os
 

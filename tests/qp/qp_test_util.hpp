@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Helpers of the qp tests: seeded random problems with a known feasible point, and the KKT check.
 #include <gtest/gtest.h>
@@ -53,7 +54,7 @@ inline Problem random_problem(const Shape& s, unsigned seed) {
 
 /// KKT conditions of r for p to tol: feasibility, stationarity, multiplier signs, complementarity.
 inline void expect_kkt(const Problem& p, const Result& r, double tol) {
-  ASSERT_EQ(r.status, Status::Solved);
+  ASSERT_EQ(r.status, SolveStatus::Solved);
   EXPECT_LE(r.primal_residual, tol);
   EXPECT_LE(r.dual_residual, tol);
   Result check = r;  // the residuals recomputed independently of the solver's own report

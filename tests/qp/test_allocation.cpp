@@ -1,7 +1,8 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // No allocation during a solve: after the Solver (and Result, Problem, Hierarchy) exist, warm and
 // cold solves of a WBC sequence, a semidefinite QP, an infeasible QP and a hierarchy solve run with
 // the shared counting allocator of tests/common, which sees malloc (Eigen) and operator new alike
-// (DESIGN.md "Model and Data").
+//.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -11,7 +12,7 @@
 #include "alloc_counter.hpp"
 #include "qp_test_util.hpp"
 #include "sinew/qp/hierarchy.hpp"
-#include "wbcqp.hpp"
+#include "tools/wbcqp.hpp"
 
 using namespace sinew::qp;
 
@@ -42,13 +43,13 @@ TEST(QpAllocation, SolvesDoNotAllocate) {
   }
   Counter c;
   int solved = 0;
-  for (const Problem& p : ticks) solved += s.solve(p, r) == Status::Solved;  // warm
+  for (const Problem& p : ticks) solved += s.solve(p, r) == SolveStatus::Solved;  // warm
   s.settings.warm_start = false;
-  for (const Problem& p : ticks) solved += s.solve(p, r) == Status::Solved;  // cold
-  solved += s2.solve(psd, r2) == Status::Solved;
-  solved += s2.solve(infeasible, r3) == Status::Infeasible;  // a smaller problem in the same workspace
-  solved += h.solve() == Status::Solved;
-  solved += h.solve() == Status::Solved;
+  for (const Problem& p : ticks) solved += s.solve(p, r) == SolveStatus::Solved;  // cold
+  solved += s2.solve(psd, r2) == SolveStatus::Solved;
+  solved += s2.solve(infeasible, r3) == SolveStatus::Infeasible;  // a smaller problem in the same workspace
+  solved += h.solve() == SolveStatus::Solved;
+  solved += h.solve() == SolveStatus::Solved;
   const long allocations = c.count();
   EXPECT_EQ(allocations, 0);
   EXPECT_EQ(solved, 84);

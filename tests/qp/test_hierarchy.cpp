@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Hierarchical QP: strict priorities (a lower level never changes a higher optimum), three and
 // more levels with inequalities, agreement with the null-space form when no inequality is active,
 // warm start across ticks.
@@ -39,8 +40,8 @@ Hierarchy make_stack(unsigned seed, bool extra_level) {
 TEST(Hierarchy, LowerLevelsNeverChangeHigherOptima) {
   for (unsigned seed = 1; seed <= 10; ++seed) {
     Hierarchy a = make_stack(seed, false), b = make_stack(seed, true);
-    ASSERT_EQ(a.solve(), Status::Solved) << seed;
-    ASSERT_EQ(b.solve(), Status::Solved) << seed;
+    ASSERT_EQ(a.solve(), SolveStatus::Solved) << seed;
+    ASSERT_EQ(b.solve(), SolveStatus::Solved) << seed;
     for (std::size_t k = 0; k < a.levels.size(); ++k) {
       EXPECT_NEAR(a.level_objective[k], b.level_objective[k], 1e-8 * (1 + a.level_objective[k])) << seed << " level " << k;
       EXPECT_LE((a.residual[k] - b.residual[k]).norm(), 1e-6) << seed << " level " << k;
@@ -49,7 +50,7 @@ TEST(Hierarchy, LowerLevelsNeverChangeHigherOptima) {
     for (std::size_t keep = 1; keep < a.levels.size(); ++keep) {
       Hierarchy c = make_stack(seed, false);
       c.levels.resize(keep);
-      ASSERT_EQ(c.solve(), Status::Solved);
+      ASSERT_EQ(c.solve(), SolveStatus::Solved);
       EXPECT_NEAR(c.level_objective[keep - 1], a.level_objective[keep - 1], 1e-8 * (1 + a.level_objective[keep - 1]));
     }
     // the hard constraints hold
@@ -62,12 +63,12 @@ TEST(Hierarchy, HigherLevelIsOptimalOnItsOwn) {
   // level 0 of the cascade equals the single QP  min |A0 x - b0|^2 + |v|^2  under the hard set
   for (unsigned seed = 1; seed <= 5; ++seed) {
     Hierarchy h = make_stack(seed, false);
-    ASSERT_EQ(h.solve(), Status::Solved);
+    ASSERT_EQ(h.solve(), SolveStatus::Solved);
     Hierarchy top = make_stack(seed, false);
     Hierarchy only(8, 0, 1, {{3, 2}});
     only.hard = top.hard;
     only.levels[0] = top.levels[0];
-    ASSERT_EQ(only.solve(), Status::Solved);
+    ASSERT_EQ(only.solve(), SolveStatus::Solved);
     EXPECT_NEAR(only.level_objective[0], h.level_objective[0], 1e-9 * (1 + h.level_objective[0]));
   }
 }
@@ -86,7 +87,7 @@ TEST(Hierarchy, EqualityOnlyAgreesWithNullSpaceForm) {
     h.levels[1].A.row(0) = h.levels[0].A.row(1);
     h.levels[3].A.setIdentity();
     h.levels[3].b.setZero();
-    ASSERT_EQ(h.solve(), Status::Solved) << seed;
+    ASSERT_EQ(h.solve(), SolveStatus::Solved) << seed;
     const Vector xn = nullspace_hierarchy(n, h.levels);
     EXPECT_LE((h.x - xn).norm(), 1e-6 * (1 + xn.norm())) << seed;
     for (std::size_t k = 0; k < 3; ++k) {
@@ -105,8 +106,8 @@ TEST(Hierarchy, WarmStartAcrossTicks) {
       s->levels[0].b[0] = 1 + 0.3 * std::sin(0.1 * tick);
       s->levels[2].b[1] = 0.5 * std::cos(0.05 * tick);
     }
-    ASSERT_EQ(h.solve(), Status::Solved);
-    ASSERT_EQ(cold.solve(), Status::Solved);
+    ASSERT_EQ(h.solve(), SolveStatus::Solved);
+    ASSERT_EQ(cold.solve(), SolveStatus::Solved);
     for (std::size_t k = 0; k < h.levels.size(); ++k)
       EXPECT_NEAR(h.level_objective[k], cold.level_objective[k], 1e-8 * (1 + cold.level_objective[k]));
   }

@@ -1,8 +1,9 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every tick of every WBC benchmark sequence (bench/qp/data), warm-started tick after tick and
 // cold, solved to the KKT tolerance 1e-9, never worse than the best anchor solver's objective
 // (where that solution itself is feasible to 1e-9).
 #include "qp_test_util.hpp"
-#include "wbcqp.hpp"
+#include "tools/wbcqp.hpp"
 
 using namespace sinew::qp;
 
@@ -32,7 +33,7 @@ TEST_P(Sequences, EveryTickSolvedWarmAndCold) {
     const bool ref_exact = std::isfinite(ref.f_best[static_cast<std::size_t>(k)]) && rr.primal_residual <= 1e-9;
     exact_ticks += ref_exact;
     for (const Result* r : {&rw, &rc}) {
-      ASSERT_EQ(r->status, Status::Solved);
+      ASSERT_EQ(r->status, SolveStatus::Solved);
       ASSERT_LE(r->primal_residual, 1e-9);
       ASSERT_LE(r->dual_residual, 1e-9);
       if (ref_exact) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The dense QP solver: random strictly convex and semidefinite QPs of many shapes (fixed seeds)
 // against the KKT conditions, problems with known solutions, infeasibility, redundant and
 // degenerate constraints, warm start, iteration and time limits.
@@ -22,7 +23,7 @@ TEST(QpSolver, RandomStrictlyConvexSatisfyKkt) {
       SCOPED_TRACE("n " + std::to_string(s.n) + " seed " + std::to_string(seed));
       expect_kkt(p, r, 1e-9);
       EXPECT_EQ(r.prox_iterations, 0);
-      solved += r.status == Status::Solved;
+      solved += r.status == SolveStatus::Solved;
     }
   EXPECT_EQ(solved, 100);
 }
@@ -60,7 +61,7 @@ TEST(QpSolver, UnconstrainedMinimiser) {
   p.x_min.resize(0), p.x_max.resize(0);
   Solver s(3, 0, 0);
   Result r(3, 0, 0);
-  ASSERT_EQ(s.solve(p, r), Status::Solved);
+  ASSERT_EQ(s.solve(p, r), SolveStatus::Solved);
   const Vector expected = -p.H.ldlt().solve(p.g);
   EXPECT_LE((r.x - expected).norm(), 1e-12);
   EXPECT_EQ(r.iterations, 0);
@@ -76,7 +77,7 @@ TEST(QpSolver, BoxProjection) {
   p.x_max[3] = kInf;
   Solver s(4, 0, 0);
   Result r(4, 0, 0);
-  ASSERT_EQ(s.solve(p, r), Status::Solved);
+  ASSERT_EQ(s.solve(p, r), SolveStatus::Solved);
   EXPECT_LE((r.x - Vector((Vector(4) << 1, -1, 0.5, 7).finished())).norm(), 1e-14);
   EXPECT_EQ(r.active_bound[0], 1);
   EXPECT_EQ(r.active_bound[1], -1);
@@ -97,7 +98,7 @@ TEST(QpSolver, NocedalWrightExample16_4) {
   p.x_min.setZero();
   Solver s(2, 0, 3);
   Result r(2, 0, 3);
-  ASSERT_EQ(s.solve(p, r), Status::Solved);
+  ASSERT_EQ(s.solve(p, r), SolveStatus::Solved);
   EXPECT_NEAR(r.x[0], 1.4, 1e-14);
   EXPECT_NEAR(r.x[1], 1.7, 1e-14);
   EXPECT_EQ(r.active_in, (IndexVector(3) << -1, 0, 0).finished());
@@ -112,7 +113,7 @@ TEST(QpSolver, EqualityConstrainedLeastNorm) {
   p.b << 1;
   Solver s(n, 1, 0);
   Result r(n, 1, 0);
-  ASSERT_EQ(s.solve(p, r), Status::Solved);
+  ASSERT_EQ(s.solve(p, r), SolveStatus::Solved);
   EXPECT_LE((r.x - Vector::Constant(n, 1.0 / n)).norm(), 1e-15);
   EXPECT_NEAR(r.y[0], -1.0 / n, 1e-15);
 }
@@ -124,7 +125,7 @@ TEST(QpSolver, InfeasibleEqualities) {
   p.b << 1, 3;
   Solver s(2, 2, 0);
   Result r(2, 2, 0);
-  EXPECT_EQ(s.solve(p, r), Status::Infeasible);
+  EXPECT_EQ(s.solve(p, r), SolveStatus::Infeasible);
 }
 
 TEST(QpSolver, InfeasibleInequalitiesAndBounds) {
@@ -137,9 +138,9 @@ TEST(QpSolver, InfeasibleInequalitiesAndBounds) {
   p.x_min.setZero();
   Solver s(3, 1, 2);
   Result r(3, 1, 2);
-  EXPECT_EQ(s.solve(p, r), Status::Infeasible);
+  EXPECT_EQ(s.solve(p, r), SolveStatus::Infeasible);
   p.l << 1, 0.5;  // now feasible
-  ASSERT_EQ(s.solve(p, r), Status::Solved);
+  ASSERT_EQ(s.solve(p, r), SolveStatus::Solved);
   expect_kkt(p, r, 1e-12);
 }
 
@@ -151,7 +152,7 @@ TEST(QpSolver, InfeasibleRandomRowsAreDetected) {
     p.l[1] = 1, p.u[1] = kInf;
     Solver s(12, 3, 8);
     Result r(12, 3, 8);
-    EXPECT_EQ(s.solve(p, r), Status::Infeasible) << "seed " << seed;
+    EXPECT_EQ(s.solve(p, r), SolveStatus::Infeasible) << "seed " << seed;
   }
 }
 
@@ -164,7 +165,7 @@ TEST(QpSolver, RedundantEqualitiesAreSkipped) {
   q.b.head(4) = p.b;
   Solver s(10, 8, 6);
   Result r(10, 8, 6), r0(10, 4, 6);
-  ASSERT_EQ(s.solve(q, r), Status::Solved);
+  ASSERT_EQ(s.solve(q, r), SolveStatus::Solved);
   expect_kkt(q, r, 1e-9);
   Solver s0(10, 4, 6);
   s0.solve(p, r0);
@@ -181,7 +182,7 @@ TEST(QpSolver, DegenerateVertexWithDuplicateRows) {
   p.x_min.setZero();
   Solver s(2, 0, 4);
   Result r(2, 0, 4);
-  ASSERT_EQ(s.solve(p, r), Status::Solved);
+  ASSERT_EQ(s.solve(p, r), SolveStatus::Solved);
   expect_kkt(p, r, 1e-14);
   EXPECT_LE(r.x.norm(), 1e-15);
 }
@@ -211,13 +212,13 @@ TEST(QpSolver, IterationAndTimeLimits) {
   Solver s(40, 10, 60);
   Result r(40, 10, 60);
   s.settings.max_iterations = 1;
-  EXPECT_EQ(s.solve(p, r), Status::MaxIterations);
+  EXPECT_EQ(s.solve(p, r), SolveStatus::MaxIterations);
   s.settings.max_iterations = 1000;
   s.settings.time_limit = 1e-12;
   s.reset();
-  EXPECT_EQ(s.solve(p, r), Status::TimeLimit);
+  EXPECT_EQ(s.solve(p, r), SolveStatus::TimeLimit);
   s.settings.time_limit = kInf;
-  EXPECT_EQ(s.solve(p, r), Status::Solved);
+  EXPECT_EQ(s.solve(p, r), SolveStatus::Solved);
 }
 
 TEST(QpSolver, SmallerProblemsFitTheWorkspace) {
@@ -225,12 +226,12 @@ TEST(QpSolver, SmallerProblemsFitTheWorkspace) {
   for (int n : {3, 10, 20}) {
     const Problem p = random_problem({n, std::min(n - 1, 5), n, true, n}, 40 + n);
     Result r;
-    ASSERT_EQ(s.solve(p, r), Status::Solved);
+    ASSERT_EQ(s.solve(p, r), SolveStatus::Solved);
     expect_kkt(p, r, 1e-9);
   }
   const Problem big = random_problem({21, 0, 0, false, 21}, 1);
   Result r;
-  EXPECT_EQ(s.solve(big, r), Status::InvalidInput);
+  EXPECT_EQ(s.solve(big, r), SolveStatus::InvalidInput);
 }
 
 TEST(QpSolver, NotConvexIsReported) {
@@ -239,7 +240,7 @@ TEST(QpSolver, NotConvexIsReported) {
   p.x_min.resize(0), p.x_max.resize(0);
   Solver s(2, 0, 0);
   Result r(2, 0, 0);
-  EXPECT_EQ(s.solve(p, r), Status::NotConvex);
+  EXPECT_EQ(s.solve(p, r), SolveStatus::NotConvex);
 }
 
 TEST(QpProblem, CheckNamesTheWrongBlock) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Test helpers: a fake page bundle in a temporary SINEW_WEB_DIR (the pages' structure and data are
 // tested without node; the browser test runs the real bundles), and reading a page's data back.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Replay pages: frames decimated to at most max_rate per second of recorded time (first and last
 // kept), poses stored as x y z qx qy qz qw float32 in body order, shapes checked, the robot helper
 // draws every joint and link of a UR5 with poses that are data.oMi, and the sample run writes both
@@ -10,7 +11,7 @@
 #include "sinew/error.hpp"
 #include "sinew/kinematics/forward.hpp"
 #include "sinew/model/urdf.hpp"
-#include "sinew/report/example.hpp"
+#include "tools/report_example.hpp"
 
 namespace sinew::report {
 namespace {

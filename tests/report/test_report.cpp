@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Report pages: self-contained (bundle and data inlined, nothing external), the data round-trips
 // through the page, "</script>" can neither end the data nor the script early, bad input is refused
 // with a message, and a missing bundle is an error naming it.

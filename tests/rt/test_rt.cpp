@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // rt layer: histogram percentiles by hand, loop schedule, overrun policies, watchdog, buffers,
 // cyclictest histogram parsing. No test asserts a latency.
 #include <gtest/gtest.h>
@@ -6,7 +7,7 @@
 #include <unistd.h>
 
 #include "sinew/error.hpp"
-#include "sinew/rt/cyclictest.hpp"
+#include "tools/cyclictest.hpp"
 #include "sinew/rt/loop.hpp"
 #include "sinew/rt/setup.hpp"
 #include "sinew/rt/spsc_ring.hpp"

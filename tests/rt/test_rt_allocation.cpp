@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // No allocation in a cycle: a loop with stages, histograms, watchdog, ring and triple buffer runs
 // under a counting global operator new.
 #include <gtest/gtest.h>

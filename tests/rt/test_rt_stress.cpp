@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Multi-threaded stress of the lock-free exchange: one producer and one consumer thread hammer the
 // SPSC ring and the triple buffer; every value arrives once and in order, and the reader never sees
 // a torn value. Meant to run under ThreadSanitizer (tests/rt/tsan.sh) as well as normally.

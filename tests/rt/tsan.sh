@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds tests/rt/test_rt_stress.cpp with -fsanitize=thread in its own build dir and runs it.
 # Usage: tests/rt/tsan.sh [build-dir]   (default build-tsan)
 set -euo pipefail

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Trajectory logs: the binary file reads back exactly what was recorded (header of
 // log_format.md, records bit for bit), the CSV has the documented columns, and a resting box's
 // logged contact forces carry its weight.

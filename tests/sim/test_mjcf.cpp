@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MJCF conversion (sim/mjcf.hpp), an oracle test against MuJoCo's own compiled model:
 //   body poses     sinew frame placements (oMf of each body frame) vs MuJoCo xpos / xquat
 //   mass matrix    crba vs mj_fullM(qM)                       (armature included in both)
@@ -111,7 +112,7 @@ TEST(MjcfOracle, Pile) { expect_matches_mujoco(kScenes + "pile10.xml", 50); }
 
 // A body with a slide, a hinge and a ball (MuJoCo wants the ball last) with a non-zero reference angle (qpos0 via `ref`), and a
 // welded child: the pose and dynamics oracle covers every joint type and the anchor offsets.
-// The convex solver's regulariser scale per body (ContactWorkspace::body_weight, computed by
+// The convex solver's regulariser scale per body (SolverWorkspace::body_weight, computed by
 // sinew from its own M at the scene's q_ref) is MuJoCo's body_invweight0 (translation), which
 // mj_setConst computes at qpos0. A body welded to the world has 0. Bodies that MuJoCo treats as
 // "simple" get 1 / mass there, which equals the general formula when the body's frame is at its

@@ -1,4 +1,5 @@
-// Scenario tests of SCENARIOS.md sections 1-4 on the whole simulator (MJCF file -> Scene ->
+// SPDX-License-Identifier: BSD-3-Clause
+// Scenario tests of scenarios 1-4 of docs/testing.md on the whole simulator (MJCF file -> Scene ->
 // Simulator: collision, assembly, solver, Euler), one test per contact solver where the scenario
 // applies, with the suggested pass thresholds and the measured quantities defined as there.
 // MuJoCo runs the same file with the same protocol in the same test: its figure must be the
@@ -47,9 +48,9 @@ struct SinewRunner : Runner {
   Simulator sim;
   explicit SinewRunner(Scene s) : sim(std::move(s)) {}
   bool step() override {
-    const Status st = sim.step();
-    EXPECT_EQ(st, Status::Running) << sim.status_message();
-    return st == Status::Running;
+    const StepStatus st = sim.step();
+    EXPECT_EQ(st, StepStatus::Running) << sim.status_message();
+    return st == StepStatus::Running;
   }
   BodySample body(int b) override {
     BodySample s;
@@ -419,7 +420,7 @@ INSTANTIATE_TEST_SUITE_P(Solvers, Stack5, kAllSolvers, solver_name);
 namespace sinew::sim {
 namespace {
 
-// SCENARIOS.md 5c as a behaviour test: the Go2 under PD (kp 100, kd 1) to `home` stands on its four
+// scenario 5c of docs/testing.md as a behaviour test: the Go2 under PD (kp 100, kd 1) to `home` stands on its four
 // feet for 3 s (MuJoCo: base z = 0.258 in the table, its soft feet (solimp 0.015) sink about 1 cm;
 // the hard-contact solvers do not sink, so the band is wide and the figures are printed).
 class Go2Standing : public testing::TestWithParam<SolverType> {};
@@ -437,7 +438,7 @@ TEST_P(Go2Standing, StandsOnFourFeet) {
   }
   Simulator sim(s);
   sim.controls() = home;
-  EXPECT_EQ(sim.run(3.0), Status::Running) << sim.status_message();
+  EXPECT_EQ(sim.run(3.0), StepStatus::Running) << sim.status_message();
   // MuJoCo on the same file with the same PD harness (torque clamped to ctrlrange)
   MujocoRunner mj(kScenes + "go2_collision.xml");
   mjModel* m = mj.m;
@@ -495,7 +496,7 @@ TEST(JointFriction, ConvexIsMujocosFrictionLoss) {
     s.options.solver.rest_velocity = rest_velocity;
     Simulator sim(s);
     for (int k = 0; k < 3000; ++k) {
-      EXPECT_EQ(sim.step(), Status::Running);
+      EXPECT_EQ(sim.step(), StepStatus::Running);
       q.push_back(sim.q()[0]);
     }
     return std::abs(sim.v()[0]);

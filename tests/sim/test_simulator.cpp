@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The simulator without contacts: closed-form discrete trajectories, the energy scenario of
-// SCENARIOS.md section 6 (with MuJoCo on the same file as the reference), actuators and effort
+// scenario 6 of docs/testing.md (with MuJoCo on the same file as the reference), actuators and effort
 // limits, determinism, divergence statuses, and no allocation in step().
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -27,7 +28,7 @@ std::string pendulum_xml(const std::string& joint_attrs, const std::string& extr
       <inertial pos="0.5 0 0" mass="2" diaginertia="1e-3 1e-3 1e-3"/></body></worldbody>)" + extra + "</mujoco>";
 }
 
-// ---- SCENARIOS.md section 6: double pendulum energy ------------------------------------------
+// ---- scenario 6 of docs/testing.md: double pendulum energy ------------------------------------------
 
 struct EnergyRun {
   double max_abs_dE = 0, dE_end = 0, dE_1s = 0;
@@ -41,7 +42,7 @@ EnergyRun sinew_energy(Integrator integrator) {
   EXPECT_NEAR(E0, 39.24, 1e-12);  // sum m g z at q = 0
   EnergyRun r;
   for (int k = 1; k <= 10000; ++k) {
-    EXPECT_EQ(sim.step(), Status::Running);
+    EXPECT_EQ(sim.step(), StepStatus::Running);
     const double dE = sim.energy() - E0;
     r.max_abs_dE = std::max(r.max_abs_dE, std::abs(dE));
     if (k == 1000) r.dE_1s = dE;
@@ -98,7 +99,7 @@ TEST(Energy, DoublePendulumImplicitIsBounded) {
   const EnergyRun s = sinew_energy(Integrator::Implicit), mj = mujoco_energy(mjINT_IMPLICIT);
   std::printf("[ energy ] implicit: sinew max |dE| %.3e J (%.2e E_ref); MuJoCo %.3e (%.2e E_ref)\n", s.max_abs_dE,
               s.max_abs_dE / kEref, mj.max_abs_dE, mj.max_abs_dE / kEref);
-  EXPECT_LE(s.max_abs_dE, 0.1 * kEref);  // first order; a reference only in SCENARIOS.md
+  EXPECT_LE(s.max_abs_dE, 0.1 * kEref);  // first order; a reference only
 }
 
 // ---- closed-form discrete trajectories -------------------------------------------------------
@@ -110,7 +111,7 @@ TEST(Simulator, FreeFallIsExactSemiImplicitEuler) {
   s.options.contacts = false;
   s.set_body_velocity("box", Vector3(0.5, 0, 1.0), Vector3::Zero());
   Simulator sim(s);
-  for (int n = 1; n <= 500; ++n) ASSERT_EQ(sim.step(), Status::Running);
+  for (int n = 1; n <= 500; ++n) ASSERT_EQ(sim.step(), StepStatus::Running);
   // v_n = v0 - g n dt; z_n = z0 + v0 n dt - g dt^2 n (n + 1) / 2
   const double dt = 1e-3, n = 500;
   SE3 X;
@@ -211,11 +212,11 @@ TEST(Simulator, NonFiniteTorqueStopsTheRunNamingTheStep) {
   Simulator sim(load_mjcf(kScenes + "double_pendulum.xml"));
   sim.run(0.1);
   sim.joint_torque()[1] = std::nan("");
-  EXPECT_EQ(sim.step(), Status::NonFinite);
-  EXPECT_EQ(sim.status(), Status::NonFinite);
+  EXPECT_EQ(sim.step(), StepStatus::NonFinite);
+  EXPECT_EQ(sim.status(), StepStatus::NonFinite);
   EXPECT_NE(sim.status_message().find("step 101"), std::string::npos) << sim.status_message();
   const VectorX q = sim.q();
-  EXPECT_EQ(sim.step(), Status::NonFinite);  // stays stopped, state kept
+  EXPECT_EQ(sim.step(), StepStatus::NonFinite);  // stays stopped, state kept
   EXPECT_EQ(sim.q(), q);
   EXPECT_TRUE(q.allFinite());
 }
@@ -224,7 +225,7 @@ TEST(Simulator, EnergyGrowthOfAPassiveSceneStopsTheRun) {
   Scene s = load_mjcf(kScenes + "double_pendulum.xml");
   s.model.damping.setConstant(-0.5);  // negative damping pumps energy in
   Simulator sim(s);
-  EXPECT_EQ(sim.run(60.0), Status::EnergyGrowth);
+  EXPECT_EQ(sim.run(60.0), StepStatus::EnergyGrowth);
   EXPECT_NE(sim.status_message().find("energy"), std::string::npos);
   EXPECT_LT(sim.time(), 60.0);
   std::printf("[ divergence ] %s\n", sim.status_message().c_str());
@@ -253,7 +254,7 @@ TEST(Simulator, StepDoesNotAllocate) {
       count = c.count();
     }
     EXPECT_EQ(count, 0) << integrator_name(i);
-    EXPECT_EQ(sim.status(), Status::Running);
+    EXPECT_EQ(sim.status(), StepStatus::Running);
   }
 }
 
@@ -289,7 +290,7 @@ TEST_P(WithContacts, BitIdenticalAndAllocationFree) {
     sim.run(0.2);
     count = c.count();
   }
-  EXPECT_EQ(sim.status(), Status::Running) << sim.status_message();
+  EXPECT_EQ(sim.status(), StepStatus::Running) << sim.status_message();
   EXPECT_EQ(sim.ncontacts(), 4);
   EXPECT_EQ(count, 0);
 }
@@ -301,7 +302,7 @@ TEST(WithContacts, TooManyContactsStopsTheRun) {
   Scene s = load_mjcf(kScenes + "resting_box.xml");
   s.options.max_contacts = 2;  // the box has 4 corners on the floor
   Simulator sim(s);
-  EXPECT_EQ(sim.run(0.05), Status::TooManyContacts);
+  EXPECT_EQ(sim.run(0.05), StepStatus::TooManyContacts);
   EXPECT_NE(sim.status_message().find("too many contacts at step"), std::string::npos) << sim.status_message();
 }
 

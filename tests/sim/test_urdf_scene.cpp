@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // URDF robot on a ground plane (sim/urdf_scene.hpp): shape conversion and a bundled robot that
 // falls onto the plane and comes to rest.
 #include <gtest/gtest.h>
@@ -46,7 +47,7 @@ TEST(UrdfScene, BundledRobotFallsAndComesToRest) {
   Scene s = scene_from_urdf(std::string(SINEW_MODELS_DIR) + "/go2.urdf");
   s.options.solver.type = contact::SolverType::PGS;
   Simulator sim(s);
-  EXPECT_EQ(sim.run(5.0), Status::Running) << sim.status_message();
+  EXPECT_EQ(sim.run(5.0), StepStatus::Running) << sim.status_message();
   std::printf("[ go2 urdf ] base z %.4f, |v| %.2e, %d contacts, max penetration %.2e\n", sim.q()[2], sim.v().norm(),
               sim.ncontacts(), sim.max_penetration());
   EXPECT_GT(sim.q()[2], 0.0);  // on the plane, not through it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Spatial algebra: group axioms, exp/log round trips (random and near-singular), every Jacobian
 // against central finite differences, operator identities against their 6x6 matrix forms.
 #include <gtest/gtest.h>

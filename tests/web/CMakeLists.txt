@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # web_browser: the report and replay pages in headless Chromium (browser_test.mjs). Skipped (exit 77)
 # only when /usr/bin/chromium is absent; fails without node or the bundles (scripts/web.sh builds them).
 if(SINEW_NODE)

@@ -1,4 +1,5 @@
-// Browser test of the report and replay pages (issue 8): runs `sinew report-example` into the build
+// SPDX-License-Identifier: BSD-3-Clause
+// Browser test of the report and replay pages: runs `sinew report-example` into the build
 // tree, opens both pages from file:// URLs in Debian's headless Chromium (playwright-core), and fails
 // on any console error (or three.js warning), page error or network request that is not a file (all are blocked), on blank
 // plots or a blank 3-D view, when play does not advance the time read-out, or when moving the slider

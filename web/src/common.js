@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the report and the replay page: the data block the C++ writer inlines into the page
 // (include/sinew/report/*.hpp) and its base64-encoded little-endian float arrays.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The replay page: a three.js scene of primitive shapes, each fixed to a body or to the world, and
 // the recorded poses of every body over time, with play / pause, a time slider, a read-out of the
 // time and of the phases it is in, and a playback speed.

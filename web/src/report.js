@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The report page: a summary table, then one uPlot chart per plot of the data block, every chart
 // with the phases drawn as shaded bands (and named along the top) and one cursor time for all. Data format: the C++ writer,
 // src/report/report.cpp. Offline by construction: uPlot and its CSS are bundled into this file.

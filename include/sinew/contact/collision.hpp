@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Collision detection of a scene: which geoms touch, where, how deep (contact layer).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Friction cones of a point contact and the contact wrench cone of a rectangular surface contact.
 // Forces are in the contact frame (normal, t1, t2): f = (f_n, f_t1, f_t2) (contact/types.hpp).

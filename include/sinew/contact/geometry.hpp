@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Collision geometry of a scene (contact layer). Shapes follow MuJoCo's conventions, so an MJCF
 // scene converts one to one: sizes are half-extents, capsules and cylinders lie along their

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Lemke's complementary pivoting method for the linear complementarity problem LCP(M, q):
 //   find z >= 0 with w = M z + q >= 0 and z^T w = 0

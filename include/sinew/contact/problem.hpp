@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The velocity-level contact problem of one time step, and the solvers' common entry point.
 // (Contract between the solvers and the simulator; see contact/types.hpp for the signs.)
@@ -11,11 +12,11 @@
 //   PGS     (contact/solver_pgs.cpp)     LCP by projected Gauss-Seidel on 3x3 contact blocks
 //   Lemke   (contact/solver_lemke.cpp)   Stewart-Trinkle pyramidal LCP by Lemke's method
 //
-// Calling sequence of the simulator, per step, after ContactWorkspace ws(model, max_contacts):
+// Calling sequence of the simulator, per step, after SolverWorkspace ws(model, max_contacts):
 //   forward_kinematics(q), compute_joint_jacobians, crba + factorize_mass_matrix   (into data)
 //   v_free = v + dt M^-1 (tau - h)
 //   assemble(model, data, contacts, v, v_free, dt, ws)    J, c, c_free, warm start
-//   status = solve(options, ws)                           ws.lambda, ws.dv = M^-1 J^T lambda
+//   status = solve(model, data, options, ws)              ws.lambda, ws.dv = M^-1 J^T lambda
 // The Delassus operator A (and M^-1 J^T) is formed only by the solvers that need it, PGS and
 // Lemke (compute_delassus); the convex solver works on M and J alone, as MuJoCo's Newton does.
 //   v+ = v_free + ws.dv
@@ -24,6 +25,7 @@
 // The overload without v takes v = v_free; that is exact for the LCP solvers (they only use v
 // for the approach speed of restitution, one step of gravity off) but not for Convex.
 // Nothing here allocates once ws exists; more contacts than max_contacts give TooManyContacts.
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -50,17 +52,16 @@ struct SolverOptions {
   double tolerance = 1e-10;            ///< Convex: Newton's scaled gradient; Lemke: the check (PGS: pgs_tolerance)
   // ---- Convex ----
   /// Ratio of the normal to the friction regulariser, R_t = R_n / impratio (MuJoCo's impratio,
-  /// default 1 there). Soft friction creeps at v = R_t f_t / b when it should stick (SCENARIOS.md
-  /// section 2); here the rest stabilisation below removes the creep of a resting contact at any
+  /// default 1 there). Soft friction creeps at v = R_t f_t / b when it should stick (scenario 2
+  /// of docs/testing.md); here the rest stabilisation below removes the creep of a resting contact at any
   /// impratio (25 degrees: drift 1.6e-8 m in 5 s). 10 keeps a sliding box's deceleration at
   /// MuJoCo elliptic's (4.883 against mu g = 4.905; 4.836 at 1). Larger values make friction
   /// harder in transients but thin the scaled cone (mu~ = mu / sqrt(impratio)), and Newton then
-  /// needs more iterations in impacts (pile10, mean per step: 1.9, 2.5, 3.5, 4.3 at impratio 1,
-  /// 10, 100, 1000).
+  /// needs more iterations in impacts (docs/contact.md, "Solver settings").
   double impratio = 10.0;
   /// Scale w of the regulariser R_n = (1 - d) / d * w. false (default, MuJoCo's choice): w is
   /// the sum of the two bodies' translational inverse weights at the reference configuration
-  /// (MuJoCo's body_invweight0, ContactWorkspace::body_weight), a constant per body pair: the
+  /// (MuJoCo's body_invweight0, SolverWorkspace::body_weight), a constant per body pair: the
   /// softness of a contact does not change with the configuration, and no Delassus operator
   /// is formed. true: w = A_nn, the exact normal inverse inertia at the contact this step.
   bool exact_regularizer = false;
@@ -74,7 +75,7 @@ struct SolverOptions {
   bool joint_friction = true;
   /// Rest stabilisation. MuJoCo's soft contact leaks a fraction (1 - d) of the unconstrained
   /// acceleration, so a resting body sinks until the reference spring carries the leak, and the
-  /// loads of a stack add up (MuJoCo elliptic: 3.7 mm at the top of five boxes, SCENARIOS.md 4).
+  /// loads of a stack add up (MuJoCo elliptic: 3.7 mm at the top of five boxes, scenario 4 of docs/testing.md).
   /// While a contact's velocity |c| at the start of the step is below rest_velocity, its
   /// regulariser is centred on the last step's impulse, R (lambda - lambda_prev) (a proximal
   /// point step), for the normal row only with a time-constant softness (solref > 0).
@@ -107,53 +108,26 @@ struct SolverOptions {
   double sor = 1.0;                     ///< PGS over-relaxation factor in (0, 2)
   int max_sweeps = 2000;                ///< PGS: Gauss-Seidel sweeps at most
   /// PGS stops when a sweep changes no contact velocity by more than this (m/s). Gauss-Seidel
-  /// converges linearly: an impact into a pile of boxes needs ~1000 sweeps to reach 1e-10 and
-  /// ~40 for 1e-8 (pile10 mean over 10 s: 114 sweeps at 1e-10, 42 at 1e-8, 17 at 1e-7). 1e-8 m/s
-  /// leaves the sliding and incline scenarios exact to the time discretisation.
+  /// converges linearly, so a tighter tolerance costs many sweeps in an impact into a pile;
+  /// 1e-8 m/s leaves the sliding and incline scenarios exact to the time discretisation
+  /// (sweep counts in docs/contact.md, "Solver settings").
   double pgs_tolerance = 1e-8;
 };
 
-/// Scratch space of the solvers, sized by ContactWorkspace (one struct per solver).
-struct ConvexScratch {
-  MatrixX H;                 ///< nv x nv Newton matrix M + J^T D J, factorised in place
-  Eigen::Matrix<double, 3, Eigen::Dynamic> HJ;  ///< 3 x 2 nv: Hy_k J_k of one contact
-  VectorX v, g, dir, Mdir, y, dy, tmp;  ///< nv or 3 max_contacts
-  VectorX lambda;            ///< 3 max_contacts
-  VectorX R, c_ref;          ///< 3 max_contacts: regulariser and reference velocity per row
-  VectorX S;                 ///< 3 max_contacts: R_n^-1/2, R_t^-1/2, mu sqrt(R_t / R_n) per contact
-  VectorX mu;                ///< max_contacts: friction coefficient used this step
-  VectorX fR, fF, fref, fy, fdy, flambda, fH;  ///< joint friction rows: R, impulse bound f dt, reference, y, dy, impulse, curvature
-  bool rows_friction = false;          ///< this solve has joint friction rows
-  std::vector<Matrix3> Hy;   ///< max_contacts: cone Hessians in contact velocity space
-  /// max_contacts: the line search's coefficients of each contact (solver_convex.cpp)
-  struct Line {
-    double zn, dzn, uu, uv, vv, mut;
-  };
-  std::vector<Line> line;
-  int facets = 0;            ///< 0: elliptic cone; else the pyramid's edges
-  /// Block structure of H over the kinematic trees (M is block diagonal over them): tree t has
-  /// the dofs [block_begin[t], block_begin[t + 1]); pattern (nb x nb) marks the blocks of the
-  /// Cholesky factor that can be nonzero (contacts between trees, and their fill-in).
-  std::vector<int> block_begin;
-  std::vector<char> pattern;
-};
-struct PgsScratch {
-  VectorX target;            ///< 3 max_contacts: normal velocity target per contact (row 3k)
-  VectorX c;                 ///< 3 max_contacts: c_free + A lambda during the sweeps
-  VectorX mu_s, mu_k;        ///< max_contacts
-  std::vector<int> nbr, nbr_begin;  ///< per contact k: the contacts sharing a tree with it, nbr[nbr_begin[k] ...)
-};
-struct LemkeScratch {
-  int max_vars = 0;          ///< LCP size capacity: 6 per contact (Pyramid4) for up to 48 contacts
-  MatrixX M;                 ///< the LCP matrix (w = M z + q)
-  VectorX q, z, shift;
-  LemkeWorkspace lcp;
-  /// islands (solver_lemke.cpp): union-find over the joints, contacts in island order
-  std::vector<int> tree_root, key, placed, perm, island_begin;
-};
+namespace detail {
+struct SolverScratch;  // each solver's scratch, private to the contact layer (src/contact/scratch.hpp)
+}  // namespace detail
 
-struct ContactWorkspace {
-  ContactWorkspace(const Model& model, int max_contacts);
+/// The assembled contact problem of one step, its solution, and the solvers' scratch. Sized for
+/// a Model and a maximum number of contacts; the Model and Data it was assembled with are passed
+/// again to every call that needs them (it keeps no pointer to either).
+struct SolverWorkspace {
+  SolverWorkspace(const Model& model, int max_contacts);
+  ~SolverWorkspace();
+  SolverWorkspace(const SolverWorkspace& other);
+  SolverWorkspace& operator=(const SolverWorkspace& other);
+  SolverWorkspace(SolverWorkspace&&) noexcept;
+  SolverWorkspace& operator=(SolverWorkspace&&) noexcept;
   int nv = 0, max_contacts = 0;
   int nc = 0;              ///< contacts of the current step
   double dt = 0.0;
@@ -178,8 +152,9 @@ struct ContactWorkspace {
   VectorX friction_torque, friction_weight, friction_lambda;
   VectorX friction_v;  ///< the friction dofs' velocity at the start of the step (assemble)
   // ---- filled by assemble ----
-  const Model* model = nullptr;  ///< the Model of the last assemble
-  const Data* data = nullptr;  ///< the Data of the last assemble (Convex uses data.M)
+  /// The contact rows' structure below (dofs, Jc, trees) comes from assemble; false when the
+  /// caller filled A and c_free itself (then every pair of contacts may couple, and dv stays 0).
+  bool assembled = false;
   bool delassus_ready = false;  ///< A holds this step's J M^-1 J^T (compute_delassus)
   std::vector<int> dofs;   ///< per contact k: its supporting dofs (of both bodies) at [2 nv k, ...)
   std::vector<int> ndofs;  ///< per contact: how many
@@ -193,36 +168,39 @@ struct ContactWorkspace {
   int nc_prev = 0;
   std::vector<ContactPoint> contacts_prev;
   VectorX lambda_prev;
-  // ---- solvers ----
-  ConvexScratch convex;
-  PgsScratch pgs;
-  LemkeScratch lemke;
+  std::unique_ptr<detail::SolverScratch> scratch;  ///< the solvers' own (private)
 };
 
 /// Fills J, c and c_free for the contacts (data must hold the joint Jacobians at q, data.M
-/// and its factor at q; both must outlive the solve) and the warm start lambda (the last step's impulse of the
+/// and its factor at q, unchanged until the solve) and the warm start lambda (the last step's impulse of the
 /// nearest contact of the same geom pair, zero for new contacts). Returns TooManyContacts (and
 /// leaves nc = 0) when they do not fit.
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
-                     ConstVectorRef v, ConstVectorRef v_free, double dt, ContactWorkspace& ws) noexcept;
+                     ConstVectorRef v, ConstVectorRef v_free, double dt, SolverWorkspace& ws) noexcept;
 /// Same with v = v_free (see the top of this file: not for the convex solver).
 SolveStatus assemble(const Model& model, const Data& data, std::span<const ContactPoint> contacts,
-                     ConstVectorRef v_free, double dt, ContactWorkspace& ws) noexcept;
+                     ConstVectorRef v_free, double dt, SolverWorkspace& ws) noexcept;
 
 /// Forms A = J M^-1 J^T of the assembled contacts (block sparse: A_kl is
 /// zero unless contacts k and l touch the same tree) and sets delassus_ready. The LCP solvers
 /// call it when delassus_ready is false; a caller that fills A itself sets delassus_ready.
-void compute_delassus(ContactWorkspace& ws) noexcept;
+void compute_delassus(const Model& model, const Data& data, SolverWorkspace& ws) noexcept;
 
 /// Recomputes ws.body_weight at the configuration q (MuJoCo computes it at qpos0).
-void set_reference_configuration(const Model& model, ConstVectorRef q, ContactWorkspace& ws);
+void set_reference_configuration(const Model& model, ConstVectorRef q, SolverWorkspace& ws);
 
-/// Solves the assembled problem with the chosen solver; fills ws.lambda and ws.dv.
-SolveStatus solve(const SolverOptions& options, ContactWorkspace& ws) noexcept;
+/// Solves the problem assembled with (model, data) by the chosen solver; fills ws.lambda and ws.dv.
+SolveStatus solve(const Model& model, const Data& data, const SolverOptions& options, SolverWorkspace& ws) noexcept;
 
 /// The solvers one by one (what solve() dispatches to).
-SolveStatus solve_convex(const SolverOptions& options, ContactWorkspace& ws) noexcept;
-SolveStatus solve_pgs(const SolverOptions& options, ContactWorkspace& ws) noexcept;
-SolveStatus solve_lemke(const SolverOptions& options, ContactWorkspace& ws) noexcept;
+SolveStatus solve_convex(const Model& model, const Data& data, const SolverOptions& options, SolverWorkspace& ws) noexcept;
+SolveStatus solve_pgs(const Model& model, const Data& data, const SolverOptions& options, SolverWorkspace& ws) noexcept;
+SolveStatus solve_lemke(const Model& model, const Data& data, const SolverOptions& options, SolverWorkspace& ws) noexcept;
+
+/// What the convex solver's last solve used, per row (3 nc: normal, t1, t2) or per contact (nc):
+/// the regulariser R (MuJoCo's efc_R), the reference velocity, and the friction coefficient.
+const VectorX& convex_regularizer(const SolverWorkspace& ws) noexcept;
+const VectorX& convex_reference_velocity(const SolverWorkspace& ws) noexcept;
+const VectorX& convex_friction(const SolverWorkspace& ws) noexcept;
 
 }  // namespace sinew::contact

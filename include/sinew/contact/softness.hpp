@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Contact softness: MuJoCo's solref / solimp (contact/types.hpp, Softness) and its mapping from
-// physical units (LESSONS.md 15: MuJoCo users cannot set a contact's stiffness in N/m).
+// physical units (MuJoCo users cannot set a contact's stiffness in N/m).
 //
 // The convex solver (contact/solver_convex.cpp) gives every contact the reference acceleration
 //   a_ref = -B c - K d(r) r       (r: signed distance, < 0 in penetration; c: normal velocity)
@@ -9,7 +10,7 @@
 //   stiffness form (solref < 0):      B = -damping / d_max,  K = -stiffness / d_max^2
 // and the regulariser R = (1 - d) / d w, w the contact's scale (SolverOptions::exact_regularizer):
 // by default MuJoCo's diagApprox, the sum of the two bodies' inverse weights at the reference
-// configuration (ContactWorkspace::body_weight: 1 / mass for a free body), else A_nn. One
+// configuration (SolverWorkspace::body_weight: 1 / mass for a free body), else A_nn. One
 // contact on its own with A_nn = w moves as
 //   a = d a_ref + (1 - d) a0 = -d B c - d^2 K r + (1 - d) a0          (a0: unconstrained)
 // (MuJoCo documentation, "Computation: soft constraints"; Todorov 2014).

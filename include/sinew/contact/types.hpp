@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// The contract between the contact layer's three parts (DESIGN.md "Layers": contact, sim):
+// The contract between the contact layer's three parts:
 //   geometry + collision  (contact/geometry.hpp, contact/collision.hpp)  -> ContactPoint list
 //   problem + solvers     (contact/problem.hpp, contact/solvers)         -> impulses, v+
 //   the simulator         (sim/)                                          -> calls both each step
@@ -57,6 +58,6 @@ enum class ConeType : std::uint8_t { Elliptic, Pyramid4, Pyramid8, Pyramid16 };
 /// Status every contact solver returns; the simulator turns anything but Converged or
 /// MaxIterations into a stopped run naming the step.
 enum class SolveStatus : std::uint8_t { Converged, MaxIterations, Infeasible, NumericalFailure, TooManyContacts };
-const char* solve_status_name(SolveStatus s);
+const char* to_string(SolveStatus s);
 
 }  // namespace sinew::contact

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Admittance control: the measured external wrench drives a virtual mass-damper-spring whose
 // displacement x_c offsets the reference of an inner, stiff position controller (Siciliano et al.

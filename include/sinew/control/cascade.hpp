@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The servo-drive cascade on one geared joint (Ellis 2012, "Control System Design Guide",
 // chapters 17-18; Krishnan 2001, section 9.7), each loop at its own rate:
@@ -12,8 +13,6 @@
 // The measurements are those of a drive: phase currents through an ADC (lsb), the motor angle
 // through an encoder (cpr counts per motor turn), velocity by differencing the encoder at the
 // velocity-loop rate.
-#include <vector>
-
 #include "sinew/control/joint_plant.hpp"
 #include "sinew/control/pid.hpp"
 #include "sinew/control/pmsm.hpp"
@@ -64,19 +63,5 @@ class Cascade {
   double q_prev_ = 0.0, v_est_ = 0.0, v_ref_ = 0.0, iq_ref_ = 0.0;
   Svpwm last_;
 };
-
-struct CascadeMetrics {
-  double peak_current = 0.0;      ///< max |i_q| of the motor [A]
-  double max_tracking_error = 0.0;  ///< max |q_r - q| [rad]
-  double final_error = 0.0;       ///< q_goal - q at the end [rad]
-  double max_abs_id = 0.0;        ///< max |i_d| [A]
-  double time_current_limited = 0.0, time_voltage_limited = 0.0;  ///< [s]
-};
-struct CascadeRun {
-  CascadeMetrics metrics;
-  std::vector<double> t, q_ref, q, v, iq_ref, iq, id;  ///< at the position-loop rate
-};
-/// Simulates the cascade on Pmsm + JointPlant along `ref` for `duration` seconds.
-CascadeRun run_cascade(const CascadeConfig& c, const Profile& ref, double duration, bool record = true);
 
 }  // namespace sinew::control

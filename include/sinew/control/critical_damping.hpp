@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Damping that gives every mode of  M x'' + D x' + K x = 0  the damping ratio zeta: the matrix
 // form of D = 2 zeta sqrt(M K), by double diagonalisation (Albu-Schaffer, Ott, Frese, Hirzinger

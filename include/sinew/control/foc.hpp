@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Field-oriented control transforms and space-vector PWM (Krishnan 2001, "Electric Motor
 // Drives", sections 3.2 and 2.8; Holmes and Lipo 2003, "Pulse Width Modulation for Power

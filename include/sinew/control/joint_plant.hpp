@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A geared joint driven by a motor, seen from the load side (Spong, Hutchinson and Vidyasagar
 // 2006, "Robot Modeling and Control", section 6.2):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Model-based joint-space control of an arm (Siciliano et al. 2009, sections 8.5 and 9.2):
 //   gravity compensation   tau = G(q)

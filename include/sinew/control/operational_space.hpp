@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Operational-space control of one frame (Khatib 1987; Siciliano et al. 2009, section 9.6):
 //   Lambda = (J M^-1 J^T + lambda^2 I)^-1          task-space inertia (damped near singularities)

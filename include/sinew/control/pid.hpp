@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // PID controller at a sample time Ts, positional and incremental (velocity) forms
 // (Astrom and Hagglund 2006, "Advanced PID Control", sections 3.3-3.5 and 13.3).

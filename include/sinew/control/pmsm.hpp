@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Permanent-magnet synchronous motor in the rotor (d-q) frame (Krishnan 2001, "Electric Motor
 // Drives", section 9.3), electrical angle theta_e = p theta_m, omega_e = p omega_m:

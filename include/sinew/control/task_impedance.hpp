@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Task-space (Cartesian) impedance control of one frame: the frame behaves like
 //   Md (x'' - x_d'') + D (x' - x_d') + K (x - x_d) = F_ext + F_ff

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Point-to-point trajectories of one axis, and their time synchronisation.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // PID tuning rules.
 //
@@ -14,6 +15,7 @@
 // Pole placement of a PD on the plant J s^2 + b s: the closed loop J s^2 + (b + Kd) s + Kp
 // has natural frequency w_n and damping zeta when Kp = J w_n^2, Kd = 2 zeta w_n J - b.
 #include <array>
+#include <cstdint>
 
 #include "sinew/control/pid.hpp"
 
@@ -40,9 +42,12 @@ PdGains pd_pole_placement(double J, double b, double wn, double zeta);
 /// amplitude a (half of peak-to-peak), upward switch times the period T_u; both are averaged
 /// over the last `periods` periods once these agree within 2 % (the oscillation has settled),
 /// after at least `skip` periods. Failed after 200 periods without a settled oscillation.
+enum class TuneStatus : std::uint8_t { Running, Done, Failed };
+const char* to_string(TuneStatus s) noexcept;
+
 class RelayTuner {
  public:
-  enum class Status { Running, Done, Failed };
+  using Status = TuneStatus;
   static constexpr int max_periods = 16;
   /// Throws ArgumentError unless d > 0, eps >= 0, 1 <= periods <= max_periods, skip >= 0, Ts > 0.
   RelayTuner(double d, double eps, double Ts, int periods = 4, int skip = 2);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Variable impedance: task-space stiffness and damping that change with what the robot is doing.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Forward dynamics qdd = M^-1 (tau - C qd - G + sum J^T f_ext) by the articulated-body algorithm
 // (Featherstone 2008, table 7.1), O(n), in local joint frames:

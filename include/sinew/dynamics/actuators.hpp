@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Joint and actuator models of the Model that the rigid-body algorithms do not include.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Centroidal dynamics (Orin, Goswami and Lee, "Centroidal dynamics of a humanoid robot",
 // Autonomous Robots 2013): the momentum of the moving bodies about their centre of mass G,

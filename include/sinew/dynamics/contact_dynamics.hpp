@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Dynamics with rigid contacts, in operational-space (Schur complement) form of the KKT system
 //   [ M   Jc^T ] [ qdd ]   [ tau - h ]
@@ -31,13 +32,13 @@ struct RigidContact {
   int rows() const { return type == Type::Point ? 3 : 6; }
 };
 
-enum class ContactStatus : std::uint8_t {
+enum class ContactDynamicsStatus : std::uint8_t {
   Ok,
   SingularContactSet,  ///< Jc M^-1 Jc^T + rho I is not positive definite: raise rho or remove contacts
   SingularMassMatrix,  ///< M is not positive definite (a model without mass on some dof)
   TooManyRows          ///< more constraint rows than the workspace was made for
 };
-const char* contact_status_name(ContactStatus s);
+const char* to_string(ContactDynamicsStatus s);
 
 /// Buffers of the contact solvers, sized once for at most max_rows constraint rows.
 struct ContactWorkspace {
@@ -58,11 +59,11 @@ bool contact_jacobian(const Model& model, Data& data, ConstVectorRef q, ConstVec
                       const std::vector<RigidContact>& contacts, ContactWorkspace& ws) noexcept;
 
 /// qdd in data.ddq and the contact forces in ws.f (first ws.rows entries), from ws.Jc and ws.gamma.
-ContactStatus contact_forward_dynamics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
+ContactDynamicsStatus contact_forward_dynamics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
                                        ConstVectorRef tau, ContactWorkspace& ws, double damping = 0.0) noexcept;
 
 /// v_plus (nv) and the contact impulses in ws.f, from ws.Jc at q.
-ContactStatus impulse_dynamics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v_minus,
+ContactDynamicsStatus impulse_dynamics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v_minus,
                                double restitution, ContactWorkspace& ws, VectorRef v_plus, double damping = 0.0) noexcept;
 
 }  // namespace sinew

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Coriolis matrix C(q, v) with Mdot - 2 C skew-symmetric, and Mdot itself.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Joint-space mass matrix by the composite rigid-body algorithm (Featherstone 2008, table 6.2):
 //   Ic_i = I_i + sum_{children c} iXc* Ic_c iXc^-1                      (backward pass)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Kinetic and potential energy of the moving bodies:
 //   T = 1/2 sum_i v_i . I_i v_i = 1/2 v^T M_rigid v  (without armature, which adds 1/2 sum armature v^2)

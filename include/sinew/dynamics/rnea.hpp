@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Inverse dynamics by the recursive Newton-Euler algorithm (Featherstone 2008, table 5.1):
 //   forward:  v_i = iXp v_p + S_i qd_i,   a_i = iXp a_p + S_i qdd_i + v_i x (S_i qd_i),  a_0 = -g

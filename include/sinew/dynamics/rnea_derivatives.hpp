@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Analytic partial derivatives of inverse dynamics, d tau / d q and d tau / d v (d tau / d a = M),
 // by one forward and one backward recursion in the world frame (Carpentier and Mansard, "Analytical
@@ -22,7 +23,8 @@
 
 namespace sinew {
 
-/// d tau / d q in data.dtau_dq, d tau / d v in data.dtau_dv (nv x nv each); data.tau = RNEA(q, v, a).
+/// d tau / d q in data.derivatives->dtau_dq, d tau / d v in dtau_dv (nv x nv each); data.tau =
+/// RNEA(q, v, a). The derivative buffers are made on the first call unless reserve_derivatives made them.
 void rnea_derivatives(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a) noexcept;
 
 }  // namespace sinew

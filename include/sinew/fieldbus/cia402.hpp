@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // CiA 402 drive profile (IEC 61800-7-201, CiA 402-2 section 6): the power drive state machine,
 // read from the statusword (0x6041) and driven by the controlword (0x6040); modes of operation.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Mailbox and CoE SDO messages (ETG.1000.6 sections 5.6 and 5.6.2; CiA 301 section 7.2.4.3 for
 // the SDO command specifiers). Mailbox header: length(2) address(2) channel/priority(1)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // EtherCAT frames (IEC 61158-4-12 / ETG.1000.4, section 5.3): an Ethernet II frame with EtherType
 // 0x88A4, a 2-byte EtherCAT header (length: 11 bits, reserved: 1, type: 4; type 1 = datagrams)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // EtherCAT master for CiA 402 drives. Bring-up (throws FieldbusError): bus scan by BRD, station
 // addresses by APWR, identity from SII, INIT -> PRE-OP with the mailbox sync managers, PDO

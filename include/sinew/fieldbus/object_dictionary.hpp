@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // CANopen object dictionary of a simulated slave (CiA 301 section 7.4): entries addressed by index
 // and subindex, up to 32 bits each, with access rights and PDO mappability. Built once; reads and

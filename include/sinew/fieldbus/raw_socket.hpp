@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Real Ethernet: an AF_PACKET raw socket bound to one interface for EtherType 0x88A4 (packet(7)),
 // a veth pair with one end in a network namespace of its own (ip-netns(8), veth(4)), and a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // EtherCAT slave controller (ESC) register map, the subset a master needs (ETG.1000.4 section 6
 // and the Beckhoff ESC datasheet, section II), and the AL state codes (ETG.1000.6 section 6.4).

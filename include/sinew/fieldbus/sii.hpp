@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Slave information interface (SII EEPROM, ETG.1000.6 section 5.4 and ETG.2010): the word
 // addresses of the identity and mailbox configuration a master reads at scan.

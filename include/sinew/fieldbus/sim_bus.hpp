@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A line of soft slaves: a frame passes slave 0, 1, ..., N-1 on the way out and comes back
 // through them (each hop `hop_ns` later), as on a real EtherCAT line. Faults are requested

@@ -1,19 +1,20 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A simulated CiA 402 servo drive: object dictionary (device type 0x1000 = 0x00020192, identity
 // 0x1018, PDO mapping 0x1600 / 0x1A00 and assignment 0x1C12 / 0x1C13, the drive objects), the
-// power state machine, and the motor: the control layer's geared joint (control::JointPlant,
-// J_total qdd = tau - b qd - tau_c sign(qd), current-limited) under the drive's own position /
-// velocity / torque loops in CSP, CSV and CST, which command the motor current.
+// power state machine, and the drive's own position / velocity / torque loops in CSP, CSV and
+// CST, which command the torque of its motor (a DriveMotor: the built-in InertiaLoad unless one
+// is plugged in).
 #include <cstdint>
 
-#include "sinew/control/joint_plant.hpp"
 #include "sinew/fieldbus/cia402.hpp"
+#include "sinew/fieldbus/drive_motor.hpp"
 #include "sinew/fieldbus/object_dictionary.hpp"
 
 namespace sinew::fieldbus {
 
 struct MotorParams {
-  control::JointParams joint;     ///< the joint and motor (control layer defaults: J_total 1 kg m^2, N 100, 10 A)
+  InertiaLoadParams load;         ///< the built-in motor's inertia, friction and torque limit
   double rated_torque = 20.0;     ///< N m at the joint; 0x6071 / 0x6077 are in thousandths of it
   double counts_per_rad = 131072.0 / 6.283185307179586;  ///< 17-bit encoder at the joint
   double bandwidth_hz = 20.0;     ///< position loop
@@ -34,10 +35,15 @@ class SimDrive {
   /// Forced torque off (process data no longer valid: the slave left OP).
   void disable() noexcept;
   void inject_fault(std::uint16_t error_code = 0x7300) noexcept { fault_pending_ = error_code; }
+  /// Drives `motor` from now on instead of the built-in load (nullptr: back to it). The motor is
+  /// not owned and must outlive its use.
+  void plug(DriveMotor* motor) noexcept { plugged_ = motor; }
+  DriveMotor& motor() noexcept { return plugged_ ? *plugged_ : static_cast<DriveMotor&>(load_); }
+  const DriveMotor& motor() const noexcept { return plugged_ ? *plugged_ : static_cast<const DriveMotor&>(load_); }
 
   cia402::State state() const noexcept { return state_; }
-  double position() const noexcept { return plant_.q(); }
-  double velocity() const noexcept { return plant_.v(); }
+  double position() const noexcept { return motor().position(); }
+  double velocity() const noexcept { return motor().velocity(); }
   double torque() const noexcept { return tau_; }
   /// |commanded - actual| position at the last step in operation enabled (rad), and its maximum.
   double tracking_error() const noexcept { return err_; }
@@ -49,7 +55,8 @@ class SimDrive {
   cia402::State state_ = cia402::State::NotReadyToSwitchOn;
   std::uint16_t prev_cw_ = 0;
   std::uint16_t fault_pending_ = 0;
-  control::JointPlant plant_;
+  InertiaLoad load_;
+  DriveMotor* plugged_ = nullptr;
   double tau_ = 0, prev_target_ = 0, err_ = 0, max_err_ = 0;
   bool have_prev_target_ = false;
   OdEntry *cw_, *sw_, *mode_, *mode_disp_, *tpos_, *tvel_, *ttrq_, *apos_, *avel_, *atrq_, *err_code_;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A soft EtherCAT slave: the ESC's address space (registers and process RAM), datagram handling
 // with working counters (ETG.1000.4 section 5.4: read +1, write +1, read-write +3 / LRW read +1,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // How frames reach the slaves: an interface with an in-process implementation (a SimBus called
 // on send, optionally on a manual clock for fast deterministic tests) and AF_PACKET raw sockets

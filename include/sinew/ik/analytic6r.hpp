@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Closed-form IK of 6R arms, every solution (up to 8), detected from the Model's geometry.
 //
@@ -80,7 +81,7 @@ enum class Analytic6RStatus : std::uint8_t {
   Unreachable,    ///< no configuration reaches the pose
   InvalidTarget,  ///< non-finite pose, or a seed that is not nq long or not finite
 };
-const char* analytic_6r_status_name(Analytic6RStatus s);
+const char* to_string(Analytic6RStatus s);
 
 struct Analytic6RSolutions {
   Analytic6RStatus status = Analytic6RStatus::Unreachable;

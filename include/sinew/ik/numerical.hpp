@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Numerical inverse kinematics of one frame: damped least squares with adaptive damping and
 // Levenberg-Marquardt with joint limits, random restarts within a time budget.
@@ -28,6 +29,7 @@
 
 #include "sinew/model/configuration.hpp"
 #include "sinew/model/data.hpp"
+#include "sinew/ik/attempts.hpp"
 
 namespace sinew {
 
@@ -55,17 +57,6 @@ struct IkOptions {
   double max_step = 0.5;            ///< largest joint change per iteration (rad or m): a trust region
 };
 
-enum class IkStatus : std::uint8_t { Converged, NotConverged, InvalidTarget };
-const char* ik_status_name(IkStatus s);
-
-struct IkResult {
-  IkStatus status = IkStatus::NotConverged;
-  VectorX q;            ///< the solution, or the best configuration found (within limits)
-  double error = 0.0;   ///< max |e_i| at q
-  int iterations = 0;   ///< over all attempts
-  int restarts = 0;
-  double seconds = 0.0;
-};
 
 /// One solver and its workspace (sized once; solve() does not allocate or throw).
 class IkSolver {
@@ -81,7 +72,7 @@ class IkSolver {
   /// new search (result() forgets the previous answer). False after an invalid target.
   bool restart() noexcept;
   /// Checked every iteration: when it reads true the solve ends (NotConverged unless it converged).
-  void set_stop_flag(const std::atomic<bool>* stop) { stop_ = stop; }
+  void set_stop_flag(const std::atomic<bool>* stop) { attempts_.set_stop_flag(stop); }
   /// Solve with only the joints between the frames `base` and `tip` (the chain of a KDL / TRAC-IK
   /// solver); the other joints keep their seed values. Throws ArgumentError on unknown frames.
   void set_chain(int base_frame, int tip_frame);
@@ -95,9 +86,7 @@ class IkSolver {
   void project(VectorRef q) const noexcept;
   void freeze_blocked_joints() noexcept;
   void begin_attempt() noexcept;
-  void keep_if_best() noexcept;
-  bool finish(IkStatus status) noexcept;
-  double elapsed() const noexcept;
+  IkAttemptLimits limits() const noexcept;
 
   const Model& model_;
   IkOptions options_;
@@ -112,11 +101,8 @@ class IkSolver {
   std::uint64_t rng_;
   // state of the solve in progress (start / step)
   IkTarget target_;
-  std::chrono::steady_clock::time_point start_time_;
-  double mu_ = 0, cost_ = 0, last_check_ = 0;
-  int it_ = 0;
-  bool done_ = true;
-  const std::atomic<bool>* stop_ = nullptr;
+  IkAttempts attempts_;
+  double mu_ = 0, cost_ = 0;
 };
 
 }  // namespace sinew

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Closed-form IK of planar 2R and 3R arms, detected from the Model's geometry: the chain from the
 // root to the tip frame has exactly 2 or 3 moving joints, all revolute with parallel axes, and the

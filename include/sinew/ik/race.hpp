@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Racing IK in the spirit of TRAC-IK (Beeson and Ames 2015): two different solvers on the same
 // target, the first to converge wins.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Redundancy resolution at the velocity level (Liegeois 1977; Siciliano and Slotine 1991):
 //   qd = J# xd + N qd0,    J# = J^T (J J^T + lambda^2 I)^-1,    N = I - J# J

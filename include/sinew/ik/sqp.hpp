@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // IK by sequential quadratic programming on the project's QP solver (sinew::qp, Goldfarb-Idnani):
 //   minimise 1/2 |q - q_seed|^2   subject to   e(q) = log6(D^-1 T(q)) = 0,   q_min <= q <= q_max
@@ -47,7 +48,7 @@ class SqpIkSolver {
   bool step() noexcept;  ///< one iteration; true when finished
   bool restart() noexcept;
   const IkResult& result() const { return result_; }
-  void set_stop_flag(const std::atomic<bool>* stop) { stop_ = stop; }
+  void set_stop_flag(const std::atomic<bool>* stop) { attempts_.set_stop_flag(stop); }
   /// Only the 1-dof joints between the two frames move (the others keep the seed). Throws ArgumentError.
   void set_chain(int base_frame, int tip_frame);
   SqpIkOptions& options() { return options_; }
@@ -57,8 +58,7 @@ class SqpIkSolver {
   struct Qp;  // the two QP solvers and problems (sinew_qp stays out of this header)
   double evaluate(ConstVectorRef q, bool with_jacobian) noexcept;  // |e|^2
   void begin_attempt() noexcept;
-  bool finish(IkStatus status) noexcept;
-  double elapsed() const noexcept;
+  IkAttemptLimits limits() const noexcept;
   bool qp_step(bool equality) noexcept;  // fills p_; false when the QP failed
   void set_dofs(const std::vector<int>& joints);
 
@@ -75,11 +75,8 @@ class SqpIkSolver {
   IkResult result_;
   IkTarget target_;
   std::uint64_t rng_;
-  std::chrono::steady_clock::time_point start_time_;
-  double mu_ = 0, cost_ = 0, last_check_ = 0, radius_ = 0;
-  int it_ = 0;
-  bool done_ = true;
-  const std::atomic<bool>* stop_ = nullptr;
+  IkAttempts attempts_;
+  double mu_ = 0, cost_ = 0, radius_ = 0;
 };
 
 }  // namespace sinew

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Workspace of a frame by Monte-Carlo sampling of the joint space (uniform within the limits):
 // the reachable point cloud, voxel occupancy, a volume estimate (occupied voxels x voxel volume)

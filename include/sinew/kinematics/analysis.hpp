@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Kinematic analysis of a Jacobian J (m x n, m <= 6), from the singular values s_1 >= ... >= s_m:
 //   manipulability w = sqrt(det(J J^T)) = prod s_i           (Yoshikawa 1985)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Centre of mass, its velocity and its Jacobian (all bodies, a fixed base included).
 //   c = sum_i m_i c_i / m;   vc = Jc qd;   Jc_k = (m_sub(i) / m) (v0_k + w_k x c_sub(i))

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Forward kinematics (Featherstone 2008, section 4.4 and algorithm of table 5.1, first pass):
 //   liMi = placement_i * X_J(q_i),          oMi = oM{parent} * liMi

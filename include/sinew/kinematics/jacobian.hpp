@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Geometric Jacobians and their time derivative.
 //
@@ -8,7 +9,7 @@
 //   LOCAL                J = diag(R^T, R^T) J_LWA           (same, frame axes)
 //   WORLD                J = J_k for supporting joints      (spatial velocity at the world origin)
 // Time derivative (WORLD): dJ_k = ov_i x J_k, ov_i the world velocity of joint i (Featherstone 2008,
-// eq. 2.36). Reference: Murray, Li, Sastry 1994, section 3.2; Pinocchio's conventions (LESSONS.md 9).
+// eq. 2.36). Reference: Murray, Li, Sastry 1994, section 3.2; Pinocchio's conventions.
 #include "sinew/model/configuration.hpp"
 #include "sinew/model/data.hpp"
 

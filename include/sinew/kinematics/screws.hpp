@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Product-of-exponentials data of a serial chain in any model (see sinew/model/poe.hpp).
 #include "sinew/model/data.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // ModelBuilder: the one way every loader (URDF, DH, PoE) assembles a Model. It keeps joints in
 // depth-first order, merges fixed joints into their parent body as frames, and fills the limit

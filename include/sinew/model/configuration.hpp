@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Configuration-space operations over a whole model: the only way to add a velocity to a
-// configuration (DESIGN.md "Conventions"). Per joint, on its Lie group:
+// configuration. Per joint, on its Lie group:
 //   integrate(q, v)    = q (+) v      revolute/prismatic: q + v; spherical: Q exp(w);
 //                                     free flyer: M exp6(v); planar: M exp_SE2(v)
 //   difference(q0, q1) = q1 (-) q0    so that integrate(q0, difference(q0, q1)) == q1

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Joint types and the per-joint part of a Model.
 //
@@ -47,7 +48,7 @@ struct JointModel {
   Vector3 axis = Vector3::UnitZ();     ///< unit axis of revolute and prismatic joints (joint frame)
 };
 
-/// Reference frame in which a Jacobian or a velocity is expressed (pain point 3 of LESSONS.md):
+/// Reference frame in which a Jacobian or a velocity is expressed:
 ///  - World: spatial velocity of the body expressed in the world frame, at the world origin.
 ///  - Local: velocity of the frame origin, expressed in the frame's own axes.
 ///  - LocalWorldAligned: velocity of the frame origin, expressed in the world axes.

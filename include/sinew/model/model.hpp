@@ -1,9 +1,12 @@
 #pragma once
-// Model: the immutable description of a robot (DESIGN.md "Model and Data").
+// SPDX-License-Identifier: BSD-3-Clause
+// Model: the immutable description of a robot: topology, joints, inertias, limits, frames and
+// geometry, and the constants derived from them. Built once by a loader or builder; algorithms
+// only read it.
 //
 // Joint 0 is the world ("universe"); parent[i] < i and joints are in depth-first order, so the
 // subtree of joint i is the index range [i, subtree_end[i]). Fixed joints of a description are
-// merged into their parent body and kept as frames, never lost (LESSONS.md 15).
+// merged into their parent body and kept as frames, never lost.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,6 +58,12 @@ struct Model {
   std::vector<Mimic> mimics;
   std::vector<int> subtree_end;            ///< subtree of i is [i, subtree_end[i])
   std::vector<std::vector<int>> supports;  ///< joints from the root to i (excluding 0), root first
+  // ---- derived by the builder (finalize) from the fields above ----
+  std::vector<int> dof_parent;       ///< parent dof of each dof (-1 at a root), dof_parent[k] < k
+  std::vector<int> dof_subtree_end;  ///< the dofs supported by dof k are [k, dof_subtree_end[k])
+  /// inertias[i] in origin form (mass, first moment, rotational inertia about joint i's origin),
+  /// the form the dynamics recursions use. refresh_inertias() after changing `inertias`.
+  std::vector<OriginInertia> origin_inertias;
 
   VectorX lower_position_limit, upper_position_limit;  ///< nq; +-inf where unbounded
   VectorX velocity_limit, effort_limit;                ///< nv; +inf where not given
@@ -73,9 +82,18 @@ struct Model {
   int frame_id(std::string_view name) const;
   /// Total mass of all bodies, including a fixed base attached to the world.
   double total_mass() const;
+  /// Recomputes origin_inertias from inertias (call it after changing an inertia).
+  void refresh_inertias();
+  /// Recomputes subtree_end, supports, the dof topology and origin_inertias from joints and
+  /// inertias (the builder's last step; a program that edits the topology calls it again).
+  void finalize();
   /// Dimension checks used by the bindings and the CLI (throw ArgumentError).
   void check_q(Eigen::Index n, const char* what = "q") const;
   void check_v(Eigen::Index n, const char* what = "v") const;
 };
+
+/// True when this copy of the library was built with its debug size checks (without NDEBUG): then a
+/// control-path function given vectors of the wrong size aborts with a message naming it.
+bool debug_checks_enabled() noexcept;
 
 }  // namespace sinew

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Product of exponentials (Brockett 1984; Lynch & Park, "Modern Robotics", 2017, section 4.1):
 //   T(q) = exp([S_1] q_1) ... exp([S_n] q_n) M      (space frame screws S_i = [v_i; w_i])

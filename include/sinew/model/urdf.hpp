@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // URDF loading (urdfdom parses the XML; sinew validates every number and builds the Model).
 #include <string>

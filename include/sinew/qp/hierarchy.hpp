@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Hierarchical QP with strict priorities (Kanoun, Lamiraux and Wieber 2011, "Kinematic control of
 // redundant robots with guaranteed joint limit compliance"; Escande, Mansard and Wieber 2014,
@@ -40,7 +41,7 @@ class Hierarchy {
   Settings settings;          ///< for every level's solve
 
   /// Solves the levels in order; stops at the first level that does not solve (its status).
-  Status solve() noexcept;
+  SolveStatus solve() noexcept;
   void reset() noexcept;  ///< forget every level's working set
 
   Vector x;                             ///< solution

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A dense convex QP, its settings and its result (the qp layer: Eigen only, no robot types).
 //   minimise 1/2 x^T H x + g^T x
@@ -36,7 +37,7 @@ struct Problem {
   void check() const;
 };
 
-enum class Status {
+enum class SolveStatus {
   Solved,            ///< KKT conditions hold to the tolerances
   Infeasible,        ///< the constraints have no common point (dual ray found)
   MaxIterations,     ///< active-set or proximal iteration limit reached; x is the last iterate
@@ -44,7 +45,7 @@ enum class Status {
   NotConvex,         ///< H is not positive semidefinite (or has non-finite entries)
   InvalidInput,      ///< the problem does not fit the workspace, or l > u somewhere
 };
-const char* to_string(Status s) noexcept;
+const char* to_string(SolveStatus s) noexcept;
 
 struct Settings {
   int max_iterations = 1000;        ///< active-set changes per solve (all proximal passes together)
@@ -74,7 +75,7 @@ struct Result {
   int iterations = 0;        ///< active-set changes (additions and removals)
   int prox_iterations = 0;   ///< proximal passes (0 when H was strictly convex)
   int refinements = 0;       ///< hot start: refinement steps with the previous factor; -1 if refactored
-  Status status = Status::InvalidInput;
+  SolveStatus status = SolveStatus::InvalidInput;
   double objective = 0;          ///< 1/2 x^T H x + g^T x
   double primal_residual = 0;    ///< max |A x - b|, violation of l <= C x <= u and of the bounds
   double dual_residual = 0;      ///< max |H x + g + A^T y + C^T z + w|

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Dense QP solver: Goldfarb-Idnani dual active set (Goldfarb and Idnani 1983, "A numerically
 // stable dual method for solving strictly convex quadratic programs", Math. Prog. 27).
@@ -37,7 +38,7 @@ class Solver {
 
   /// Solves p (its sizes must fit the workspace) into r (sized by Result(n, m_eq, m_in)).
   /// With settings.warm_start, starts from the previous solve's working set when sizes match.
-  Status solve(const Problem& p, Result& r) noexcept;
+  SolveStatus solve(const Problem& p, Result& r) noexcept;
   /// Forget the previous working set (the next solve is cold).
   void reset() noexcept { warm_q_ = 0; warm_valid_ = factor_valid_ = false; }
 
@@ -58,7 +59,7 @@ class Solver {
   void primal_dual_from_factor() noexcept;              // x, u of the EQP on the working set
   bool build_working_set(bool warm) noexcept;           // equalities, then the warm set
   bool drop_negative_multipliers() noexcept;
-  Status iterate() noexcept;                            // the Goldfarb-Idnani loop
+  SolveStatus iterate() noexcept;                            // the Goldfarb-Idnani loop
   bool hot_start(Result& r) noexcept;                   // refinement with the previous factor
   int refine(int& steps) noexcept;
   void save_warm_set() noexcept;

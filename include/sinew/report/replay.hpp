@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Replay: one self-contained HTML page showing a scene of primitive shapes in 3-D (three.js, bundled
 // by the sinew_web target from web/src/replay.js), moved by recorded body poses, with play / pause,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Report: one self-contained HTML page of time plots, phase bands and a summary table, for a run of
 // a controller or a simulation. The page works offline: the plotting script (uPlot, bundled by the

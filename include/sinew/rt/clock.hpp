@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Monotonic time in integer nanoseconds, the one clock of the real-time layer (CLOCK_MONOTONIC,
 // POSIX.1-2017 clock_gettime / clock_nanosleep).

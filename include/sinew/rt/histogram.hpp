@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Fixed-bin latency histogram: storage allocated once, record() is O(1) and never allocates.
 // Percentiles are read from the cumulative counts (the upper edge of the bin that reaches the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Deterministic periodic loop: absolute deadlines d_k = t0 + k T slept to with clock_nanosleep
 // (CLOCK_MONOTONIC, TIMER_ABSTIME), so compute time never shifts the schedule. Each cycle

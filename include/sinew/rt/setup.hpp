@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Real-time setup of the calling thread: SCHED_FIFO priority, CPU affinity, mlockall with a
 // prefaulted stack, and /dev/cpu_dma_latency held at 0 (Linux PM QoS). Each setting the OS

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Single-producer / single-consumer ring buffer (Lamport 1983, with acquire/release atomics as in
 // the C++ memory model). Both ends are wait-free: try_push and try_pop never block or allocate.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Per-cycle accounting of a real-time loop: wake-up latency, compute time of named stages, the
 // whole cycle, overruns. All storage is sized at construction; record calls never allocate.

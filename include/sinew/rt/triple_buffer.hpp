@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Latest-value (triple) buffer: the writer always has a free slot and the reader always sees the
 // most recent complete value. Three slots, one atomic index exchange per side, wait-free for both.

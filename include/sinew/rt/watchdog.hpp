@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Watchdog on consecutive deadline misses. Default 20, as libfranka stops the robot after 20
 // missed 1 ms commands ("communication_constraints_violation").

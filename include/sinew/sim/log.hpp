@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Trajectory logs of a simulation: t, q, v, the world pose of every scene body and the contacts
 // (position, normal, force) of each recorded step, written as CSV or as a compact little-endian

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // MJCF scenes through MuJoCo's own compiler (Debian libmujoco 2.2): mj_loadXML parses and compiles
 // the file (defaults, classes, includes, angle units, fromto, inertia from geoms mean what they

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // State conversion between MuJoCo's qpos / qvel and sinew's q / v, for a Model converted from an
 // MJCF file (sim/mjcf.hpp: same joint order, same nq and nv, so only the layout differs):

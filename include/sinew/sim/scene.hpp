@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Scene: everything the simulator needs besides the state (DESIGN.md "Layers": sim).
+// Scene: everything the simulator needs besides the state.
 //   a sinew Model (bodies, joints, inertias, damping, friction, armature, limits, gravity),
 //   collision geoms with their materials (contact/geometry.hpp) and meshes,
 //   body pairs that never collide (MJCF <exclude>), joint springs, actuators,
@@ -100,7 +101,7 @@ struct Scene {
   std::vector<int> body_frames;
   SimOptions options;
   VectorX q0, v0;  ///< initial state
-  /// Reference configuration of the convex solver's contact weights (ContactWorkspace::
+  /// Reference configuration of the convex solver's contact weights (SolverWorkspace::
   /// body_weight; MuJoCo's qpos0, where it computes body_invweight0). Empty: the neutral one.
   VectorX q_ref;
   std::vector<std::string> warnings;  ///< ignored features of the description

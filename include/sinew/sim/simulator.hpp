@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Time-stepping simulator with contacts (DESIGN.md "Layers": sim; never calls a controller).
+// Time-stepping simulator with contacts (never calls a controller).
 //
 // One Euler step (contact/problem.hpp gives the calling sequence), from (q, v) at time t:
 //   kinematics, joint Jacobians, M = crba(q) (armature included), h = nle(q, v)
@@ -28,11 +29,12 @@
 #include "sinew/contact/collision.hpp"
 #include "sinew/contact/problem.hpp"
 #include "sinew/model/data.hpp"
+#include "sinew/sim/integrators.hpp"
 #include "sinew/sim/scene.hpp"
 
 namespace sinew::sim {
 
-enum class Status : std::uint8_t {
+enum class StepStatus : std::uint8_t {
   Running,          ///< every step so far was fine
   NonFinite,        ///< NaN or infinity in q or v
   MassMatrix,       ///< M + dt D is not positive definite
@@ -40,7 +42,7 @@ enum class Status : std::uint8_t {
   SolverFailure,    ///< the contact solver returned Infeasible or NumericalFailure
   TooManyContacts,  ///< more contacts than SimOptions::max_contacts
 };
-const char* status_name(Status s);
+const char* to_string(StepStatus s);
 
 class Simulator {
  public:
@@ -65,17 +67,17 @@ class Simulator {
   /// Extra generalised force on every dof (nv), added to the actuators', held until changed.
   VectorX& joint_torque() { return tau_user_; }
 
-  Status step() noexcept;
+  StepStatus step() noexcept;
   /// Sets the controls, then steps.
-  Status step(ConstVectorRef ctrl) noexcept;
+  StepStatus step(ConstVectorRef ctrl) noexcept;
   /// Steps until time t + duration (rounded to whole steps) or a failure.
-  Status run(double duration) noexcept;
+  StepStatus run(double duration) noexcept;
 
   const VectorX& q() const { return q_; }
   const VectorX& v() const { return v_; }
   double time() const { return t_; }
   long steps() const { return steps_; }
-  Status status() const { return status_; }
+  StepStatus status() const { return status_; }
   /// "running" or e.g. "non-finite state at step 1234 (t = 1.234 s)".
   std::string status_message() const;
 
@@ -95,26 +97,27 @@ class Simulator {
   void body_state(int b, SE3& pose, Vector3& linear, Vector3& angular);
 
   Data& data() { return data_; }
-  const contact::ContactWorkspace& contact_workspace() const { return ws_; }
+  const contact::SolverWorkspace& contact_workspace() const { return ws_; }
 
  private:
   void applied_forces(ConstVectorRef q, ConstVectorRef v) noexcept;  // f_ (without -h), D_
-  Status step_euler() noexcept;
-  Status step_rk4() noexcept;
-  Status step_implicit() noexcept;
-  Status fail(Status s) noexcept;
+  StepStatus step_euler() noexcept;
+  StepStatus step_rk4() noexcept;
+  StepStatus step_implicit() noexcept;
+  StepStatus fail(StepStatus s) noexcept;
   bool passive() const noexcept;
 
   Scene scene_;
   Data data_;
   contact::CollisionWorld world_;
   bool solver_friction_ = false;  ///< Model::friction solved as the convex solver's rows (no tanh law)
-  contact::ContactWorkspace ws_;
+  contact::SolverWorkspace ws_;
+  ContactFreeIntegrator stepper_;
   std::vector<contact::ContactPoint> contacts_;
   bool collide_ = false;
   VectorX q_, v_, ctrl_, tau_user_;
   VectorX f_, D_, v_free_, dv_, q_next_, limit_mass_;
-  VectorX rk_q_, rk_v_, rk_kq_, rk_kv_, rk_sum_q_, rk_sum_v_;  // RK4 stages
+  VectorX v_next_, a0_;  // RK4 result and first-stage acceleration
   MatrixX A_;                        // Implicit: M + dt (dh/dv + D)
   Eigen::PartialPivLU<MatrixX> lu_;
   std::vector<std::pair<int, int>> scalar_dofs_;  // (dof, q index) of 1-dof joints
@@ -122,7 +125,7 @@ class Simulator {
   long steps_ = 0, failed_step_ = -1, total_contacts_ = 0;
   int nc_ = 0;
   double max_penetration_ = 0.0, energy0_ = 0.0, energy_bound_ = 0.0;
-  Status status_ = Status::Running;
+  StepStatus status_ = StepStatus::Running;
   contact::SolveStatus solve_status_ = contact::SolveStatus::Converged;
 };
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A URDF robot on a ground plane, as a simulator Scene.
 //   collision geometry (Model::geometries with collision = true):

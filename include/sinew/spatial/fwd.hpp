@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Basic Eigen types used throughout sinew. Storage is Eigen's default (column-major).
 #include <Eigen/Core>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Spatial inertia of a rigid body: mass m, centre of mass c and rotational inertia Ic about c,
 // all expressed in the body frame.

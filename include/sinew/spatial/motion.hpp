@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Spatial motion (twist) and force (wrench) vectors, ordered [linear; angular].
 //

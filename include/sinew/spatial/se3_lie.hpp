@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // SE(3) exponential and logarithm with their Jacobians, twists ordered [v; w].
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // SO(3): hat / vee, exponential and logarithm, their right and left Jacobians, quaternions.
 //

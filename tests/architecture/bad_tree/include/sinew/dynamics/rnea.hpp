@@ -1,0 +1,4 @@
+#pragma once
+#include <cstdio>
+#include "sinew/model/model.hpp"
+inline void report() { std::printf("hello\n"); }
