@@ -23,8 +23,10 @@ for job in $jobs; do
       ctest --test-dir "${SINEW_BUILD_DIR:-build}" -j2 --output-on-failure --timeout 900 ;;
     sanitize)
       SINEW_JOB=sanitize bash scripts/build.sh
+      SINEW_JOB=sanitize bash scripts/web.sh  # the page bundles of this build tree (the demo's tests write pages)
       export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}
       export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+      export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/fuzz/lsan.supp}  # urdfdom's own leak on cyclic URDFs
       ctest --test-dir build-sanitize -j2 --output-on-failure --timeout 1800 -L gtest ;;
     *) echo "test.sh: unknown job '$job' (release, sanitize)" >&2; exit 2 ;;
   esac

@@ -5,7 +5,8 @@
   check_layers.py sources SOURCE_DIR
       every header and source of a layer includes only headers of layers its target may use; no
       installed header includes the tools library, runs a program, forks or prints; every folder
-      of include/sinew and src is a layer of the table.
+      of include/sinew and src is a layer of the table; no file refers to one outside the
+      repository.
   check_layers.py install PREFIX SOURCE_DIR BUILD_DIR
       every exported target links only layers the table allows; the installed command and
       libraries link neither KDL, kdl_parser nor the benchmark library; no installed file names
@@ -97,6 +98,19 @@ def check_sources(source_dir):
                         for rx, what in FORBIDDEN:
                             if rx.search(code):
                                 errors.append(f"{rel}: an installed header {what}")
+    # no file of the repository points outside it (the project's notes and data are its own)
+    outside = re.compile(r"\.\./shared\b|\b(DESIGN|LESSONS|SCENARIOS|STYLE)\.md\b|[a-z]+-anchors\.md")
+    tracked = subprocess.run(["git", "ls-files"], cwd=source_dir, capture_output=True, text=True).stdout.split()
+    for rel in tracked:
+        if rel.startswith(("tests/architecture/", "models/", "fuzz/corpus/")) or not rel.endswith(
+                (".cpp", ".hpp", ".h", ".py", ".sh", ".md", ".txt", ".cmake", ".mjs", ".js", ".json", ".in")):
+            continue
+        path = os.path.join(source_dir, rel)
+        if not os.path.isfile(path):
+            continue
+        for n, line in enumerate(open(path, encoding="utf-8", errors="replace"), 1):
+            if outside.search(line):
+                errors.append(f"{rel}:{n}: refers to a file outside the repository")
     # top-level headers of include/sinew are core
     for f in sorted(os.listdir(os.path.join(source_dir, "include", "sinew"))):
         p = os.path.join(source_dir, "include", "sinew", f)

@@ -135,7 +135,11 @@ RaceOptions capped(RaceMode mode, bool threaded) {
 TEST(RacingIk, ThreadedSpeedRoundTripsAndStops) {
   // many solves in a row: a worker still ending the previous race must not touch this one's answer
   for (const Arm& a : {ur5(), panda(), load("talos_reduced.urdf", "base_link", "left_sole_link")})
+#if defined(__SANITIZE_ADDRESS__)
+    for (double budget : {1e9}) {  // instrumented code is ~10x slower: a 5 ms budget says nothing there
+#else
     for (double budget : {1e9, 5e-3}) {
+#endif
     RaceOptions o;
     o.time_budget = budget;  // 1e9: no time limit, no restart cap, the loser must be stopped to return
     RacingIkSolver race(a.m, o);

@@ -157,7 +157,8 @@ TEST_F(ReplayPage, RobotHelperDrawsTheModelsPrimitiveGeometries) {
   RobotStyle plain;
   plain.geometries = false;
   add_robot(none, m, plain);
-  for (const auto& s : page_data(none.html())["shapes"]) EXPECT_NE(s["color"], plain.geometry_color);
+  const nlohmann::json data = page_data(none.html());  // the loop below must not outlive it
+  for (const auto& s : data["shapes"]) EXPECT_NE(s["color"], plain.geometry_color);
 }
 
 TEST_F(ReplayPage, SampleRunWritesBothPagesWithASettledStep) {
