@@ -46,12 +46,12 @@ def read_table(source_dir):
 
 
 def closure(uses, name):
-    seen, todo = set(), list(uses[name])
-    while todo:
-        u = todo.pop()
+    seen, pending = set(), list(uses[name])
+    while pending:
+        u = pending.pop()
         if u not in seen:
             seen.add(u)
-            todo.extend(uses[u])
+            pending.extend(uses[u])
     return seen
 
 
