@@ -29,6 +29,7 @@ template <bool kExt>
 void aba_impl(const Model& model, Data& data, const double* q, const double* v, const double* tau,
               const std::vector<Force>* f_ext) noexcept {
   const int n = model.njoints();
+  const OriginInertia* const inertias = model.origin_inertias.data();  // hoisted, as in rnea.cpp
   for (int i = 1; i < n; ++i) {
     const JointModel& j = model.joints[i];
     SE3& liMi = data.liMi[i];
@@ -37,7 +38,7 @@ void aba_impl(const Model& model, Data& data, const double* q, const double* v, 
     Motion& vi = data.v[i];
     const Motion vJ = detail::velocity_step(j, liMi, j.parent == 0 ? nullptr : &data.v[j.parent], v, vi);
     data.c[i] = vi.cross(vJ);
-    const OriginInertia& I = model.origin_inertias[i];
+    const OriginInertia& I = inertias[i];
     data.Yaba[i] = I.matrix();
     data.pA[i] = vi.cross(I * vi);
     if constexpr (kExt) data.pA[i] = data.pA[i] - (*f_ext)[i];

@@ -18,6 +18,9 @@ void rnea_impl(const Model& model, Data& data, const double* q, const double* v,
                const std::vector<Force>* f_ext, VectorX& tau) noexcept {
   const int n = model.njoints();
   const Motion minus_g = -model.gravity;
+  // Read through a local pointer: the stores into Data below could alias the vector's own pointer
+  // for all the compiler knows, and reloading it for every body made nonlinear_effects 1.2-1.4x slower.
+  const OriginInertia* const inertias = model.origin_inertias.data();
   for (int i = 1; i < n; ++i) {
     const JointModel& j = model.joints[i];
     SE3& liMi = data.liMi[i];
@@ -26,7 +29,7 @@ void rnea_impl(const Model& model, Data& data, const double* q, const double* v,
     Motion& ai = data.a[i];
     ai = liMi.actInv(j.parent == 0 ? minus_g : data.a[j.parent]);
     if constexpr ((T & kAcc) != 0) detail::add_subspace_motion(j, a + j.idx_v, ai);
-    const OriginInertia& I = model.origin_inertias[i];
+    const OriginInertia& I = inertias[i];
     if constexpr ((T & kVel) != 0) {
       Motion& vi = data.v[i];
       const Motion vJ = detail::velocity_step(j, liMi, j.parent == 0 ? nullptr : &data.v[j.parent], v, vi);
