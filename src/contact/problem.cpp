@@ -151,21 +151,9 @@ SolverWorkspace::SolverWorkspace(const Model& model, int max_contacts_)
 }
 
 SolverWorkspace::~SolverWorkspace() = default;
+SolverWorkspace::SolverWorkspace(const SolverWorkspace&) = default;
+SolverWorkspace& SolverWorkspace::operator=(const SolverWorkspace&) = default;
 SolverWorkspace::SolverWorkspace(SolverWorkspace&&) noexcept = default;
-// A copy is an independent workspace: its own scratch, equal to the original's.
-SolverWorkspace::SolverWorkspace(const SolverWorkspace& o)
-    : nv(o.nv), max_contacts(o.max_contacts), nc(o.nc), dt(o.dt), J(o.J), A(o.A), c(o.c), c_free(o.c_free),
-      lambda(o.lambda), dv(o.dv), contacts(o.contacts), iterations(o.iterations), residual(o.residual),
-      body_weight(o.body_weight), friction_dofs(o.friction_dofs), friction_torque(o.friction_torque),
-      friction_weight(o.friction_weight), friction_lambda(o.friction_lambda), friction_v(o.friction_v),
-      assembled(o.assembled), delassus_ready(o.delassus_ready), dofs(o.dofs), ndofs(o.ndofs), Jc(o.Jc), Y(o.Y),
-      order(o.order), tree_a(o.tree_a), tree_b(o.tree_b), block_a(o.block_a), block_b(o.block_b), v_free(o.v_free),
-      nc_prev(o.nc_prev), contacts_prev(o.contacts_prev), lambda_prev(o.lambda_prev),
-      scratch(std::make_unique<detail::SolverScratch>(*o.scratch)) {}
-SolverWorkspace& SolverWorkspace::operator=(const SolverWorkspace& o) {
-  if (this != &o) *this = SolverWorkspace(o);
-  return *this;
-}
 SolverWorkspace& SolverWorkspace::operator=(SolverWorkspace&&) noexcept = default;
 
 // MuJoCo's body_invweight0 (engine_setconst.c): A = J_c M^-1 J_c^T for the body's centre of

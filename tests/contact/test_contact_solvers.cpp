@@ -169,6 +169,27 @@ TEST(ContactSolvers, ConvexSolutionIsTheDualOptimum) {
   EXPECT_LE(ws.iterations, 20);
 }
 
+TEST(ContactSolvers, CopiedWorkspaceIsIndependent) {
+  // A copy carries the assembled problem and the solvers' scratch: solving the copy gives the
+  // original's answer, and a copy made before a solve is not changed by the original's solve.
+  SolverOptions o;
+  Sim sim = tumbling(o);
+  prepare(sim);
+  const SolverWorkspace before = sim.ws;
+  ASSERT_EQ(solve(sim.model, sim.data, o, sim.ws), SolveStatus::Converged);
+  EXPECT_GT(sim.ws.lambda.head(3 * sim.ws.nc).norm(), 0.0);
+  EXPECT_NE(convex_regularizer(before).head(3 * sim.ws.nc), convex_regularizer(sim.ws).head(3 * sim.ws.nc));
+  SolverWorkspace copy = before;
+  ASSERT_EQ(solve(sim.model, sim.data, o, copy), SolveStatus::Converged);
+  EXPECT_EQ(copy.lambda, sim.ws.lambda);
+  EXPECT_EQ(copy.dv, sim.ws.dv);
+  EXPECT_EQ(convex_regularizer(copy), convex_regularizer(sim.ws));
+  SolverWorkspace assigned(sim.model, 1);
+  assigned = copy;
+  EXPECT_EQ(assigned.max_contacts, copy.max_contacts);
+  EXPECT_EQ(convex_regularizer(assigned), convex_regularizer(copy));
+}
+
 TEST(ContactSolvers, LemkeAndPgsAgreeOnRandomLcps) {
   // frictionless contacts with a random positive definite A: the LCP's solution is unique
   std::mt19937 rng(3);

@@ -1,9 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # fieldbus tests link only sinew_fieldbus (no sinew core).
 function(sinew_fieldbus_add_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE sinew_fieldbus sinew_flags GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS gtest)
+  sinew_gtest(${name} ${ARGN} LIBS sinew_fieldbus)
 endfunction()
 
 sinew_fieldbus_add_test(test_fieldbus test_frame.cpp test_cia402.cpp test_master.cpp)

@@ -2,9 +2,7 @@
 # qp tests link only sinew_qp (the layer is Eigen only) and the benchmark-data loader.
 function(sinew_qp_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
-  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE sinew_qp sinew_qp_bench sinew_flags GTest::gtest_main ${T_LIBS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS gtest)
+  sinew_gtest(${name} ${T_UNPARSED_ARGUMENTS} LIBS sinew_qp sinew_qp_bench ${T_LIBS})
 endfunction()
 
 sinew_qp_add_test(test_qp test_solver.cpp test_hierarchy.cpp test_sequences.cpp)

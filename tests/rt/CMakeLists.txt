@@ -2,9 +2,7 @@
 # rt tests link only sinew_rt (the layer holds no robot math and needs no sinew core).
 function(sinew_rt_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
-  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE sinew_flags GTest::gtest_main ${T_LIBS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS gtest)
+  sinew_gtest(${name} ${T_UNPARSED_ARGUMENTS} LIBS ${T_LIBS})
 endfunction()
 
 sinew_rt_add_test(test_rt test_rt.cpp LIBS sinew_rt sinew_tools)

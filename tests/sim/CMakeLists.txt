@@ -3,11 +3,9 @@
 # ctest names start with sim_ (TEST_PREFIX), so `ctest -R sim_` runs them all.
 function(sim_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
-  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE sinew sinew_sim sinew_flags GTest::gtest_main ${T_LIBS})
+  sinew_gtest(${name} ${T_UNPARSED_ARGUMENTS} PREFIX sim_ LIBS sinew sinew_sim ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
   target_compile_definitions(${name} PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_PREFIX sim_ PROPERTIES LABELS gtest)
 endfunction()
 
 if(TARGET sinew_mujoco)

@@ -31,6 +31,7 @@
 
 #include "sinew/contact/lcp.hpp"
 #include "sinew/contact/types.hpp"
+#include "sinew/detail/deep_copy_ptr.hpp"
 #include "sinew/model/configuration.hpp"
 #include "sinew/model/data.hpp"
 
@@ -168,7 +169,7 @@ struct SolverWorkspace {
   int nc_prev = 0;
   std::vector<ContactPoint> contacts_prev;
   VectorX lambda_prev;
-  std::unique_ptr<detail::SolverScratch> scratch;  ///< the solvers' own (private)
+  sinew::detail::DeepCopyPtr<detail::SolverScratch> scratch;  ///< the solvers' own (private); a copy gets its own
 };
 
 /// Fills J, c and c_free for the contacts (data must hold the joint Jacobians at q, data.M
