@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Python bindings of the model layer: loading, builders, Model, Data and configuration space.
 #include "bindings.hpp"
+#include "sinew/model/srdf.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/screws.hpp"
 #include "sinew/model/configuration.hpp"
@@ -131,6 +132,13 @@ void bind_model(py::module_& m) {
   m.def("load_urdf", [](const std::string& path, bool ff, bool strict) { return load_urdf(path, {ff, strict}); },
         py::arg("path"), py::arg("free_flyer") = false, py::arg("strict") = false,
         "Load a URDF file; raises sinew.ModelError naming the file, the element and the problem");
+  m.def("srdf_configuration", &srdf_configuration, py::arg("model"), py::arg("path"), py::arg("name"),
+        "q of the SRDF group_state `name` (joints it does not name keep their neutral value)");
+  m.def("load_srdf_configurations", [](const Model& mm, const std::string& path) {
+        py::dict out;
+        for (const NamedConfiguration& c : load_srdf_configurations(mm, path)) out[py::str(c.name)] = c.q;
+        return out;
+      }, py::arg("model"), py::arg("path"), "every SRDF group_state as {name: q}");
   m.def("load_urdf_string",
         [](const std::string& xml, bool ff, bool strict) { return load_urdf_string(xml, {ff, strict}); },
         py::arg("xml"), py::arg("free_flyer") = false, py::arg("strict") = false);

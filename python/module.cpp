@@ -14,6 +14,7 @@ void bind_contact(pybind11::module_& m);  // python/bind_contact.cpp: sinew.cont
 void bind_contact_solvers(pybind11::module_& m);  // python/bind_contact_solvers.cpp: sinew.contact (softness, LCP solvers)
 void bind_report(pybind11::module_& m);  // python/bind_report.cpp: sinew.report
 void bind_sim(pybind11::module_& m);  // python/bind_sim.cpp: sinew.sim
+void bind_wbc(pybind11::module_& m);  // python/bind_wbc.cpp: sinew.wbc
 
 int frame_index(const Model& m, const FrameArg& f) {
   if (const auto* s = std::get_if<std::string>(&f)) return m.frame_id(*s);
@@ -66,6 +67,7 @@ PYBIND11_MODULE(sinew, m) {
   sinew::python::bind_contact_solvers(m);
   sinew::python::bind_report(m);
   sinew::python::bind_sim(m);
+  sinew::python::bind_wbc(m);
   m.def("_buffer_address", [](sinew::python::VecIn x) { return reinterpret_cast<std::uintptr_t>(x.data()); },
         py::arg("x"),
         "Address of the memory a binding reads a vector argument from: the array's own buffer when it is "

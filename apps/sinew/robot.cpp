@@ -58,7 +58,9 @@ int run(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message (or the help, code 0); every usage error exits 2, whatever
+    // CLI11's own code for its kind (105 for a value out of range, 109 for an extra argument)
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const std::exception& e) {
     std::cerr << "sinew: error: " << e.what() << "\n";
     return 1;

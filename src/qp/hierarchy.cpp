@@ -1,11 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Cascade of QPs for strict priorities (equations in include/sinew/qp/hierarchy.hpp).
 // Variables of level k: [x (n); v (m_in(k))]. Rows of its QP, in order:
-//   equalities:    hard A;  A_j (j < k) at b_j + e_j*
-//   inequalities:  hard C;  C_j (j < k) within [l_j, u_j] + v_j*;  [C_k  -I] within [l_k, u_k]
+//   equalities:    hard A
+//   inequalities:  hard C;  per level j < k: A_j within b_j + e_j* +- pin_tolerance (1 + |b_j + e_j*|),
+//                  C_j within [l_j, u_j] + v_j*;  then [C_k  -I] within [l_k, u_k]
+// The higher levels' equality rows are pinned to a band of relative width pin_tolerance rather than
+// exactly: with many pinned rows (a posture level under a CoM and a hand level, with the hard
+// dynamics) they are dependent, each off by the round-off of the level that set it, and exact
+// pins would make the set inconsistent for the solver.
 #include "sinew/qp/hierarchy.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sinew/error.hpp"
 
@@ -14,20 +20,19 @@ namespace sinew::qp {
 Hierarchy::Hierarchy(int n, int hard_eq, int hard_in, const std::vector<LevelSize>& sizes)
     : hard(n, hard_eq, hard_in), x(Vector::Zero(n)), n_(n) {
   if (n <= 0 || hard_eq < 0 || hard_in < 0) throw ArgumentError("Hierarchy: sizes must be positive");
-  int eq = hard_eq, in = hard_in;
+  int in = hard_in;  // rows of the higher levels, pinned as inequalities
   for (const LevelSize& s : sizes) {
     if (s.m_eq < 0 || s.m_in < 0) throw ArgumentError("Hierarchy: a level has a negative size");
     levels.push_back({Matrix::Zero(s.m_eq, n), Vector::Zero(s.m_eq), Matrix::Zero(s.m_in, n),
                       Vector::Constant(s.m_in, -kInf), Vector::Constant(s.m_in, kInf)});
     const int nv = n + s.m_in;
-    qp_.emplace_back(nv, eq, in + s.m_in);
-    solvers_.emplace_back(nv, eq, in + s.m_in);
-    results.emplace_back(nv, eq, in + s.m_in);
+    qp_.emplace_back(nv, hard_eq, in + s.m_in);
+    solvers_.emplace_back(nv, hard_eq, in + s.m_in);
+    results.emplace_back(nv, hard_eq, in + s.m_in);
     residual.push_back(Vector::Zero(s.m_eq));
     slack.push_back(Vector::Zero(s.m_in));
     level_objective.push_back(0);
-    eq += s.m_eq;
-    in += s.m_in;
+    in += s.m_eq + s.m_in;
   }
 }
 
@@ -43,26 +48,31 @@ SolveStatus Hierarchy::solve() noexcept {
     const int mk = static_cast<int>(L.l.size());
     p.H.setZero();
     p.H.topLeftCorner(n, n).noalias() = L.A.transpose() * L.A;
+    if (level_damping > 0.0) p.H.topLeftCorner(n, n).diagonal().array() += level_damping * std::max(1.0, p.H.diagonal().head(n).maxCoeff());
     p.H.bottomRightCorner(mk, mk).setIdentity();
     p.g.setZero();
     p.g.head(n).noalias() = -L.A.transpose() * L.b;
     p.A.setZero();
     p.C.setZero();
-    p.A.topLeftCorner(me0, n) = hard.A;
+    p.A.leftCols(n) = hard.A;
     p.b.head(me0) = hard.b;
     p.C.topLeftCorner(mi0, n) = hard.C;
     p.l.head(mi0) = hard.l;
     p.u.head(mi0) = hard.u;
-    int eq = me0, in = mi0;
+    int in = mi0;
     for (std::size_t j = 0; j < k; ++j) {
       const Level& H = levels[j];
       const int me = static_cast<int>(H.b.size()), mi = static_cast<int>(H.l.size());
-      p.A.block(eq, 0, me, n) = H.A;
-      p.b.segment(eq, me) = H.b + residual[j];
+      p.C.block(in, 0, me, n) = H.A;
+      for (int i = 0; i < me; ++i) {  // A_j x = b_j + e_j*, within pin_tolerance
+        const double t = H.b[i] + residual[j][i], w = pin_tolerance * (1.0 + std::abs(t));
+        p.l[in + i] = t - w, p.u[in + i] = t + w;
+      }
+      in += me;
       p.C.block(in, 0, mi, n) = H.C;
       p.l.segment(in, mi) = H.l + slack[j];
       p.u.segment(in, mi) = H.u + slack[j];
-      eq += me, in += mi;
+      in += mi;
     }
     p.C.block(in, 0, mk, n) = L.C;
     p.C.block(in, n, mk, mk).diagonal().setConstant(-1);
@@ -77,10 +87,21 @@ SolveStatus Hierarchy::solve() noexcept {
     const SolveStatus s = solvers_[k].solve(p, r);
     if (s != SolveStatus::Solved) return s;
     x = r.x.head(n);
-    residual[k].noalias() = L.A * x;
-    residual[k] -= L.b;
-    slack[k] = r.x.tail(mk);
-    level_objective[k] = 0.5 * (residual[k].squaredNorm() + slack[k].squaredNorm());
+    // Every level so far gets its residual and slack at this x: the levels are solved to
+    // tolerances, so the optimal residuals of earlier levels hold at x only to ~1e-9, and pinning
+    // them as they were would give the next level an inconsistent set of equalities (many
+    // dependent rows, each off by round-off) that the solver may call infeasible.
+    for (std::size_t j = 0; j <= k; ++j) {
+      const Level& P = levels[j];
+      residual[j].noalias() = P.A * x;
+      residual[j] -= P.b;
+      slack[j].noalias() = P.C * x;
+      for (Eigen::Index i = 0; i < slack[j].size(); ++i) {
+        const double c = slack[j][i];
+        slack[j][i] = c - std::clamp(c, P.l[i], P.u[i]);
+      }
+      level_objective[j] = 0.5 * (residual[j].squaredNorm() + slack[j].squaredNorm());
+    }
   }
   return SolveStatus::Solved;
 }

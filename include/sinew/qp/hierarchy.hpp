@@ -39,6 +39,14 @@ class Hierarchy {
   Problem hard;               ///< H and g unused; fill A, b, C, l, u, x_min, x_max
   std::vector<Level> levels;  ///< highest priority first; fill the values
   Settings settings;          ///< for every level's solve
+  /// Relative width of the band a higher level's equality rows are held in at the lower levels
+  /// (src/qp/hierarchy.cpp): a lower level changes a higher one's residual by at most this.
+  double pin_tolerance = 1e-10;
+  /// Each level's QP gets level_damping * max(1, max_i H_ii) on its diagonal (0: none): a strictly
+  /// convex level is solved by one Cholesky factor and warm-starts on it, where a semidefinite one
+  /// needs proximal passes. It perturbs that level's own optimum by the damping (damped least
+  /// squares), never a higher level's, which the pins hold.
+  double level_damping = 0.0;
 
   /// Solves the levels in order; stops at the first level that does not solve (its status).
   SolveStatus solve() noexcept;

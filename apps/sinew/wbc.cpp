@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `sinew wbc SCENARIO [--robot R] [--solver weighted|hierarchy] [--duration S] [--push-force N]
+//  [--push-duration S] [--push-direction X,Y] [--com-offset X,Y,Z] [--json] [--out DIR]`: a humanoid
+// under whole-body control in the simulator (tools/wbc_scenarios.hpp). Prints the verdict and
+// the measures; exit code 0 when the scenario passed, 3 when it ran and failed.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "cli.hpp"
+#include "sinew/error.hpp"
+#include "sinew/model/resources.hpp"
+#include "tools/wbc_scenarios.hpp"
+
+namespace sinew::cli {
+namespace {
+
+struct WbcArgs {
+  std::string scenario, robot = "talos_reduced", solver = "weighted", out;
+  double duration = -1.0, push_force = 150.0, push_duration = 0.1;
+  std::vector<double> push_direction{0.0, 1.0}, com_offset{0.0, 0.1, 0.0};
+  bool json = false, quiet = false;
+};
+
+int run(const WbcArgs& a) {
+  tools::WbcScenarioConfig c;
+  c.scenario = a.scenario;
+  c.urdf = resolve_robot(a.robot);
+  const std::filesystem::path srdf = std::filesystem::path(c.urdf).replace_extension(".srdf");
+  if (std::filesystem::exists(srdf)) c.srdf = srdf.string();
+  if (a.solver == "weighted") c.formulation = wbc::Formulation::Weighted;
+  else if (a.solver == "hierarchy") c.formulation = wbc::Formulation::Hierarchy;
+  else throw ArgumentError("--solver must be weighted or hierarchy, not '" + a.solver + "'");
+  if (a.scenario == "reach" && a.solver == "weighted") c.formulation = wbc::Formulation::Hierarchy;  // strict levels
+  c.duration = a.duration;
+  c.push_force = a.push_force, c.push_duration = a.push_duration;
+  c.push_direction = Vector3(a.push_direction[0], a.push_direction[1], 0.0);
+  c.com_offset = Vector3(a.com_offset[0], a.com_offset[1], a.com_offset[2]);
+  const bool bar = !a.quiet && !a.json && isatty(STDERR_FILENO);
+  const tools::WbcScenarioResult r = tools::run_wbc_scenario(c, [&](double f) {
+    if (!bar) return;
+    const int n = static_cast<int>(f * 40);
+    std::fprintf(stderr, "\r  [%.*s%*s] %3.0f %%", n, "########################################", 40 - n, "", 100 * f);
+    if (f >= 1.0) std::fprintf(stderr, "\r%60s\r", "");
+  });
+  std::vector<std::string> outputs;
+  if (!a.out.empty()) outputs = tools::write_wbc_outputs(c, r, a.out);
+  if (a.json) {
+    std::cout << nlohmann::json{{"scenario", a.scenario},
+                                {"robot", a.robot},
+                                {"solver", wbc::to_string(c.formulation)},
+                                {"success", r.success},
+                                {"fell", r.fell},
+                                {"ticks", r.ticks},
+                                {"qp_failures", r.qp_failures},
+                                {"fallbacks", r.fallbacks},
+                                {"max_foot_slip", r.max_foot_slip},
+                                {"com_error_final", r.com_error_final},
+                                {"zmp_margin_min", r.zmp_margin_min},
+                                {"max_dtau", r.max_dtau},
+                                {"tick_us_p50", r.tick_us_p50},
+                                {"tick_us_p99", r.tick_us_p99},
+                                {"levels", r.levels},
+                                {"level_residual", r.level_residual},
+                                {"level_residual_max", r.level_residual_max},
+                                {"hand_error_final", r.hand_error_final},
+                                {"message", r.message},
+                                {"outputs", outputs}}
+                     .dump(2)
+              << "\n";
+  } else if (!a.quiet) {
+    std::printf("sinew wbc %s on %s (%s)\n", a.scenario.c_str(), a.robot.c_str(), wbc::to_string(c.formulation));
+    std::printf("  %s: %s\n", r.success ? "SUCCESS" : "FAILURE", r.message.c_str());
+    std::printf("  ticks             %ld (%ld without an optimal QP, %ld fallbacks)\n", r.ticks, r.qp_failures, r.fallbacks);
+    std::printf("  foot slip         %.4f mm\n", 1e3 * r.max_foot_slip);
+    std::printf("  CoM error         final %.3f mm, largest %.3f mm\n", 1e3 * r.com_error_final, 1e3 * r.com_error_max);
+    std::printf("  ZMP margin        smallest %.1f mm\n", 1e3 * r.zmp_margin_min);
+    std::printf("  torque step       largest %.2f Nm\n", r.max_dtau);
+    std::printf("  tick              median %.1f us, p99 %.1f us (model %.1f, build %.1f, solve %.1f)\n", r.tick_us_p50,
+                r.tick_us_p99, r.us_model_p50, r.us_build_p50, r.us_solve_p50);
+    for (const std::string& o : outputs) std::printf("  wrote %s\n", o.c_str());
+  }
+  return r.success ? 0 : 3;
+}
+
+}  // namespace
+
+void setup_wbc(CLI::App& app) {
+  auto a = std::make_shared<WbcArgs>();
+  CLI::App* cmd = app.add_subcommand("wbc", "a humanoid under whole-body control in the simulator (report and 3-D replay)");
+  cmd->add_option("scenario", a->scenario, "stand, com-shift, lift-foot, push or reach")
+      ->required()
+      ->check(CLI::IsMember({"stand", "com-shift", "lift-foot", "push", "reach"}));
+  cmd->add_option("--robot", a->robot, "bundled robot or URDF path (an SRDF beside it gives the start posture)")
+      ->capture_default_str();
+  cmd->add_option("--solver", a->solver, "weighted or hierarchy")->check(CLI::IsMember({"weighted", "hierarchy"}))->capture_default_str();
+  cmd->add_option("--duration", a->duration, "simulated time (s); default: the scenario's")->check(CLI::PositiveNumber);
+  cmd->add_option("--push-force", a->push_force, "push: force on the base (N)")->check(CLI::Range(0.0, 1e4))->capture_default_str();
+  cmd->add_option("--push-duration", a->push_duration, "push: duration (s)")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  cmd->add_option("--push-direction", a->push_direction, "push: direction x,y (world)")->delimiter(',')->expected(2);
+  cmd->add_option("--com-offset", a->com_offset, "com-shift: CoM displacement x,y,z (m)")->delimiter(',')->expected(3);
+  cmd->add_option("--out", a->out, "directory for report.html and replay.html");
+  cmd->add_flag("--json", a->json, "the summary as JSON");
+  cmd->add_flag("--quiet", a->quiet, "print nothing (the exit code tells success)");
+  cmd->callback([a] {
+    const int code = run(*a);
+    if (code != 0) {
+      std::cout.flush();
+      std::exit(code);
+    }
+  });
+}
+
+}  // namespace sinew::cli

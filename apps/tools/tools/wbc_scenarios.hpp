@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The scenarios of `sinew wbc`: a humanoid under whole-body control (wbc::Controller) in sinew's
+// simulator with its contact physics, at 1 kHz. The controller never sees the simulator: the
+// runner passes (q, v) in and the actuated torques out.
+//
+// Scene: the robot's URDF with a free-flyer base; its collision geometry replaced by one thin box
+// per foot under the sole frame (the rectangle the controller's contact wrench cone assumes), on a
+// ground plane with friction 1.0 (the controller assumes `mu`, 0.3 by default). Start: the SRDF's
+// posture (half_sitting for TALOS), both soles on the ground, at rest.
+// Controller: two Surface contacts at the soles (mu, f_min = 5 N), CoM task (kp, kd = 2 sqrt kp),
+// posture task to the start posture (kp, weight 1e-2), contact-force regularisation 1e-5.
+//   stand      10 s of quiet standing
+//   com-shift  the CoM reference moves by com_offset (default +0.1 m in y) in 1 s (minimum jerk)
+//   lift-foot  CoM over the left sole (1.5 s), release the right sole over 1 s, lift it 5 cm
+//              (1 s), hold 5 s, put it down (1 s), contact again with its load coming back over 1 s,
+//              CoM back to the middle (1.5 s)
+//   push       a force push_force along push_direction on the base for push_duration at t = 1 s,
+//              then 3 s to come back to rest
+//   reach      three strict levels: CoM > right-hand position > posture; the hand reference is
+//              reach_offset from its start (default 1.5 m forward: out of reach)
+// Verdicts (exit 3 in the command when false) are in docs/wbc.md.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sinew/wbc/controller.hpp"
+
+namespace sinew::tools {
+
+struct WbcScenarioConfig {
+  std::string scenario = "stand";
+  std::string urdf;                 ///< the robot's URDF
+  std::string srdf;                 ///< SRDF with the start posture (empty: neutral configuration)
+  std::string posture = "half_sitting";
+  std::string left_foot = "left_sole_link", right_foot = "right_sole_link";
+  std::string hand = "arm_right_7_link";
+  double sole_half_x = 0.1, sole_half_y = 0.065;  ///< m
+  wbc::Formulation formulation = wbc::Formulation::Weighted;
+  double duration = -1.0;           ///< s; < 0: the scenario's own
+  double push_force = 150.0;        ///< N
+  double push_duration = 0.1;       ///< s
+  Vector3 push_direction = Vector3::UnitY();
+  Vector3 com_offset = Vector3(0.0, 0.1, 0.0);
+  Vector3 reach_offset = Vector3(1.5, 0.0, 0.0);
+  double mu = 0.3, f_min = 5.0;
+  double com_kp = 30.0, posture_kp = 30.0, posture_weight = 1e-2, force_weight = 1e-5;
+  /// Weight of the CoM task (Weighted). At 1 against the posture's 1e-2 the weighted optimum of a
+  /// 10 cm CoM shift keeps a 6 mm steady-state offset (TSID shows 5.99 mm on the same problem);
+  /// at 10 the posture is the regulariser it is meant to be (docs/wbc.md).
+  double com_weight = 10.0;
+  double contact_kp = 100.0;        ///< the soles' acceleration constraint: kp, kd = 2 sqrt(kp)
+  double dt = 1e-3;
+  /// The controller's soles are this much smaller on each side than the simulated ones: a centre
+  /// of pressure planned on the very edge of a soft-contact sole tips it.
+  double cop_margin = 0.01;
+  bool record = true;               ///< keep the time series (report, replay)
+};
+
+struct WbcSample {
+  double t = 0;
+  Vector3 com = Vector3::Zero(), com_ref = Vector3::Zero(), zmp = Vector3::Zero();
+  bool zmp_valid = false;
+  double zmp_margin = 0;
+  std::vector<double> tau, fz;       ///< actuated torques; normal force per foot (controller)
+  std::vector<Vector3> force;        ///< per foot: the controller's contact force, world frame
+  double tick_us = 0;
+  std::string status;
+};
+
+struct WbcScenarioResult {
+  bool success = false, fell = false;
+  long ticks = 0, qp_failures = 0, fallbacks = 0;
+  double max_foot_slip = 0, com_error_final = 0, com_error_max = 0, zmp_margin_min = 0, max_dtau = 0, max_dtau_time = 0;
+  double tick_us_p50 = 0, tick_us_p99 = 0, us_model_p50 = 0, us_build_p50 = 0, us_solve_p50 = 0;
+  int levels = 1;
+  std::vector<double> level_residual;  ///< final level objectives (Hierarchy), the cost (Weighted)
+  std::vector<double> level_residual_max;  ///< the largest of each over the run
+  double hand_error_final = 0;         ///< reach: distance of the hand to its target at the end (m)
+  double foot_lift_height = 0;         ///< lift-foot: highest right-sole height reached (m)
+  bool release_monotonic = true;       ///< lift-foot: the leaving sole's normal force never rose
+  std::string message;
+  std::vector<WbcSample> samples;      ///< every 10 ms when recording
+  std::vector<VectorX> q;              ///< every 10 ms when recording (replay)
+  std::vector<std::string> joint_names;
+};
+
+/// Runs a scenario; progress(fraction) is called about 100 times. Throws ArgumentError for an
+/// unknown scenario, frame or posture.
+WbcScenarioResult run_wbc_scenario(const WbcScenarioConfig& c, const std::function<void(double)>& progress = {});
+
+/// report.html (CoM, ZMP and support polygon, forces, torques, tick time) and replay.html in dir.
+std::vector<std::string> write_wbc_outputs(const WbcScenarioConfig& c, const WbcScenarioResult& r, const std::string& dir);
+
+}  // namespace sinew::tools

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Whole-body-control tick time (model update + build + solve) on the problems of TSID's
+// side-by-side harness: TALOS (reduced, free flyer) from half_sitting on two 6-D sole contacts
+// (mu 0.3, f_min 5 N, f_max 1000 N), CoM task kp 30 moving +0.1 m in y over 1 s (min-jerk),
+// posture kp 30 weight 1e-2, force regularisation 1e-5, 3000 ticks of 1 ms integrated with the
+// controller's own accelerations (no contact simulator), as TSID's demo does: weighted, and the
+// 3-level hierarchy (CoM > right hand > posture). Then Go2 on four point contacts (pyramid 4,
+// mu 0.5) with a CoM task and posture. Prints median, p99 and max of the tick and of its stages.
+//   bench_wbc [--ticks N] [--models DIR]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "sinew/kinematics/center_of_mass.hpp"
+#include "sinew/kinematics/forward.hpp"
+#include "sinew/model/configuration.hpp"
+#include "sinew/model/srdf.hpp"
+#include "sinew/model/urdf.hpp"
+#include "sinew/wbc/controller.hpp"
+
+using namespace sinew;
+
+namespace {
+
+struct Stats {
+  std::vector<double> tick, model, build, solve;
+  int failures = 0;
+  double com_error = 0;
+};
+
+double pct(std::vector<double> x, double p) {
+  std::sort(x.begin(), x.end());
+  const std::size_t k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(x.size()))) - 1;
+  return x[std::min(k, x.size() - 1)];
+}
+
+void print(const char* name, const Stats& s) {
+  std::printf("%-34s tick median %7.1f  p99 %7.1f  max %7.1f us | model %5.1f build %5.1f solve %6.1f | failures %d, CoM error %.2f mm\n",
+              name, pct(s.tick, 0.5), pct(s.tick, 0.99), pct(s.tick, 1.0), pct(s.model, 0.5), pct(s.build, 0.5),
+              pct(s.solve, 0.5), s.failures, 1e3 * s.com_error);
+}
+
+void min_jerk(double t, double T, double& s, double& ds, double& dds) {
+  const double u = std::clamp(t / T, 0.0, 1.0);
+  s = u * u * u * (10 - 15 * u + 6 * u * u);
+  ds = t < T ? 30 * u * u * (1 - 2 * u + u * u) / T : 0.0;
+  dds = t < T ? 60 * u * (1 - 3 * u + 2 * u * u) / (T * T) : 0.0;
+}
+
+Stats run(const Model& model, VectorX q, wbc::Controller& c, int com_task, int ticks) {
+  Stats s;
+  VectorX v = VectorX::Zero(model.nv), dq(model.nv), qn(model.nq);
+  Data d(model);
+  const Vector3 c0 = center_of_mass(model, d, q), off(0.0, 0.1, 0.0);
+  const double dt = 1e-3;
+  for (int k = 0; k < ticks; ++k) {
+    double a, b, e;
+    min_jerk(k * dt, 1.0, a, b, e);
+    wbc::Task& t = c.task(com_task);
+    t.com_ref = c0 + a * off, t.velocity_ref.head<3>() = b * off, t.acceleration_ref.head<3>() = e * off;
+    const auto t0 = std::chrono::steady_clock::now();
+    const wbc::Status st = c.compute(q, v);
+    s.tick.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    s.model.push_back(c.diagnostics().us_model), s.build.push_back(c.diagnostics().us_build);
+    s.solve.push_back(c.diagnostics().us_solve);
+    if (st != wbc::Status::Optimal) ++s.failures;
+    dq = dt * (v + 0.5 * dt * c.qdd());
+    v += dt * c.qdd();
+    integrate(model, q, dq, qn);
+    q = qn;
+  }
+  s.com_error = (center_of_mass(model, d, q) - (c0 + off)).norm();
+  return s;
+}
+
+Stats talos(const std::string& dir, wbc::Formulation f, int ticks) {
+  UrdfOptions uo;
+  uo.free_flyer = true;
+  static const Model model = load_urdf(dir + "/talos_reduced.urdf", uo);
+  VectorX q = srdf_configuration(model, dir + "/talos_reduced.srdf", "half_sitting");
+  Data d(model);
+  forward_kinematics(model, d, q);
+  q[2] -= update_frame_placement(model, d, model.frame_id("left_sole_link")).translation.z();
+  wbc::Options o;
+  o.formulation = f;
+  wbc::Controller c(model, o);
+  for (const char* foot : {"left_sole_link", "right_sole_link"}) {
+    wbc::Contact ct = wbc::surface_contact(model, foot, 0.105, 0.069, 0.3, 5.0, 1000.0);
+    ct.kp = 100.0, ct.kd = 20.0;
+    c.activate_contact(c.add_contact(ct), q);
+  }
+  const int com = c.add_task(wbc::com_task(30.0, 2 * std::sqrt(30.0), 1.0, 0));
+  if (f == wbc::Formulation::Hierarchy) {
+    wbc::Task h = wbc::frame_task(model, "arm_right_7_link", 30.0, 2 * std::sqrt(30.0), 1.0, 1);
+    h.mask << 1, 1, 1, 0, 0, 0;
+    forward_kinematics(model, d, q);
+    h.pose_ref = update_frame_placement(model, d, h.frame);
+    c.add_task(h);
+  }
+  wbc::Task p = wbc::posture_task(model, 30.0, 2 * std::sqrt(30.0), 1e-2, f == wbc::Formulation::Hierarchy ? 2 : 0);
+  p.q_ref = q;
+  c.add_task(p);
+  return run(model, q, c, com, ticks);
+}
+
+Stats go2(const std::string& dir, int ticks) {
+  UrdfOptions uo;
+  uo.free_flyer = true;
+  static const Model model = load_urdf(dir + "/go2.urdf", uo);
+  VectorX q = srdf_configuration(model, dir + "/go2.srdf", "standing");
+  Data d(model);
+  forward_kinematics(model, d, q);
+  q[2] -= update_frame_placement(model, d, model.frame_id("FL_foot")).translation.z() - 0.022;
+  wbc::Controller c(model);
+  for (const char* foot : {"FL_foot", "FR_foot", "RL_foot", "RR_foot"})
+    c.activate_contact(c.add_contact(wbc::point_contact(model, foot, 0.5, 4, 2.0, 500.0)), q);
+  const int com = c.add_task(wbc::com_task(30.0, 2 * std::sqrt(30.0), 1.0, 0));
+  wbc::Task p = wbc::posture_task(model, 30.0, 2 * std::sqrt(30.0), 1e-2, 0);
+  p.q_ref = q;
+  c.add_task(p);
+  return run(model, q, c, com, ticks);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int ticks = 3000;
+  std::string dir = SINEW_MODELS_DIR;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--ticks") && i + 1 < argc) ticks = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--models") && i + 1 < argc) dir = argv[++i];
+    else {
+      std::fprintf(stderr, "usage: bench_wbc [--ticks N] [--models DIR]\n");
+      return 2;
+    }
+  }
+  if (ticks < 10) {
+    std::fprintf(stderr, "bench_wbc: --ticks must be >= 10\n");
+    return 2;
+  }
+  print("talos, 2 x 6-D, weighted", talos(dir, wbc::Formulation::Weighted, ticks));
+  print("talos, 2 x 6-D, 3-level hierarchy", talos(dir, wbc::Formulation::Hierarchy, ticks));
+  print("go2, 4 point contacts, weighted", go2(dir, ticks));
+  return 0;
+}
