@@ -6,6 +6,7 @@
 #   scripts/bench.sh                 both tables (--table protocol, about a minute)
 #   scripts/bench.sh kin [args]      only bench_kinematics, with its args (e.g. --models=panda7)
 #   scripts/bench.sh dyn [args]      only bench_dynamics
+#   scripts/bench.sh wbc             the whole-body-control tick (bench_wbc), three runs on CPU 1
 #   scripts/bench.sh compare REV     this tree against the commit REV, built the same way, the two
 #                                    run alternately in one session (bench/compare.py)
 set -euo pipefail
@@ -31,6 +32,9 @@ case "$which" in
   dyn) shift
        cmake --build build-bench -j2 --target bench_dynamics
        { header bench_dynamics; build-bench/bench/bench_dynamics "${@:---table}"; } | tee "bench/results/$tag-dynamics.txt" ;;
+  wbc) cmake --build build-bench -j2 --target bench_wbc
+       { header bench_wbc; for r in 1 2 3; do echo "## run $r, load: $(cut -d' ' -f1-3 /proc/loadavg)"
+           taskset -c 1 build-bench/bench/bench_wbc; done; } | tee "bench/results/$tag-wbc.txt" ;;
   compare)
     rev=${2:?usage: scripts/bench.sh compare REV}
     sha=$(git rev-parse --short "$rev")
