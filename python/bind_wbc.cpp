@@ -133,6 +133,13 @@ void bind_wbc(py::module_& m) {
       .def_readwrite("push_direction", &tools::WbcScenarioConfig::push_direction)
       .def_readwrite("com_offset", &tools::WbcScenarioConfig::com_offset)
       .def_readwrite("reach_offset", &tools::WbcScenarioConfig::reach_offset);
+  w.def("push_sweep", [](const tools::WbcScenarioConfig& c, int directions, double max_force, double resolution) {
+        const tools::PushSweepResult s = tools::push_sweep(c, directions, max_force, resolution);
+        py::dict d;
+        d["direction"] = s.direction, d["largest_force"] = s.largest_force;
+        return d;
+      }, py::arg("config"), py::arg("directions") = 8, py::arg("max_force") = 2000.0, py::arg("resolution") = 10.0,
+      "largest push survived in each direction (bisection over push scenarios)");
   w.def("run_scenario", [](const tools::WbcScenarioConfig& c, const std::string& out) {
         const tools::WbcScenarioResult r = tools::run_wbc_scenario(c);
         py::dict d = scenario_dict(r);

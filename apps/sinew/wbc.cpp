@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `sinew wbc SCENARIO [--robot R] [--solver weighted|hierarchy] [--duration S] [--push-force N]
-//  [--push-duration S] [--push-direction X,Y] [--com-offset X,Y,Z] [--json] [--out DIR]`: a humanoid
+//  [--push-duration S] [--push-direction X,Y] [--com-offset X,Y,Z] [--sweep] [--json] [--out DIR]`: a humanoid
 // under whole-body control in the simulator (tools/wbc_scenarios.hpp). Prints the verdict and
 // the measures; exit code 0 when the scenario passed, 3 when it ran and failed.
 #include <unistd.h>
@@ -22,8 +22,33 @@ struct WbcArgs {
   std::string scenario, robot = "talos_reduced", solver = "weighted", out;
   double duration = -1.0, push_force = 150.0, push_duration = 0.1;
   std::vector<double> push_direction{0.0, 1.0}, com_offset{0.0, 0.1, 0.0};
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, sweep = false;
 };
+
+int run_sweep(const WbcArgs& a, const tools::WbcScenarioConfig& c) {
+  const bool bar = !a.quiet && !a.json && isatty(STDERR_FILENO);
+  const tools::PushSweepResult s = tools::push_sweep(c, 8, 2000.0, 10.0, [&](double f) {
+    if (!bar) return;
+    const int n = static_cast<int>(f * 40);
+    std::fprintf(stderr, "\r  [%.*s%*s] %3.0f %%", n, "########################################", 40 - n, "", 100 * f);
+    if (f >= 1.0) std::fprintf(stderr, "\r%60s\r", "");
+  });
+  if (a.json) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (std::size_t i = 0; i < s.direction.size(); ++i)
+      rows.push_back({{"direction", {s.direction[i].x(), s.direction[i].y()}}, {"largest_force", s.largest_force[i]}});
+    std::cout << nlohmann::json{{"scenario", "push"}, {"robot", a.robot}, {"solver", wbc::to_string(c.formulation)},
+                                {"push_duration", c.push_duration}, {"sweep", rows}}
+                     .dump(2)
+              << "\n";
+  } else if (!a.quiet) {
+    std::printf("sinew wbc push --sweep on %s (%s): largest push survived for %.2f s, within 10 N\n", a.robot.c_str(),
+                wbc::to_string(c.formulation), c.push_duration);
+    for (std::size_t i = 0; i < s.direction.size(); ++i)
+      std::printf("  direction (%+.3f, %+.3f)   %6.0f N\n", s.direction[i].x(), s.direction[i].y(), s.largest_force[i]);
+  }
+  return 0;
+}
 
 int run(const WbcArgs& a) {
   tools::WbcScenarioConfig c;
@@ -39,6 +64,10 @@ int run(const WbcArgs& a) {
   c.push_force = a.push_force, c.push_duration = a.push_duration;
   c.push_direction = Vector3(a.push_direction[0], a.push_direction[1], 0.0);
   c.com_offset = Vector3(a.com_offset[0], a.com_offset[1], a.com_offset[2]);
+  if (a.sweep) {
+    if (a.scenario != "push") throw ArgumentError("--sweep is for the push scenario, not '" + a.scenario + "'");
+    return run_sweep(a, c);
+  }
   const bool bar = !a.quiet && !a.json && isatty(STDERR_FILENO);
   const tools::WbcScenarioResult r = tools::run_wbc_scenario(c, [&](double f) {
     if (!bar) return;
@@ -103,6 +132,7 @@ void setup_wbc(CLI::App& app) {
   cmd->add_option("--push-direction", a->push_direction, "push: direction x,y (world)")->delimiter(',')->expected(2);
   cmd->add_option("--com-offset", a->com_offset, "com-shift: CoM displacement x,y,z (m)")->delimiter(',')->expected(3);
   cmd->add_option("--out", a->out, "directory for report.html and replay.html");
+  cmd->add_flag("--sweep", a->sweep, "push: the largest push survived in each of 8 directions (bisection)");
   cmd->add_flag("--json", a->json, "the summary as JSON");
   cmd->add_flag("--quiet", a->quiet, "print nothing (the exit code tells success)");
   cmd->callback([a] {

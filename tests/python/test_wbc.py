@@ -72,3 +72,10 @@ def test_scenario_from_python(tmp_path):
     assert r["success"], r["message"]
     assert len(r["t"]) == len(r["com"]) > 100
     assert (tmp_path / "report.html").exists()
+
+
+def test_push_sweep_from_python():
+    cfg = sinew.wbc.ScenarioConfig()
+    cfg.urdf, cfg.srdf = URDF, os.path.join(MODELS, "talos_reduced.srdf")
+    r = sinew.wbc.push_sweep(cfg, directions=1, max_force=400.0, resolution=100.0)
+    assert len(r["direction"]) == 1 and r["largest_force"][0] >= 100.0

@@ -66,6 +66,19 @@ TEST(WbcScenario, TakesPushes) {
   }
 }
 
+TEST(WbcScenario, PushSweepFindsASurvivedForcePerDirection) {
+  const PushSweepResult s = push_sweep(talos("push"), 2, 1000.0, 100.0);
+  ASSERT_EQ(s.direction.size(), 2u);
+  EXPECT_NEAR(s.direction[1].x(), -1.0, 1e-12);  // 0 and 180 degrees
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_GE(s.largest_force[i], 100.0) << i;  // 150 N passes (TakesPushes), so the bisection's 125 N probe must
+    WbcScenarioConfig c = talos("push");
+    c.push_direction = s.direction[i], c.push_force = s.largest_force[i];
+    EXPECT_TRUE(run_wbc_scenario(c).success) << i;
+  }
+  EXPECT_THROW(push_sweep(talos("push"), 0), ArgumentError);
+}
+
 TEST(WbcScenario, AFallIsReported) {
   WbcScenarioConfig c = talos("push");
   c.push_force = 3000, c.push_duration = 0.3;

@@ -374,4 +374,28 @@ WbcScenarioResult run_wbc_scenario(const WbcScenarioConfig& c, const std::functi
   return r;
 }
 
+PushSweepResult push_sweep(const WbcScenarioConfig& c, int directions, double max_force, double resolution,
+                           const std::function<void(double)>& progress) {
+  if (directions < 1 || directions > 360) throw ArgumentError("push sweep: directions must be in [1, 360], not " + std::to_string(directions));
+  if (!(max_force > 0.0) || !(resolution > 0.0) || !std::isfinite(max_force))
+    throw ArgumentError("push sweep: the largest force and the resolution must be finite and > 0");
+  WbcScenarioConfig p = c;
+  p.scenario = "push", p.record = false;
+  const int probes = static_cast<int>(std::ceil(std::log2(max_force / resolution)));
+  PushSweepResult out;
+  for (int i = 0; i < directions; ++i) {
+    const double a = 2.0 * 3.14159265358979323846 * i / directions;
+    p.push_direction = Vector3(std::cos(a), std::sin(a), 0.0);
+    double lo = 0.0, hi = max_force;  // survives lo; hi not known to
+    for (int k = 0; k < probes; ++k) {
+      p.push_force = 0.5 * (lo + hi);
+      (run_wbc_scenario(p).success ? lo : hi) = p.push_force;
+      if (progress) progress(static_cast<double>(i * probes + k + 1) / (directions * probes));
+    }
+    out.direction.push_back(p.push_direction);
+    out.largest_force.push_back(lo);
+  }
+  return out;
+}
+
 }  // namespace sinew::tools

@@ -89,6 +89,16 @@ struct WbcScenarioResult {
 /// unknown scenario, frame or posture.
 WbcScenarioResult run_wbc_scenario(const WbcScenarioConfig& c, const std::function<void(double)>& progress = {});
 
+/// The largest push (N, for c.push_duration) the robot survives along each of `directions` equally
+/// spaced world directions (0 = +x, counter-clockwise): a bisection over [0, max_force] to within
+/// `resolution` N, each probe a full `push` scenario that must pass. progress(fraction) per probe.
+struct PushSweepResult {
+  std::vector<Vector3> direction;
+  std::vector<double> largest_force;
+};
+PushSweepResult push_sweep(const WbcScenarioConfig& c, int directions = 8, double max_force = 2000.0,
+                           double resolution = 10.0, const std::function<void(double)>& progress = {});
+
 /// report.html (CoM, ZMP and support polygon, forces, torques, tick time) and replay.html in dir.
 std::vector<std::string> write_wbc_outputs(const WbcScenarioConfig& c, const WbcScenarioResult& r, const std::string& dir);
 
