@@ -192,19 +192,21 @@ void Controller::finalize() {
     solver_.emplace(nx_, m_eq_, m_in_);
     solver_->settings = options_.qp;
   } else {
-    // one level per distinct priority, in order, then the regularisation level
+    // one level per distinct priority, in order; the regularisation rows (nx of them) go at the end
+    // of the lowest level, damped least squares as in TSID, which saves a QP per tick
     std::vector<int> priorities;
     for (const Task& t : tasks_) priorities.push_back(t.priority);
     std::sort(priorities.begin(), priorities.end());
     priorities.erase(std::unique(priorities.begin(), priorities.end()), priorities.end());
-    std::vector<qp::LevelSize> sizes(priorities.size() + 1);
+    std::vector<qp::LevelSize> sizes(std::max<std::size_t>(priorities.size(), 1));
     level_of_task_.assign(tasks_.size(), 0);
     for (std::size_t i = 0; i < tasks_.size(); ++i) {
       const int L = static_cast<int>(std::lower_bound(priorities.begin(), priorities.end(), tasks_[i].priority) - priorities.begin());
       level_of_task_[i] = L;
       sizes[static_cast<std::size_t>(L)].m_eq += rows_[i].n;
     }
-    sizes.back().m_eq = nx_;
+    reg_row_ = sizes.back().m_eq;
+    sizes.back().m_eq += nx_;
     level_row_.assign(sizes.size(), 0);
     hierarchy_.emplace(nx_, m_eq_, m_in_, sizes);
     hierarchy_->settings = options_.qp;
@@ -518,14 +520,14 @@ qp::SolveStatus Controller::solve_hierarchy() noexcept {
     }
     level_row_[L] += R.n;
   }
-  qp::Level& reg = Hq.levels.back();
+  qp::Level& last = Hq.levels.back();  // its last nx rows: the regularisation
   const double se = std::sqrt(std::max(options_.regularization, 1e-12));
-  for (int d = 0; d < nv_; ++d) reg.A(d, d) = se;
+  for (int d = 0; d < nv_; ++d) last.A(reg_row_ + d, d) = se;
   for (const ContactState& c : contacts_) {
     const double s = std::sqrt(std::max(c.spec.force_weight, 1e-12));
     const auto S = c.reg.topLeftCorner(c.dim, c.dim);
-    reg.A.block(c.col, c.col, c.dim, c.dim) = s * S;
-    reg.b.segment(c.col, c.dim).noalias() = s * (S * c.force_ref.head(c.dim));
+    last.A.block(reg_row_ + c.col, c.col, c.dim, c.dim) = s * S;
+    last.b.segment(reg_row_ + c.col, c.dim).noalias() = s * (S * c.force_ref.head(c.dim));
   }
   const qp::SolveStatus st = Hq.solve();
   if (st == qp::SolveStatus::Solved) x_ = Hq.x;

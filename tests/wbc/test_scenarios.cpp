@@ -102,7 +102,7 @@ TEST(WbcScenario, ReachingOutOfRangeLeavesTheCentreOfMassAlone) {
   expect_pass(r);
   // the controller meets the CoM level exactly at every tick, whatever the hand asks; in the
   // simulator (soft contacts, the load moving with the arm) the CoM stays within 1 mm
-  ASSERT_EQ(r.level_residual_max.size(), 4u);  // CoM, hand, posture, regularisation
+  ASSERT_EQ(r.level_residual_max.size(), 3u);  // CoM, hand, posture with the regularisation
   EXPECT_LT(r.level_residual_max[0], 1e-12);
   EXPECT_LT(r.com_error_max, 1e-3);
   EXPECT_GT(r.hand_error_final, 0.5);  // the hand cannot get there

@@ -18,8 +18,8 @@
 //   joints:              qdd_min <= qdd_a <= qdd_max, bounds that keep the position and velocity
 //                        limits viable (wbc/joint_bounds.hpp; Del Prete 2018)
 // Solving: Weighted, one QP  min sum_t w_t |A_t x - a_t|^2 + eps |qdd|^2  (qp::Solver, warm-started);
-// Hierarchy, the strict cascade of qp::Hierarchy with one level per task priority, then a
-// regularisation level (warm-started per level).
+// Hierarchy, the strict cascade of qp::Hierarchy with one level per task priority, the
+// regularisation in the lowest (warm-started per level).
 //
 // Failure is a policy, never an exception: when the QP does not solve, the last torques are held
 // for FailurePolicy::hold_ticks ticks, then the controller damps (tau = g_a(q) - D v_a) or stops
@@ -198,6 +198,7 @@ class Controller {
   std::optional<qp::Hierarchy> hierarchy_;
   std::vector<int> level_of_task_;  // Hierarchy: level index of each task
   std::vector<int> level_row_;      // Hierarchy: running row offset while filling
+  int reg_row_ = 0;                 // Hierarchy: first regularisation row of the lowest level
   VectorX x_, qdd_, tau_, tau_last_, qdd_bound_lo_, qdd_bound_hi_, amax_, work_;
   bool have_last_ = false;
   Diagnostics diag_;
