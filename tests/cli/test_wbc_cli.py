@@ -28,7 +28,7 @@ def test_com_shift_with_the_hierarchy_and_another_offset():
     p = run("com-shift", "--solver", "hierarchy", "--com-offset", "0.02,-0.06,0", "--json")
     assert p.returncode == 0, p.stderr + p.stdout
     r = json.loads(p.stdout)
-    assert r["levels"] >= 3 and r["com_error_final"] < 5e-3
+    assert r["levels"] == 2 and r["com_error_final"] < 5e-3  # CoM, then posture with the regularisation
 
 
 def test_a_fall_exits_3():
