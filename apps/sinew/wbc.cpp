@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `sinew wbc SCENARIO [--robot R] [--solver weighted|hierarchy] [--duration S] [--push-force N]
-//  [--push-duration S] [--push-direction X,Y] [--com-offset X,Y,Z] [--sweep] [--json] [--out DIR]`: a humanoid
+//  [--push-duration S] [--push-direction X,Y] [--com-offset X,Y,Z] [--sweep] [--left-foot F] [--right-foot F]
+//  [--hand F] [--sole X,Y] [--posture NAME] [--json] [--out DIR]`: a humanoid
 // under whole-body control in the simulator (tools/wbc_scenarios.hpp). Prints the verdict and
 // the measures; exit code 0 when the scenario passed, 3 when it ran and failed.
 #include <unistd.h>
@@ -19,7 +20,9 @@ namespace sinew::cli {
 namespace {
 
 struct WbcArgs {
-  std::string scenario, robot = "talos_reduced", solver = "weighted", out;
+  std::string scenario, robot = "talos_reduced", solver = "weighted", out, posture = "half_sitting";
+  std::string left_foot = "left_sole_link", right_foot = "right_sole_link", hand = "arm_right_7_link";
+  std::vector<double> sole{0.1, 0.065};
   double duration = -1.0, push_force = 150.0, push_duration = 0.1;
   std::vector<double> push_direction{0.0, 1.0}, com_offset{0.0, 0.1, 0.0};
   bool json = false, quiet = false, sweep = false;
@@ -61,6 +64,10 @@ int run(const WbcArgs& a) {
   else throw ArgumentError("--solver must be weighted or hierarchy, not '" + a.solver + "'");
   if (a.scenario == "reach" && a.solver == "weighted") c.formulation = wbc::Formulation::Hierarchy;  // strict levels
   c.duration = a.duration;
+  c.left_foot = a.left_foot, c.right_foot = a.right_foot, c.hand = a.hand, c.posture = a.posture;
+  if (!(a.sole[0] > c.cop_margin) || !(a.sole[1] > c.cop_margin))
+    throw ArgumentError("--sole: half-sides must be larger than the 0.01 m CoP margin");
+  c.sole_half_x = a.sole[0], c.sole_half_y = a.sole[1];
   c.push_force = a.push_force, c.push_duration = a.push_duration;
   c.push_direction = Vector3(a.push_direction[0], a.push_direction[1], 0.0);
   c.com_offset = Vector3(a.com_offset[0], a.com_offset[1], a.com_offset[2]);
@@ -132,6 +139,12 @@ void setup_wbc(CLI::App& app) {
   cmd->add_option("--push-direction", a->push_direction, "push: direction x,y (world)")->delimiter(',')->expected(2);
   cmd->add_option("--com-offset", a->com_offset, "com-shift: CoM displacement x,y,z (m)")->delimiter(',')->expected(3);
   cmd->add_option("--out", a->out, "directory for report.html and replay.html");
+  cmd->add_option("--left-foot", a->left_foot, "left sole frame (its z the sole normal)")->capture_default_str();
+  cmd->add_option("--right-foot", a->right_foot, "right sole frame")->capture_default_str();
+  cmd->add_option("--hand", a->hand, "reach: the hand frame")->capture_default_str();
+  cmd->add_option("--sole", a->sole, "half-sides X,Y of the soles (m)")->delimiter(',')->expected(2);
+  cmd->add_option("--posture", a->posture, "SRDF group_state of the start posture (with an SRDF beside the URDF)")
+      ->capture_default_str();
   cmd->add_flag("--sweep", a->sweep, "push: the largest push survived in each of 8 directions (bisection)");
   cmd->add_flag("--json", a->json, "the summary as JSON");
   cmd->add_flag("--quiet", a->quiet, "print nothing (the exit code tells success)");

@@ -48,3 +48,10 @@ def test_a_bad_robot_is_one_line_error():
     p = run("stand", "--robot", "no_such_robot")
     assert p.returncode == 1
     assert p.stderr.count("\n") == 1 and "no_such_robot" in p.stderr
+
+
+def test_a_bad_frame_is_one_line_error():
+    p = run("stand", "--left-foot", "no_such_sole", "--duration", "0.1")
+    assert p.returncode == 1
+    assert p.stderr.count("\n") == 1 and "no_such_sole" in p.stderr
+    assert run("stand", "--sole", "0.005,0.05").returncode == 1  # smaller than the CoP margin
