@@ -82,5 +82,5 @@ endif()
 # Whole-body-control tick (bench_wbc.cpp): TALOS on two soles, weighted and 3-level hierarchy, and
 # Go2 on four points; the problem of TSID's side-by-side harness.
 add_executable(bench_wbc bench_wbc.cpp)
-target_link_libraries(bench_wbc PRIVATE sinew_wbc sinew_flags)
+target_link_libraries(bench_wbc PRIVATE sinew_wbc sinew_control sinew_flags)
 target_compile_definitions(bench_wbc PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

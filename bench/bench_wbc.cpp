@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "sinew/control/trajectory.hpp"
 #include "sinew/kinematics/center_of_mass.hpp"
 #include "sinew/kinematics/forward.hpp"
 #include "sinew/model/configuration.hpp"
@@ -44,24 +45,17 @@ void print(const char* name, const Stats& s) {
               pct(s.solve, 0.5), s.failures, 1e3 * s.com_error);
 }
 
-void min_jerk(double t, double T, double& s, double& ds, double& dds) {
-  const double u = std::clamp(t / T, 0.0, 1.0);
-  s = u * u * u * (10 - 15 * u + 6 * u * u);
-  ds = t < T ? 30 * u * u * (1 - 2 * u + u * u) / T : 0.0;
-  dds = t < T ? 60 * u * (1 - 3 * u + 2 * u * u) / (T * T) : 0.0;
-}
-
 Stats run(const Model& model, VectorX q, wbc::Controller& c, int com_task, int ticks) {
   Stats s;
   VectorX v = VectorX::Zero(model.nv), dq(model.nv), qn(model.nq);
   Data d(model);
   const Vector3 c0 = center_of_mass(model, d, q), off(0.0, 0.1, 0.0);
   const double dt = 1e-3;
+  const control::Polynomial shift = control::Polynomial::quintic(0, 0, 0, 1, 0, 0, 1.0);  // minimum jerk, 1 s
   for (int k = 0; k < ticks; ++k) {
-    double a, b, e;
-    min_jerk(k * dt, 1.0, a, b, e);
+    const control::TrajectoryPoint p = shift.sample(k * dt);
     wbc::Task& t = c.task(com_task);
-    t.com_ref = c0 + a * off, t.velocity_ref.head<3>() = b * off, t.acceleration_ref.head<3>() = e * off;
+    t.com_ref = c0 + p.q * off, t.velocity_ref.head<3>() = p.v * off, t.acceleration_ref.head<3>() = p.a * off;
     const auto t0 = std::chrono::steady_clock::now();
     const wbc::Status st = c.compute(q, v);
     s.tick.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
@@ -77,14 +71,25 @@ Stats run(const Model& model, VectorX q, wbc::Controller& c, int com_task, int t
   return s;
 }
 
-Stats talos(const std::string& dir, wbc::Formulation f, int ticks) {
+// A bundled robot with a free flyer.
+Model load(const std::string& dir, const std::string& name) {
   UrdfOptions uo;
   uo.free_flyer = true;
-  static const Model model = load_urdf(dir + "/talos_reduced.urdf", uo);
-  VectorX q = srdf_configuration(model, dir + "/talos_reduced.srdf", "half_sitting");
+  return load_urdf(dir + "/" + name + ".urdf", uo);
+}
+// Its SRDF posture, the base moved so that `foot` is at height z.
+VectorX standing(const Model& model, const std::string& srdf, const char* posture, const char* foot, double z) {
+  VectorX q = srdf_configuration(model, srdf, posture);
   Data d(model);
   forward_kinematics(model, d, q);
-  q[2] -= update_frame_placement(model, d, model.frame_id("left_sole_link")).translation.z();
+  q[2] -= update_frame_placement(model, d, model.frame_id(foot)).translation.z() - z;
+  return q;
+}
+
+Stats talos(const std::string& dir, wbc::Formulation f, int ticks) {
+  static const Model model = load(dir, "talos_reduced");
+  const VectorX q = standing(model, dir + "/talos_reduced.srdf", "half_sitting", "left_sole_link", 0.0);
+  Data d(model);
   wbc::Options o;
   o.formulation = f;
   wbc::Controller c(model, o);
@@ -108,13 +113,8 @@ Stats talos(const std::string& dir, wbc::Formulation f, int ticks) {
 }
 
 Stats go2(const std::string& dir, int ticks) {
-  UrdfOptions uo;
-  uo.free_flyer = true;
-  static const Model model = load_urdf(dir + "/go2.urdf", uo);
-  VectorX q = srdf_configuration(model, dir + "/go2.srdf", "standing");
-  Data d(model);
-  forward_kinematics(model, d, q);
-  q[2] -= update_frame_placement(model, d, model.frame_id("FL_foot")).translation.z() - 0.022;
+  static const Model model = load(dir, "go2");
+  const VectorX q = standing(model, dir + "/go2.srdf", "standing", "FL_foot", 0.022);
   wbc::Controller c(model);
   for (const char* foot : {"FL_foot", "FR_foot", "RL_foot", "RR_foot"})
     c.activate_contact(c.add_contact(wbc::point_contact(model, foot, 0.5, 4, 2.0, 500.0)), q);

@@ -13,7 +13,6 @@
 
 #include "cli.hpp"
 #include "sinew/error.hpp"
-#include "sinew/model/resources.hpp"
 #include "tools/wbc_scenarios.hpp"
 
 namespace sinew::cli {

@@ -87,10 +87,9 @@ SolveStatus Hierarchy::solve() noexcept {
     const SolveStatus s = solvers_[k].solve(p, r);
     if (s != SolveStatus::Solved) return s;
     x = r.x.head(n);
-    // Every level so far gets its residual and slack at this x: the levels are solved to
-    // tolerances, so the optimal residuals of earlier levels hold at x only to ~1e-9, and pinning
-    // them as they were would give the next level an inconsistent set of equalities (many
-    // dependent rows, each off by round-off) that the solver may call infeasible.
+    // Every level so far gets its residual and slack at this x, so that the reported figures
+    // are those of the solution and the next level's pins are centred on a point that meets
+    // them all (each level moves the earlier residuals inside their bands, by round-off).
     for (std::size_t j = 0; j <= k; ++j) {
       const Level& P = levels[j];
       residual[j].noalias() = P.A * x;

@@ -26,9 +26,11 @@ void finite(const std::string& who, const char* field, const VectorX& x) {
     if (!std::isfinite(x[i])) bad(who, std::string(field) + "[" + std::to_string(i) + "] is not finite");
 }
 int frame_index(const Model& model, const std::string& who, const std::string& frame) {
-  const int f = model.frame_id(frame);
-  if (f < 0) bad(who, "no frame named '" + frame + "' in model '" + model.name + "'");
-  return f;
+  try {
+    return model.frame_id(frame);  // throws, naming the closest frames
+  } catch (const ArgumentError& e) {
+    bad(who, e.what());
+  }
 }
 std::string task_name(const Task& t) { return "task '" + t.name + "' (" + to_string(t.type) + ")"; }
 

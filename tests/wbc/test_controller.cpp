@@ -62,7 +62,9 @@ struct Standing {
   }
 };
 
-// M qdd + h = S^T tau + sum J_k^T f_k, all nv rows, with the controller's outputs.
+// M qdd + h = S^T tau + sum J_k^T f_k, all nv rows, with the controller's outputs: a Surface
+// contact's wrench through its Local Jacobian, a Point contact's world force through the
+// translation rows of its LocalWorldAligned one.
 double dynamics_residual(const Model& model, const Controller& c, const VectorX& q, const VectorX& v) {
   Data d(model);
   crba(model, d, q);
@@ -74,8 +76,13 @@ double dynamics_residual(const Model& model, const Controller& c, const VectorX&
   MatrixX J(6, model.nv);
   for (int k = 0; k < c.ncontacts(); ++k) {
     if (!c.contact_active(k)) continue;
-    frame_jacobian(model, d, c.contact(k).frame, ReferenceFrame::Local, J);
-    rhs += J.transpose() * c.force(k);
+    if (c.contact(k).type == ContactType::Surface) {
+      frame_jacobian(model, d, c.contact(k).frame, ReferenceFrame::Local, J);
+      rhs += J.transpose() * c.force(k);
+    } else {
+      frame_jacobian(model, d, c.contact(k).frame, ReferenceFrame::LocalWorldAligned, J);
+      rhs += J.topRows(3).transpose() * c.force(k).head<3>();
+    }
   }
   return (d.M * c.qdd() + d.nle - rhs).cwiseAbs().maxCoeff();
 }
@@ -279,19 +286,7 @@ TEST(Wbc, QuadrupedOnFourPointsStaysInItsPyramids) {
   jacobian_center_of_mass(m, d, q);
   const Vector3 acc = d.Jcom * c.qdd();
   EXPECT_LT((total - m.total_mass() * (acc + Vector3(0, 0, 9.81))).norm(), 1e-6 * m.total_mass() * 9.81);
-  // point contacts: J^T f with the world-aligned translation rows
-  crba(m, d, q);
-  nonlinear_effects(m, d, q, v);
-  forward_kinematics(m, d, q);
-  compute_joint_jacobians(m, d);
-  VectorX rhs = VectorX::Zero(m.nv);
-  rhs.tail(m.nv - 6) = c.tau();
-  MatrixX J(6, m.nv);
-  for (int k = 0; k < 4; ++k) {
-    frame_jacobian(m, d, c.contact(k).frame, ReferenceFrame::LocalWorldAligned, J);
-    rhs += J.topRows(3).transpose() * c.force(k).head<3>();
-  }
-  EXPECT_LT((d.M * c.qdd() + d.nle - rhs).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT(dynamics_residual(m, c, q, v), 1e-8);
 }
 
 TEST(Wbc, ComputeDoesNotAllocate) {

@@ -62,7 +62,9 @@ TEST(WbcScenario, TakesPushes) {
     c.push_force = p.force, c.push_duration = p.duration, c.push_direction = Vector3(p.x, p.y, 0);
     const WbcScenarioResult r = run_wbc_scenario(c);
     EXPECT_TRUE(r.success) << p.force << " N along (" << p.x << ", " << p.y << "): " << r.message;
-    EXPECT_GE(r.zmp_margin_min, 0.0);
+    // the measured CoP is inside the touching soles by construction; not reaching their edge
+    // (where a sole starts to tip) is what these pushes show
+    EXPECT_GT(r.zmp_margin_min, 1e-3) << p.force << " N along (" << p.x << ", " << p.y << ")";
   }
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sinew/control/trajectory.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/center_of_mass.hpp"
 #include "sinew/kinematics/forward.hpp"
@@ -21,20 +22,11 @@ namespace {
 
 using Vector2 = Eigen::Vector2d;
 
-// Minimum-jerk blend 0 -> 1 over [0, T]: s, s', s''.
+// Minimum-jerk blend 0 -> 1 over [0, T] (the rest-to-rest quintic of control/trajectory.hpp, held
+// at its ends outside): s, s', s''.
 void min_jerk(double t, double T, double& s, double& ds, double& dds) {
-  if (t <= 0.0) {
-    s = ds = dds = 0.0;
-    return;
-  }
-  if (t >= T) {
-    s = 1.0, ds = dds = 0.0;
-    return;
-  }
-  const double u = t / T;
-  s = u * u * u * (10 - 15 * u + 6 * u * u);
-  ds = 30 * u * u * (1 - 2 * u + u * u) / T;
-  dds = 60 * u * (1 - 3 * u + 2 * u * u) / (T * T);
+  const control::TrajectoryPoint p = control::Polynomial::quintic(0, 0, 0, 1, 0, 0, T).sample(t);
+  s = p.q, ds = p.v, dds = p.a;
 }
 
 // Signed distance of p to the boundary of the convex hull of pts (positive inside), x-y plane.
@@ -197,7 +189,6 @@ WbcScenarioResult run_wbc_scenario(const WbcScenarioConfig& c, const std::functi
   double zmp_margin_min = std::numeric_limits<double>::infinity();
   double max_slip = 0.0;
   const double base_z0 = q0[2];
-  Vector3 swing_ref = feet[1].start.translation;
   int last_progress = -1;
   for (long k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * c.dt;
@@ -233,7 +224,6 @@ WbcScenarioResult run_wbc_scenario(const WbcScenarioConfig& c, const std::functi
         else min_jerk(t - 9.5, 1.0, s2, ds2, dds2), s2 = 1 - s2, ds2 = -ds2, dds2 = -dds2;
         sw.pose_ref = SE3(feet[1].start.rotation, feet[1].start.translation + s2 * up);
         sw.velocity_ref.head<3>() = ds2 * up, sw.acceleration_ref.head<3>() = dds2 * up;
-        swing_ref = sw.pose_ref.translation;
         if (t >= 10.5) {  // down: touch again
           ctrl.activate_contact(feet[1].contact, sim.q(), 1.0);  // the load comes back over 1 s
           recontacted = true;
@@ -328,7 +318,6 @@ WbcScenarioResult run_wbc_scenario(const WbcScenarioConfig& c, const std::functi
     const int pr = static_cast<int>(100 * (k + 1) / n);
     if (progress && pr != last_progress) progress(pr / 100.0), last_progress = pr;
   }
-  (void)swing_ref;
   r.max_foot_slip = max_slip;
   r.zmp_margin_min = std::isfinite(zmp_margin_min) ? zmp_margin_min : 0.0;
   r.tick_us_p50 = percentile(ticks_us, 0.5), r.tick_us_p99 = percentile(ticks_us, 0.99);

@@ -40,7 +40,7 @@ class Hierarchy {
   std::vector<Level> levels;  ///< highest priority first; fill the values
   Settings settings;          ///< for every level's solve
   /// Relative width of the band a higher level's equality rows are held in at the lower levels
-  /// (src/qp/hierarchy.cpp): a lower level changes a higher one's residual by at most this.
+  /// (src/qp/hierarchy.cpp): each lower level changes a higher one's residual by at most this.
   double pin_tolerance = 1e-10;
   /// Each level's QP gets level_damping * max(1, max_i H_ii) on its diagonal (0: none): a strictly
   /// convex level is solved by one Cholesky factor and warm-starts on it, where a semidefinite one

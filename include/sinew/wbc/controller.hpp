@@ -111,6 +111,8 @@ class Controller {
   /// True while contact k is being released.
   bool contact_releasing(int k) const;
 
+  /// References, gains, weights and masks may change between ticks; type, priority, frame and
+  /// contact are read by add_task (a new priority needs a new controller).
   Task& task(int i) { return tasks_[static_cast<std::size_t>(i)]; }
   const Task& task(int i) const { return tasks_[static_cast<std::size_t>(i)]; }
   Contact& contact(int k) { return contacts_[static_cast<std::size_t>(k)].spec; }
