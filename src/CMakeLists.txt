@@ -6,7 +6,7 @@ sinew_add_layer(core HEADER_ONLY PUBLIC_LIBS Eigen3::Eigen)
 # SSE, AVX, AVX-512), and Eigen's allocator on the same value. Fixing both to the x86-64 maximum in
 # the exported target makes sinew's types the same size for every consumer, whatever its flags.
 target_compile_definitions(sinew_core INTERFACE EIGEN_MAX_ALIGN_BYTES=64 EIGEN_MAX_STATIC_ALIGN_BYTES=64)
-foreach(layer spatial qp rt model kinematics dynamics ik control contact wbc sim fieldbus report)
+foreach(layer spatial qp rt model kinematics dynamics ik control contact wbc locomotion sim fieldbus report)
   add_subdirectory(${layer})
 endforeach()
 

@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Locomotion: ZMP and support polygons, LIPM preview control, DCM planning and tracking, footsteps,
+# swing trajectories and the gait schedule.
+sinew_add_layer(locomotion
+  SOURCES zmp.cpp
+  DEPS wbc)
