@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// A biped's walking pattern: the gait schedule of a footstep plan, the swing trajectories and
+// the ZMP / DCM reference (locomotion/dcm.hpp), sampled at any time without allocation.
+//
+// Schedule, from t = 0:
+//   [0, hold)                         both feet, ZMP held at the start point p_start
+//   [hold, t_0)                       both feet, ZMP moving to the first stance foot
+//                                     (initial_transfer long; t_0 = hold + initial_transfer)
+//   step k: [t_k, t_k + single)       single support on the stance foot, the other one swinging
+//                                     to footstep k (t_k = t_0 + k (single + double))
+//           [t_k + single, t_{k+1})   double support, the ZMP moving to the landed foot
+//   after the last step               double support, the ZMP moving to the middle of the feet
+//                                     over final_transfer, then held
+// In single support the ZMP is at the stance sole's centre. The foot that lifts at t_k is
+// unloading during the double support before it (`unloading`), the foot that lands at
+// t_k + single is loading during the one after it: a whole-body controller ramps the contact
+// forces over those phases (wbc::Controller::release_contact / activate_contact).
+//
+// Step adjustment: a footstep not yet landed can be moved (adjust_step); its swing and the DCM
+// reference after it are re-planned at once.
+#include <vector>
+
+#include "sinew/locomotion/dcm.hpp"
+#include "sinew/locomotion/footsteps.hpp"
+#include "sinew/locomotion/swing.hpp"
+
+namespace sinew::locomotion {
+
+struct WalkTiming {
+  double single_support = 0.6;    ///< s
+  double double_support = 0.1;    ///< s, between two steps
+  double hold = 0.5;              ///< s at the start with the ZMP held
+  double initial_transfer = 0.8;  ///< s, the ZMP moving to the first stance foot
+  double final_transfer = 0.8;    ///< s, the ZMP moving back between the feet after the last step
+  double period() const noexcept { return single_support + double_support; }
+};
+
+/// What the pattern asks for at one instant.
+struct WalkSample {
+  double t = 0;
+  int step = 0;                 ///< the step swinging now, or the next one (steps() when all landed)
+  bool contact[2] = {true, true};   ///< planned contact of the left and right sole
+  bool unloading[2] = {false, false};  ///< the sole's load is moving to the other one
+  bool loading[2] = {false, false};    ///< the sole landed and takes its load
+  double phase_start = 0, phase_end = 0;  ///< of the current phase (s)
+  bool swinging = false;
+  Side swing_side = Side::Left;
+  SE3 swing_pose;               ///< the swing sole's reference (while swinging)
+  Vector6 swing_velocity = Vector6::Zero(), swing_acceleration = Vector6::Zero();
+  SE3 foot[2];                  ///< planned placement of each sole (the swing one: its target)
+  DcmPlanner::Sample ref;       ///< ZMP, DCM and DCM velocity references
+};
+
+class WalkingPattern {
+ public:
+  /// The feet start at `left`, `right` (sole placements, flat ground at their height); the ZMP
+  /// at p_start (usually the CoM's ground projection). Checks the plan against `limits` and the
+  /// timing (positive single support longer than 0.1 s, non-negative phases), throwing
+  /// ArgumentError naming the parameter.
+  WalkingPattern(const SE3& left, const SE3& right, const Vector2& p_start, std::vector<Footstep> steps,
+                 const WalkTiming& timing, double omega, const SwingOptions& swing = {},
+                 const FootstepLimits& limits = {});
+
+  WalkSample sample(double t) const noexcept;
+  /// Moves footstep k (not landed at time `now`: false otherwise, or if the new place leaves the
+  /// limits) to `pose` and re-plans the swing and the DCM reference. No allocation.
+  bool adjust_step(int k, const Vector3& pose, double now) noexcept;
+  /// End of the last transfer: the robot is then at rest on the final stance.
+  double end_time() const noexcept;
+  double lift_time(int k) const noexcept { return t0_ + k * timing_.period(); }
+  double touch_time(int k) const noexcept { return lift_time(k) + timing_.single_support; }
+  int steps() const noexcept { return static_cast<int>(steps_.size()); }
+  const Footstep& step(int k) const noexcept { return steps_[static_cast<std::size_t>(k)]; }
+  const WalkTiming& timing() const noexcept { return timing_; }
+  const DcmPlanner& dcm() const noexcept { return dcm_; }
+  /// Placement of the sole `side` once footsteps [0, k) have landed.
+  SE3 foot_after(Side side, int k) const noexcept;
+  double ground() const noexcept { return z_; }
+
+ private:
+  void replan() noexcept;
+  SE3 start_[2];
+  double z_ = 0;
+  Vector2 p_start_;
+  std::vector<Footstep> steps_;
+  WalkTiming timing_;
+  SwingOptions swing_;
+  FootstepLimits limits_;
+  double t0_ = 0;
+  DcmPlanner dcm_;
+};
+
+}  // namespace sinew::locomotion
