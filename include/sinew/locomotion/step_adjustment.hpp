@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Step adjustment: where to put the swing foot when the DCM has left its plan.
+//
+// In single support with the ZMP held at p (the command being applied, inside the stance sole),
+// the DCM at touch-down, dt_td from now, is predicted by the pendulum:
+//   xi_td = p + exp(omega dt_td) (xi - p)
+// The plan expects xi_ref(t_td) there. When the predicted error e = xi_td - xi_ref(t_td) exceeds
+// `threshold`, the footstep is moved by e, and the DCM reference re-planned through it. The
+// reference at touch-down moves with the footstep by a fraction alpha < 1 of the shift (it also
+// depends on the steps after it), so re-evaluated every tick the shift converges to e_0 / alpha:
+// the placement whose re-planned reference meets the predicted DCM, after which the next steps
+// (unchanged) bring the DCM back (the DCM of Englsberger 2015 and the step adjustment of Khadiv et
+// al. 2016 in their simplest, linear form). A move the legs cannot reach is shortened along e
+// until it fits (footsteps.hpp limits; the next step too). Nothing moves later than `freeze`
+// before touch-down.
+#include "sinew/locomotion/walking_pattern.hpp"
+
+namespace sinew::locomotion {
+
+struct StepAdjustmentOptions {
+  double threshold = 0.01;  ///< m of predicted DCM error at touch-down before a step moves
+  double freeze = 0.1;      ///< s before touch-down after which the step stays
+};
+
+struct StepAdjustment {
+  bool moved = false;
+  int step = -1;
+  Vector2 predicted_error = Vector2::Zero();  ///< xi_td - xi_ref(t_td)
+  Vector2 shift = Vector2::Zero();            ///< what the footstep moved by (after the limits)
+};
+
+/// Applies the step adjustment at time t to `pattern` (no allocation).
+StepAdjustment adjust_footstep(WalkingPattern& pattern, double t, const Vector2& dcm, const Vector2& zmp,
+                               const StepAdjustmentOptions& options = {}) noexcept;
+
+}  // namespace sinew::locomotion
