@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   sinew::cli::setup_impedance(app);
   sinew::cli::setup_demo(app);
   sinew::cli::setup_wbc(app);
+  sinew::cli::setup_walk(app);
   sinew::cli::setup_report_example(app);
   return sinew::cli::run(app, argc, argv);
 }

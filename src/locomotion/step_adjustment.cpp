@@ -8,16 +8,28 @@ namespace sinew::locomotion {
 
 StepAdjustment adjust_footstep(WalkingPattern& pattern, double t, const Vector2& dcm, const Vector2& zmp,
                                const StepAdjustmentOptions& o) noexcept {
+  SupportPolygon point;
+  point.add_point(zmp);
+  point.hull();
+  return adjust_footstep(pattern, t, dcm, point, o);
+}
+
+StepAdjustment adjust_footstep(WalkingPattern& pattern, double t, const Vector2& dcm, const SupportPolygon& limits,
+                               const StepAdjustmentOptions& o) noexcept {
   StepAdjustment r;
   const WalkSample s = pattern.sample(t);
   if (!s.swinging) return r;
   const int k = s.step;
   const double t_td = pattern.touch_time(k), left = t_td - t;
   if (left < o.freeze) return r;
-  const double w = pattern.dcm().omega();
-  const Vector2 xi_td = zmp + std::exp(w * left) * (dcm - zmp);
+  if (limits.size() == 0) return r;
+  const double E = std::exp(pattern.dcm().omega() * left);
+  const Vector2 ref = pattern.dcm().sample(t_td).dcm;
+  const Vector2 needed = (ref - E * dcm) / (1.0 - E);
+  const Vector2 p = limits.project(needed);
+  const Vector2 xi_td = p + E * (dcm - p);
   r.step = k;
-  r.predicted_error = xi_td - pattern.dcm().sample(t_td).dcm;
+  r.predicted_error = xi_td - ref;
   if (r.predicted_error.norm() < o.threshold) return r;
   const Vector3 planned = pattern.step(k).pose;
   // the largest fraction of the shift the legs reach (bisection; the full shift first)

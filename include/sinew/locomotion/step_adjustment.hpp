@@ -2,10 +2,14 @@
 #pragma once
 // Step adjustment: where to put the swing foot when the DCM has left its plan.
 //
-// In single support with the ZMP held at p (the command being applied, inside the stance sole),
-// the DCM at touch-down, dt_td from now, is predicted by the pendulum:
-//   xi_td = p + exp(omega dt_td) (xi - p)
-// The plan expects xi_ref(t_td) there. When the predicted error e = xi_td - xi_ref(t_td) exceeds
+// In single support with the ZMP held at p, the DCM at touch-down, dt_td from now, is
+// predicted by the pendulum:
+//   xi_td = p + E (xi - p),   E = exp(omega dt_td)
+// The plan expects xi_ref(t_td) there; the ZMP that would bring the DCM there is
+//   p* = (xi_ref(t_td) - E xi) / (1 - E)
+// While p* is inside the ZMP limits (the stance sole) the ankle can do it and no step moves.
+// Otherwise the best the ankle can do is p, the point of the limits closest to p*, and the
+// DCM lands at xi_td(p). When the predicted error e = xi_td(p) - xi_ref(t_td) exceeds
 // `threshold`, the footstep is moved by e, and the DCM reference re-planned through it. The
 // reference at touch-down moves with the footstep by a fraction alpha < 1 of the shift (it also
 // depends on the steps after it), so re-evaluated every tick the shift converges to e_0 / alpha:
@@ -30,7 +34,11 @@ struct StepAdjustment {
   Vector2 shift = Vector2::Zero();            ///< what the footstep moved by (after the limits)
 };
 
-/// Applies the step adjustment at time t to `pattern` (no allocation).
+/// Applies the step adjustment at time t to `pattern` for the measured DCM and the ZMP limits of
+/// the stance (no allocation). An empty polygon leaves the ZMP free: nothing moves.
+StepAdjustment adjust_footstep(WalkingPattern& pattern, double t, const Vector2& dcm, const SupportPolygon& zmp_limits,
+                               const StepAdjustmentOptions& options = {}) noexcept;
+/// The same with the ZMP held at one point (a polygon of one vertex).
 StepAdjustment adjust_footstep(WalkingPattern& pattern, double t, const Vector2& dcm, const Vector2& zmp,
                                const StepAdjustmentOptions& options = {}) noexcept;
 
