@@ -1,3 +1,3 @@
 # SPDX-License-Identifier: BSD-3-Clause
-sinew_add_test(test_locomotion test_zmp.cpp ../common/alloc_counter.cpp LIBS sinew_locomotion)
+sinew_add_test(test_locomotion test_zmp.cpp test_preview_control.cpp ../common/alloc_counter.cpp LIBS sinew_locomotion)
 target_include_directories(test_locomotion PRIVATE ../common)
