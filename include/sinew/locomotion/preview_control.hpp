@@ -82,7 +82,7 @@ class PreviewController {
 
   /// One tick: ref[0] = p_ref(k), ref[j] = p_ref(k + j); samples at or beyond count (count >= 1)
   /// are taken as ref[count - 1]. Accumulates e(k), applies u(k) and advances the state to k + 1.
-  /// Returns u(k) (jerk, x and y).
+  /// Returns u(k) (jerk, x and y). With no sample (count < 1) nothing changes and zero is returned.
   Eigen::Vector2d step(const Eigen::Vector2d* ref, int count) noexcept;
 
   const State& state() const noexcept { return x_; }
