@@ -344,6 +344,23 @@ void push_base(sim::Simulator& sim, const Vector3& force) noexcept {
   sim.joint_torque().head<3>() += qb.toRotationMatrix().transpose() * force;
 }
 
+void add_collision_shapes(report::Replay& rep, const std::vector<contact::Geom>& geoms, int first) {
+  for (const contact::Geom& g : geoms) {
+    if (g.body == 0) continue;
+    const int b = first + g.body;
+    report::Shape sh;
+    switch (g.shape) {
+      case contact::Shape::Box: sh = report::Shape::box(g.size, b, g.placement, "#455a64"); break;
+      case contact::Shape::Sphere: sh = report::Shape::sphere(g.size[0], b, g.placement, "#455a64"); break;
+      case contact::Shape::Capsule: sh = report::Shape::capsule(g.size[0], 2 * g.size[1], b, g.placement, "#455a64"); break;
+      case contact::Shape::Cylinder: sh = report::Shape::cylinder(g.size[0], 2 * g.size[1], b, g.placement, "#455a64"); break;
+      default: continue;  // planes, convex meshes: not drawn
+    }
+    sh.opacity = 0.5;
+    rep.add_shape(sh);
+  }
+}
+
 double hull_margin(const std::vector<Vector2>& pts, const Vector2& p) {
   locomotion::SupportPolygon s;
   s.set_hull(pts.data(), static_cast<int>(std::min<std::size_t>(pts.size(), locomotion::SupportPolygon::kMaxPoints)));

@@ -10,6 +10,7 @@
 #include "sinew/kinematics/forward.hpp"
 #include "sinew/report/replay.hpp"
 #include "sinew/report/report.hpp"
+#include "tools/biped_scene.hpp"
 #include "tools/wbc_scenarios.hpp"
 
 namespace sinew::tools {
@@ -119,20 +120,7 @@ void write_replay(const WbcScenarioConfig& c, const WbcScenarioResult& r, const 
   report::Replay rep("sinew wbc " + c.scenario + ": contact-force arrows 0.5 mm per N (1 m per 2000 N, up to 960 N)");
   const int first = report::add_robot(rep, m);
   rep.add_shape(report::Shape::plane(2.0, 2.0, -1, SE3(), "#cfd8dc"));
-  for (const contact::Geom& g : r.geoms) {  // the simulated collision geometry, see-through: the force arrows run inside the legs
-    if (g.body == 0) continue;
-    const int b = first + g.body;
-    report::Shape sh;
-    switch (g.shape) {
-      case contact::Shape::Box: sh = report::Shape::box(g.size, b, g.placement, "#455a64"); break;
-      case contact::Shape::Sphere: sh = report::Shape::sphere(g.size[0], b, g.placement, "#455a64"); break;
-      case contact::Shape::Capsule: sh = report::Shape::capsule(g.size[0], 2 * g.size[1], b, g.placement, "#455a64"); break;
-      case contact::Shape::Cylinder: sh = report::Shape::cylinder(g.size[0], 2 * g.size[1], b, g.placement, "#455a64"); break;
-      default: continue;  // planes, convex meshes: not drawn
-    }
-    sh.opacity = 0.5;
-    rep.add_shape(sh);
-  }
+  add_collision_shapes(rep, r.geoms, first);  // see-through: the force arrows run inside the legs
   for (int i = 0; i < 2; ++i) {
     for (int k = 0; k < kArrowSegments; ++k) {
       const int b = rep.add_body((i == 0 ? "left force " : "right force ") + std::to_string(k));

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "sinew/report/replay.hpp"
 #include "sinew/sim/scene.hpp"
 #include "sinew/sim/simulator.hpp"
 
@@ -85,6 +86,10 @@ class BipedActuation {
 /// A world force at the base origin (applied through the free flyer's generalized force), added
 /// to whatever apply() set.
 void push_base(sim::Simulator& sim, const Vector3& force) noexcept;
+
+/// The robot's collision geoms (boxes, spheres, capsules, cylinders) as see-through shapes of the
+/// replay's robot bodies, whose first body is `first` (report::add_robot's return).
+void add_collision_shapes(report::Replay& replay, const std::vector<contact::Geom>& geoms, int first);
 
 /// Signed distance of p to the boundary of the convex hull of pts (positive inside), x-y plane.
 double hull_margin(const std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2d& p);
