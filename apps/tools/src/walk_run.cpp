@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <array>
 #include <limits>
 
 #include "sinew/error.hpp"
@@ -147,6 +148,8 @@ WalkResult run_walk(const WalkConfig& c, const std::function<void(double)>& prog
   int last_progress = -1;
   const double base_z0 = q0[2];
   std::vector<int> adjusted(static_cast<std::size_t>(pattern.steps()), 0);
+  std::array<std::array<double, 3>, 5> wrench_window{};
+  long last_touch[2] = {-100, -100};
   for (long k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * c.dt;
     const auto t0 = std::chrono::steady_clock::now();
@@ -247,19 +250,34 @@ WalkResult run_walk(const WalkConfig& c, const std::function<void(double)>& prog
       const SE3 M = update_frame_placement(model, d, biped.feet[i].frame);
       if (ctrl.contact_active(contact[i]) && !ctrl.contact_releasing(contact[i]))
         max_slip = std::max(max_slip, (M.translation - ctrl.contact_reference(contact[i]).translation).head<2>().norm());
-      if (body_normal_force(sim, biped.feet[i].body) > 1.0) measured.add_sole(M, biped.feet[i].half.x(), biped.feet[i].half.y());
+      // the soles that touched within the ZMP's averaging window (below)
+      if (body_normal_force(sim, biped.feet[i].body) > 1.0) last_touch[i] = k;
+      if (k - last_touch[i] < 5) measured.add_sole(M, biped.feet[i].half.x(), biped.feet[i].half.y());
     }
     measured.hull();
     WalkSample smp;
     smp.t = t + c.dt, smp.com = d.com[0], smp.dcm = xi, smp.dcm_ref = wr.ref.dcm, smp.zmp_ref = wr.ref.zmp, smp.zmp_cmd = p_cmd;
     smp.tick_us = us;
     for (int i = 0; i < 2; ++i) smp.contact[i] = ctrl.contact_active(contact[i]);
-    Vector3 zmp;
-    if (locomotion::zmp_from_contact_forces(pts.data(), fs.data(), static_cast<int>(pts.size()), ground, zmp, 0.2 * weight) &&
-        measured.size() > 0) {
-      smp.zmp = zmp.head<2>(), smp.zmp_valid = true;
-      smp.zmp_margin = measured.margin(smp.zmp);
-      zmp_margin_min = std::min(zmp_margin_min, smp.zmp_margin);
+    // The measured ZMP as a sole force sensor gives it: the contact wrench averaged over the last
+    // 5 ms (one step of the simulator's contact solver can redistribute the load between points
+    // while the total holds).
+    {
+      std::array<double, 3> w = {0, 0, 0};  // sum f_z, sum x f_z - (z - z0) f_x, sum y f_z - (z - z0) f_y
+      for (std::size_t j = 0; j < pts.size(); ++j) {
+        w[0] += fs[j].z();
+        w[1] += pts[j].x() * fs[j].z() - (pts[j].z() - ground) * fs[j].x();
+        w[2] += pts[j].y() * fs[j].z() - (pts[j].z() - ground) * fs[j].y();
+      }
+      wrench_window[static_cast<std::size_t>(k % 5)] = w;
+      std::array<double, 3> avg = {0, 0, 0};
+      for (const auto& x : wrench_window)
+        for (int j = 0; j < 3; ++j) avg[static_cast<std::size_t>(j)] += x[static_cast<std::size_t>(j)] / 5.0;
+      if (k >= 4 && avg[0] > 0.2 * weight && measured.size() > 0) {
+        smp.zmp = Vector2(avg[1] / avg[0], avg[2] / avg[0]), smp.zmp_valid = true;
+        smp.zmp_margin = measured.margin(smp.zmp);
+        zmp_margin_min = std::min(zmp_margin_min, smp.zmp_margin);
+      }
     }
     if (t > c.timing.hold) r.max_dcm_error = std::max(r.max_dcm_error, (xi - wr.ref.dcm).norm());
     if (c.record && k % 10 == 9) {
@@ -327,6 +345,7 @@ WalkResult run_walk(const WalkConfig& c, const std::function<void(double)>& prog
     const double pos_err = (r.distance.head<2>() - r.commanded.head<2>()).norm();
     need(r.qp_failures == 0, std::to_string(r.qp_failures) + " ticks without an optimal QP");
     need(r.steps_taken == r.steps_planned, std::to_string(r.steps_taken) + " of " + std::to_string(r.steps_planned) + " steps landed");
+    need(r.zmp_margin_min > 0.0, "the measured ZMP reached the edge of the soles (a foot tipped)");
     need(r.max_foot_slip < 5e-3, "a sole slipped " + std::to_string(1e3 * r.max_foot_slip) + " mm in stance (limit 5)");
     need(pos_err <= 0.1 * std::max(r.commanded.head<2>().norm(), 0.1),
          "ended " + std::to_string(pos_err) + " m from the commanded displacement (limit 10 %)");
