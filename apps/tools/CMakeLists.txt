@@ -11,6 +11,6 @@ add_library(sinew_tools STATIC
   src/rt_check.cpp src/cyclictest.cpp src/bus_run.cpp src/joint_example.cpp src/cascade_run.cpp
   src/report_example.cpp
   src/peg_in_hole_scene.cpp src/peg_in_hole_task.cpp src/peg_in_hole_run.cpp src/peg_in_hole_outputs.cpp
-  src/wbc_scenarios.cpp src/wbc_outputs.cpp)
+  src/wbc_scenarios.cpp src/wbc_outputs.cpp src/dcm_push.cpp)
 target_include_directories(sinew_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_tools PUBLIC sinew sinew_wbcqp PRIVATE sinew_flags)

@@ -2,6 +2,7 @@
 // Step adjustment from the DCM predicted at touch-down (locomotion/step_adjustment.hpp).
 #include "sinew/locomotion/step_adjustment.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sinew::locomotion {
@@ -18,8 +19,27 @@ StepAdjustment adjust_footstep(WalkingPattern& pattern, double t, const Vector2&
   const Vector2 xi_td = zmp + std::exp(w * left) * (dcm - zmp);
   r.step = k;
   r.predicted_error = xi_td - pattern.dcm().sample(t_td).dcm;
+  // a component of the error that the ZMP offset exceeds (e_i (e_i - dp_i) <= 0) is being brought
+  // back by the ZMP feedback: it does not grow, and holding that ZMP would only predict an overshoot
+  const Vector2 e = dcm - s.ref.dcm, dp = zmp - s.ref.zmp;
+  for (int i = 0; i < 2; ++i)
+    if (e[i] * (e[i] - dp[i]) <= 0.0) r.predicted_error[i] = 0.0;
   if (r.predicted_error.norm() < o.threshold) return r;
   const Vector3 planned = pattern.step(k).pose;
+  if (o.move_later_steps) {
+    // the wanted place's offset from the stance foot, clamped to the reach box, back to the world
+    const Side side = pattern.step(k).side;
+    const Vector3 stance = planar_pose(pattern.foot_after(other(side), k));
+    const FootstepLimits& lim = pattern.limits();
+    const Vector3 off = step_offset(side, stance, Vector3(planned.x() + r.predicted_error.x(), planned.y() + r.predicted_error.y(), planned.z()));
+    const double fwd = std::clamp(off.x(), -lim.max_backward, lim.max_forward);
+    const double out = std::clamp(off.y(), lim.min_width, lim.max_width) * (side == Side::Left ? 1.0 : -1.0);
+    const double c = std::cos(stance.z()), s = std::sin(stance.z());
+    const Vector2 place(stance.x() + c * fwd - s * out, stance.y() + s * fwd + c * out);
+    const Vector2 shift = place - planned.head<2>();
+    if (shift.norm() > 1e-9 && pattern.shift_steps(k, shift, t)) r.moved = true, r.shift = shift;
+    return r;
+  }
   // the largest fraction of the shift the legs reach (bisection; the full shift first)
   double lo = 0.0, hi = 1.0;
   auto shifted = [&](double f) { return Vector3(planned.x() + f * r.predicted_error.x(), planned.y() + f * r.predicted_error.y(), planned.z()); };

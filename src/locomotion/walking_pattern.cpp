@@ -76,6 +76,19 @@ bool WalkingPattern::adjust_step(int k, const Vector3& pose, double now) noexcep
   return true;
 }
 
+bool WalkingPattern::shift_steps(int k, const Vector2& shift, double now) noexcept {
+  if (k < 0 || k >= steps() || now >= touch_time(k) || !shift.allFinite()) return false;
+  const Footstep& s = steps_[static_cast<std::size_t>(k)];
+  const Vector3 stance = planar_pose(foot_after(other(s.side), k));  // an earlier step: not moved
+  const Vector3 o = step_offset(s.side, stance, Vector3(s.pose.x() + shift.x(), s.pose.y() + shift.y(), s.pose.z()));
+  if (o.x() > limits_.max_forward || o.x() < -limits_.max_backward || o.y() > limits_.max_width || o.y() < limits_.min_width ||
+      std::abs(o.z()) > limits_.max_yaw)
+    return false;
+  for (std::size_t j = static_cast<std::size_t>(k); j < steps_.size(); ++j) steps_[j].pose.head<2>() += shift;
+  replan();
+  return true;
+}
+
 WalkSample WalkingPattern::sample(double t) const noexcept {
   WalkSample s;
   s.t = t;

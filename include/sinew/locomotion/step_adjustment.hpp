@@ -5,15 +5,25 @@
 // In single support with the ZMP held at p (the command being applied, inside the stance sole),
 // the DCM at touch-down, dt_td from now, is predicted by the pendulum:
 //   xi_td = p + exp(omega dt_td) (xi - p)
-// The plan expects xi_ref(t_td) there. When the predicted error e = xi_td - xi_ref(t_td) exceeds
+// The plan expects xi_ref(t_td) there. A component (world axes) of the present error
+// xi - xi_ref(t) that the ZMP offset p - p_ref(t) exceeds in its own direction is being brought back
+// by the ZMP (xi - p points back to the plan): it is predicted to vanish (the held ZMP would predict
+// an overshoot the tracker does not make). The others grow as exp(omega t) on the held ZMP.
+// When the predicted error e = xi_td - xi_ref(t_td) exceeds
 // `threshold`, the footstep is moved by e, and the DCM reference re-planned through it. The
 // reference at touch-down moves with the footstep by a fraction alpha < 1 of the shift (it also
 // depends on the steps after it), so re-evaluated every tick the shift converges to e_0 / alpha:
 // the placement whose re-planned reference meets the predicted DCM, after which the next steps
-// (unchanged) bring the DCM back (the DCM of Englsberger 2015 and the step adjustment of Khadiv et
-// al. 2016 in their simplest, linear form). A move the legs cannot reach is shortened along e
-// until it fits (footsteps.hpp limits; the next step too). Nothing moves later than `freeze`
-// before touch-down.
+// bring the DCM back (the DCM of Englsberger 2015 and the step adjustment of Khadiv et al. 2016
+// in their simplest, linear form). Nothing moves later than `freeze` before touch-down.
+// move_later_steps (default): the footstep and all the later ones move by the shift (the walk
+// goes on from where the robot was pushed to; WalkingPattern::shift_steps), so only the step's
+// offset from its stance foot is limited, and the shift is the point of the legs' reach (the
+// footsteps.hpp box in the stance foot's frame) closest to the wanted place: each offset clamped
+// to its range. A push the swing foot cannot catch (a crossing step) is then caught by the next
+// one, which can open the stance as wide as the legs reach.
+// Otherwise only the footstep moves (the next ones unchanged), and a move the legs cannot reach
+// is shortened along e until it fits (the next step must stay reachable from it too).
 #include "sinew/locomotion/walking_pattern.hpp"
 
 namespace sinew::locomotion {
@@ -21,6 +31,7 @@ namespace sinew::locomotion {
 struct StepAdjustmentOptions {
   double threshold = 0.01;  ///< m of predicted DCM error at touch-down before a step moves
   double freeze = 0.1;      ///< s before touch-down after which the step stays
+  bool move_later_steps = true;  ///< the later footsteps move with the adjusted one
 };
 
 struct StepAdjustment {

@@ -17,8 +17,8 @@
 // t_k + single is loading during the one after it: a whole-body controller ramps the contact
 // forces over those phases (wbc::Controller::release_contact / activate_contact).
 //
-// Step adjustment: a footstep not yet landed can be moved (adjust_step); its swing and the DCM
-// reference after it are re-planned at once.
+// Step adjustment: a footstep not yet landed can be moved (adjust_step), or moved with all the
+// later ones (shift_steps); its swing and the DCM reference after it are re-planned at once.
 #include <vector>
 
 #include "sinew/locomotion/dcm.hpp"
@@ -66,6 +66,12 @@ class WalkingPattern {
   /// Moves footstep k (not landed at time `now`: false otherwise, or if the new place leaves the
   /// limits) to `pose` and re-plans the swing and the DCM reference. No allocation.
   bool adjust_step(int k, const Vector3& pose, double now) noexcept;
+  /// Moves footstep k (not landed at time `now`) and every later one by `shift` (x, y), keeping
+  /// their offsets to one another: only step k's offset from its stance foot changes, and it must
+  /// stay within the limits (false otherwise). Re-plans the swing and the DCM reference. No
+  /// allocation.
+  bool shift_steps(int k, const Vector2& shift, double now) noexcept;
+  const FootstepLimits& limits() const noexcept { return limits_; }
   /// End of the last transfer: the robot is then at rest on the final stance.
   double end_time() const noexcept;
   double lift_time(int k) const noexcept { return t0_ + k * timing_.period(); }
