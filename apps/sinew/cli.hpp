@@ -52,6 +52,7 @@ void setup_sim(CLI::App& app);    ///< `sinew sim` (apps/sinew/sim.cpp)
 void setup_impedance(CLI::App& app);  ///< `sinew impedance` (apps/sinew/impedance.cpp)
 void setup_demo(CLI::App& app);  ///< `sinew demo` (apps/sinew/demo.cpp)
 void setup_wbc(CLI::App& app);   ///< `sinew wbc` (apps/sinew/wbc.cpp)
+void setup_dcm_push(CLI::App& app);  ///< `sinew dcm-push` (apps/sinew/dcm_push.cpp)
 void setup_report_example(CLI::App& app);  ///< `sinew report-example` (apps/sinew/report_example.cpp)
 
 }  // namespace sinew::cli

@@ -6,6 +6,7 @@
 //   sinew bench kin ROBOT     sinew vs KDL vs MuJoCo timings
 //   sinew joint --example     the worked single-joint control example
 //   sinew demo                a simulated Panda finds a hole by touch and inserts a peg
+//   sinew dcm-push            a push on the LIP under DCM tracking, standing or walking
 // Every subcommand takes --json. Errors: one line on stderr, exit code 1 (2 for usage errors).
 #include "cli.hpp"
 #include "sinew/error.hpp"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   sinew::cli::setup_impedance(app);
   sinew::cli::setup_demo(app);
   sinew::cli::setup_wbc(app);
+  sinew::cli::setup_dcm_push(app);
   sinew::cli::setup_report_example(app);
   return sinew::cli::run(app, argc, argv);
 }
