@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # sinew_tools: the programs behind the `sinew` command and the Python module (the peg-in-hole demo,
 # the rt-check and cyclictest runners, the bus runner, the joint and cascade examples, the report
-# example, the .wbcqp reader). Not a layer and never installed: it may use every layer, and no
-# installed header includes it.
+# example, the .wbcqp reader, the DCM push scenarios). Not a layer and never installed: it may use
+# every layer, and no installed header includes it.
 # the .wbcqp reader alone, for the QP tests and benchmarks (it needs only the qp layer)
 add_library(sinew_wbcqp STATIC src/wbcqp.cpp)
 target_include_directories(sinew_wbcqp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
