@@ -12,6 +12,8 @@
 
 namespace sinew::python {
 
+void bind_dcm(py::module_& l);
+
 namespace {
 void check_size(ConstVectorRef x, int n, const char* name) {
   if (x.size() != n) throw ArgumentError(std::string(name) + " must have " + std::to_string(n) + " entries, not " + std::to_string(x.size()));
@@ -197,6 +199,7 @@ void bind_locomotion(py::module_& m) {
       .def("project", &SupportPolygon::project, py::arg("point"), "The point of the polygon closest to this one.")
       .def("area", &SupportPolygon::area, "The polygon's area (m^2).");
   bind_preview(l);
+  bind_dcm(l);  // python/bind_locomotion_dcm.cpp
 }
 
 }  // namespace sinew::python

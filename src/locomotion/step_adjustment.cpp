@@ -2,6 +2,7 @@
 // Step adjustment from the DCM predicted at touch-down (locomotion/step_adjustment.hpp).
 #include "sinew/locomotion/step_adjustment.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sinew::locomotion {
@@ -18,20 +19,32 @@ StepAdjustment adjust_footstep(WalkingPattern& pattern, double t, const Vector2&
                                const StepAdjustmentOptions& o) noexcept {
   StepAdjustment r;
   const WalkSample s = pattern.sample(t);
-  if (!s.swinging) return r;
+  if (!s.swinging || limits.size() == 0) return r;
   const int k = s.step;
   const double t_td = pattern.touch_time(k), left = t_td - t;
   if (left < o.freeze) return r;
-  if (limits.size() == 0) return r;
+  // the ZMP that would bring the DCM to its reference at touch-down, and the closest one allowed
   const double E = std::exp(pattern.dcm().omega() * left);
   const Vector2 ref = pattern.dcm().sample(t_td).dcm;
-  const Vector2 needed = (ref - E * dcm) / (1.0 - E);
-  const Vector2 p = limits.project(needed);
-  const Vector2 xi_td = p + E * (dcm - p);
+  const Vector2 p = limits.project((ref - E * dcm) / (1.0 - E));
   r.step = k;
-  r.predicted_error = xi_td - ref;
+  r.predicted_error = p + E * (dcm - p) - ref;
   if (r.predicted_error.norm() < o.threshold) return r;
   const Vector3 planned = pattern.step(k).pose;
+  if (o.move_later_steps) {
+    // the wanted place's offset from the stance foot, clamped to the reach box, back to the world
+    const Side side = pattern.step(k).side;
+    const Vector3 stance = planar_pose(pattern.foot_after(other(side), k));
+    const FootstepLimits& lim = pattern.limits();
+    const Vector3 off = step_offset(side, stance, Vector3(planned.x() + r.predicted_error.x(), planned.y() + r.predicted_error.y(), planned.z()));
+    const double fwd = std::clamp(off.x(), -lim.max_backward, lim.max_forward);
+    const double out = std::clamp(off.y(), lim.min_width, lim.max_width) * (side == Side::Left ? 1.0 : -1.0);
+    const double c = std::cos(stance.z()), sn = std::sin(stance.z());
+    const Vector2 place(stance.x() + c * fwd - sn * out, stance.y() + sn * fwd + c * out);
+    const Vector2 shift = place - planned.head<2>();
+    if (shift.norm() > 1e-9 && pattern.shift_steps(k, shift, t)) r.moved = true, r.shift = shift;
+    return r;
+  }
   // the largest fraction of the shift the legs reach (bisection; the full shift first)
   double lo = 0.0, hi = 1.0;
   auto shifted = [&](double f) { return Vector3(planned.x() + f * r.predicted_error.x(), planned.y() + f * r.predicted_error.y(), planned.z()); };
