@@ -110,6 +110,9 @@ void bind_dcm(py::module_& l) {
            "Moves footstep k (not landed) to pose; False when landed or out of reach.")
       .def("shift_steps", &WalkingPattern::shift_steps, py::arg("k"), py::arg("shift"), py::arg("now"),
            "Moves footstep k and all later ones by shift (x, y); False when landed or out of reach.")
+      .def("retime_step", &WalkingPattern::retime_step, py::arg("k"), py::arg("touch"), py::arg("now"),
+           "Step k, swinging at now, lands at touch instead (>= now + 0.02 s and its lift-off + 0.1 s); every later "
+           "phase moves by the same time. False otherwise.")
       .def_property_readonly("end_time", &WalkingPattern::end_time)
       .def("lift_time", &WalkingPattern::lift_time, py::arg("k"))
       .def("touch_time", &WalkingPattern::touch_time, py::arg("k"))
@@ -126,7 +129,7 @@ void bind_dcm(py::module_& l) {
         const StepAdjustment a = std::holds_alternative<SupportPolygon>(zmp) ? adjust_footstep(p, t, dcm, std::get<SupportPolygon>(zmp), o)
                                                                              : adjust_footstep(p, t, dcm, std::get<Vector2>(zmp), o);
         return py::dict(py::arg("moved") = a.moved, py::arg("step") = a.step, py::arg("predicted_error") = a.predicted_error,
-                        py::arg("shift") = a.shift);
+                        py::arg("shift") = a.shift, py::arg("retimed") = a.retimed, py::arg("touch_time") = a.touch_time);
       },
       py::arg("pattern"), py::arg("t"), py::arg("dcm"), py::arg("zmp"), py::arg("threshold") = 0.01, py::arg("freeze") = 0.1,
       py::arg("move_later_steps") = true,

@@ -84,6 +84,7 @@ int run(const WalkArgs& a) {
                                 {"steps_planned", r.steps_planned},
                                 {"steps_taken", r.steps_taken},
                                 {"steps_adjusted", r.steps_adjusted},
+                                {"steps_retimed", r.steps_retimed},
                                 {"early_contacts", r.early_contacts},
                                 {"late_contacts", r.late_contacts},
                                 {"distance", v3(r.distance)},
@@ -107,8 +108,8 @@ int run(const WalkArgs& a) {
     std::printf("  distance          x %.3f m, y %.3f m, yaw %.3f rad (commanded %.3f, %.3f, %.3f)\n", r.distance.x(), r.distance.y(),
                 r.distance.z(), r.commanded.x(), r.commanded.y(), r.commanded.z());
     std::printf("  mean speed        %.3f m/s\n", r.mean_speed);
-    std::printf("  steps             %d landed, %d adjusted, %d early and %d late contacts\n", r.steps_taken, r.steps_adjusted,
-                r.early_contacts, r.late_contacts);
+    std::printf("  steps             %d landed, %d adjusted (%d landing early), %d early and %d late contacts\n", r.steps_taken,
+                r.steps_adjusted, r.steps_retimed, r.early_contacts, r.late_contacts);
     std::printf("  foot slip         %.2f mm in stance\n", 1e3 * r.max_foot_slip);
     std::printf("  ZMP margin        smallest %.1f mm (measured ZMP to the edge of the soles in contact)\n", 1e3 * r.zmp_margin_min);
     std::printf("  DCM error         largest %.1f mm\n", 1e3 * r.max_dcm_error);

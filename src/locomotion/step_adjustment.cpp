@@ -28,6 +28,7 @@ StepAdjustment adjust_footstep(WalkingPattern& pattern, double t, const Vector2&
   const Vector2 ref = pattern.dcm().sample(t_td).dcm;
   const Vector2 p = limits.project((ref - E * dcm) / (1.0 - E));
   r.step = k;
+  r.touch_time = t_td;
   r.predicted_error = p + E * (dcm - p) - ref;
   if (r.predicted_error.norm() < o.threshold) return r;
   const Vector3 planned = pattern.step(k).pose;
@@ -41,8 +42,13 @@ StepAdjustment adjust_footstep(WalkingPattern& pattern, double t, const Vector2&
     const double out = std::clamp(off.y(), lim.min_width, lim.max_width) * (side == Side::Left ? 1.0 : -1.0);
     const double c = std::cos(stance.z()), sn = std::sin(stance.z());
     const Vector2 place(stance.x() + c * fwd - sn * out, stance.y() + sn * fwd + c * out);
-    const Vector2 shift = place - planned.head<2>();
+    const Vector2 wanted = planned.head<2>() + r.predicted_error, shift = place - planned.head<2>();
     if (shift.norm() > 1e-9 && pattern.shift_steps(k, shift, t)) r.moved = true, r.shift = shift;
+    if (o.adapt_timing && (wanted - place).norm() > o.threshold) {
+      const double early = std::max(t + 2.0 * o.freeze, pattern.lift_time(k) + o.min_swing);
+      if (early < t_td - 1e-3 && pattern.retime_step(k, early, t)) r.retimed = true;
+    }
+    r.touch_time = pattern.touch_time(k);
     return r;
   }
   // the largest fraction of the shift the legs reach (bisection; the full shift first)

@@ -3,6 +3,7 @@
 // (locomotion/walking_pattern.hpp).
 #include "sinew/locomotion/walking_pattern.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -27,6 +28,9 @@ WalkingPattern::WalkingPattern(const SE3& left, const SE3& right, const Vector2&
   check_footsteps(planar_pose(left), planar_pose(right), steps_, limits_);
   SwingTrajectory(left, right, 0.0, w.single_support, swing_);  // checks the swing options
   t0_ = w.hold + w.initial_transfer;
+  lift_.resize(steps_.size()), touch_.resize(steps_.size()), swing_start_.resize(steps_.size());
+  for (std::size_t k = 0; k < steps_.size(); ++k)
+    lift_[k] = t0_ + static_cast<double>(k) * w.period(), touch_[k] = lift_[k] + w.single_support;
   replan();
 }
 
@@ -47,9 +51,9 @@ void WalkingPattern::replan() noexcept {
   dcm_.append(timing_.initial_transfer, centre(foot_after(first_stance, 0)));
   for (int k = 0; k < n; ++k) {
     const Side stance = other(steps_[static_cast<std::size_t>(k)].side);
-    dcm_.append(timing_.single_support, centre(foot_after(stance, k)));
+    dcm_.append(touch_time(k) - lift_time(k), centre(foot_after(stance, k)));
     if (k + 1 < n)
-      dcm_.append(timing_.double_support, centre(foot_after(other(stance), k + 1)));
+      dcm_.append(lift_time(k + 1) - touch_time(k), centre(foot_after(other(stance), k + 1)));
     else
       dcm_.append(timing_.final_transfer, 0.5 * (centre(foot_after(Side::Left, n)) + centre(foot_after(Side::Right, n))));
   }
@@ -71,6 +75,7 @@ bool WalkingPattern::adjust_step(int k, const Vector3& pose, double now) noexcep
         o2.y() < limits_.min_width || std::abs(o2.z()) > limits_.max_yaw)
       return false;
   }
+  capture_swing(k, now);
   steps_[static_cast<std::size_t>(k)].pose = pose;
   replan();
   return true;
@@ -84,9 +89,64 @@ bool WalkingPattern::shift_steps(int k, const Vector2& shift, double now) noexce
   if (o.x() > limits_.max_forward || o.x() < -limits_.max_backward || o.y() > limits_.max_width || o.y() < limits_.min_width ||
       std::abs(o.z()) > limits_.max_yaw)
     return false;
+  capture_swing(k, now);
   for (std::size_t j = static_cast<std::size_t>(k); j < steps_.size(); ++j) steps_[j].pose.head<2>() += shift;
   replan();
   return true;
+}
+
+bool WalkingPattern::retime_step(int k, double touch, double now) noexcept {
+  if (k < 0 || k >= steps() || !std::isfinite(touch) || now < lift_time(k) || now >= touch_time(k)) return false;
+  if (touch < now + 0.02 || touch < lift_time(k) + 0.1) return false;
+  capture_swing(k, now);
+  const double delta = touch - touch_time(k);
+  touch_[static_cast<std::size_t>(k)] = touch;
+  for (std::size_t j = static_cast<std::size_t>(k) + 1; j < steps_.size(); ++j) lift_[j] += delta, touch_[j] += delta;
+  replan();
+  return true;
+}
+
+void WalkingPattern::capture_swing(int k, double now) noexcept {
+  if (now <= lift_time(k) || now >= touch_time(k)) return;  // not in flight: the plain swing
+  SE3 M;
+  Vector6 v, a;
+  swing_reference(k, now, M, v, a);
+  SwingStart& st = swing_start_[static_cast<std::size_t>(k)];
+  st.active = true, st.t = now;
+  st.p = M.translation, st.v = v.head<3>(), st.a = a.head<3>();
+  st.yaw = planar_pose(M).z(), st.wyaw = v[5], st.ayaw = a[5];
+}
+
+void WalkingPattern::swing_reference(int k, double t, SE3& pose, Vector6& vel, Vector6& acc) const noexcept {
+  const Footstep& f = steps_[static_cast<std::size_t>(k)];
+  const SE3 from = foot_after(f.side, k), to = sole_placement(f.pose, z_);
+  const double lift = lift_time(k), touch = touch_time(k);
+  const SwingStart& st = swing_start_[static_cast<std::size_t>(k)];
+  if (!st.active || t < st.t) {
+    const SwingTrajectory traj(from, to, lift, touch, swing_);
+    traj.sample(t, pose, vel, acc);
+    return;
+  }
+  // from the captured state: quintics to the target
+  const double T = touch - st.t, tl = std::clamp(t - st.t, 0.0, T);
+  Vector3 p, v, a;
+  for (int i = 0; i < 2; ++i) quintic(st.p[i], st.v[i], st.a[i], to.translation[i], 0, 0, T, tl, p[i], v[i], a[i]);
+  const double apex_t = 0.5 * (lift + touch), apex = std::max(from.translation.z(), to.translation.z()) + swing_.height;
+  if (apex_t - st.t > 0.1 * T) {  // the apex still ahead: up to it, then down
+    const double T1 = apex_t - st.t;
+    if (tl <= T1)
+      quintic(st.p.z(), st.v.z(), st.a.z(), apex, 0, 0, T1, tl, p.z(), v.z(), a.z());
+    else
+      quintic(apex, 0, 0, to.translation.z(), -swing_.touch_velocity, 0, T - T1, tl - T1, p.z(), v.z(), a.z());
+  } else {
+    quintic(st.p.z(), st.v.z(), st.a.z(), to.translation.z(), -swing_.touch_velocity, 0, T, tl, p.z(), v.z(), a.z());
+  }
+  double yaw, wy, ay;
+  quintic(st.yaw, st.wyaw, st.ayaw, st.yaw + wrap_angle(planar_pose(to).z() - st.yaw), 0, 0, T, tl, yaw, wy, ay);
+  if (t >= touch) v.setZero(), a.setZero(), wy = ay = 0;
+  pose = SE3(Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix(), p);
+  vel << v, 0, 0, wy;
+  acc << a, 0, 0, ay;
 }
 
 WalkSample WalkingPattern::sample(double t) const noexcept {
@@ -94,7 +154,6 @@ WalkSample WalkingPattern::sample(double t) const noexcept {
   s.t = t;
   s.ref = dcm_.sample(t);
   const int n = steps();
-  const double T = timing_.period();
   if (t < t0_) {  // standing, then the first transfer
     s.step = 0;
     s.phase_start = t < timing_.hold ? 0.0 : timing_.hold;
@@ -103,8 +162,9 @@ WalkSample WalkingPattern::sample(double t) const noexcept {
     s.foot[0] = start_[0], s.foot[1] = start_[1];
     return s;
   }
-  int k = static_cast<int>(std::floor((t - t0_) / T));
-  if (k >= n) k = n - 1;
+  // the step whose phase holds t: the last one lifted by t
+  int k = static_cast<int>(std::upper_bound(lift_.begin(), lift_.end(), t) - lift_.begin()) - 1;
+  k = std::clamp(k, 0, n - 1);
   const double lift = lift_time(k), touch = touch_time(k);
   const Side sw = steps_[static_cast<std::size_t>(k)].side;
   const int isw = static_cast<int>(sw);
@@ -114,8 +174,7 @@ WalkSample WalkingPattern::sample(double t) const noexcept {
     s.swinging = true, s.swing_side = sw;
     s.contact[isw] = false;
     s.phase_start = lift, s.phase_end = touch;
-    const SwingTrajectory traj(foot_after(sw, k), s.foot[isw], lift, touch, swing_);
-    traj.sample(t, s.swing_pose, s.swing_velocity, s.swing_acceleration);
+    swing_reference(k, t, s.swing_pose, s.swing_velocity, s.swing_acceleration);
   } else {
     s.step = k + 1;
     s.phase_start = touch;

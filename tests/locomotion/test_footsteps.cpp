@@ -128,5 +128,43 @@ TEST(WalkingPattern, ScheduleReferencesAndAdjustment) {
   EXPECT_THROW(WalkingPattern(L, R, Vector2::Zero(), plan, bad, 3.0), ArgumentError);
 }
 
+TEST(WalkingPattern, ChangedInFlightTheSwingContinuesSmoothly) {
+  FootstepPlannerOptions o;
+  WalkTiming w;
+  o.step_period = w.period();
+  const SE3 L = sole_placement(kLeft, 0.0), R = sole_placement(kRight, 0.0);
+  WalkingPattern p(L, R, Vector2::Zero(), plan_footsteps(kLeft, kRight, Vector3(0.2, 0.0, 0.0), 6, o), w, lip_omega(0.85));
+  const double now = p.lift_time(2) + 0.2, touch0 = p.touch_time(2), lift3 = p.lift_time(3);
+  const WalkSample before = p.sample(now);
+  test::Counter counter;
+  const bool moved = p.shift_steps(2, Vector2(0.04, -0.05), now);
+  const bool retimed = p.retime_step(2, now + 0.2, now);
+  const WalkSample after = p.sample(now);
+  const long allocs = counter.count();
+  ASSERT_TRUE(moved && retimed);
+  EXPECT_EQ(allocs, 0);
+  // the reference at the instant of the change is the same: position, velocity, acceleration
+  EXPECT_LT((after.swing_pose.translation - before.swing_pose.translation).norm(), 1e-12);
+  EXPECT_LT((after.swing_velocity - before.swing_velocity).norm(), 1e-9);
+  EXPECT_LT((after.swing_acceleration - before.swing_acceleration).norm(), 1e-9);
+  // it lands earlier, on the moved footstep, and every later phase moved by the same time
+  EXPECT_NEAR(p.touch_time(2), now + 0.2, 1e-12);
+  EXPECT_NEAR(p.lift_time(3), lift3 - (touch0 - now - 0.2), 1e-12);
+  SE3 M;
+  Vector6 v, a;
+  const WalkSample land = p.sample(p.touch_time(2) - 1e-9);
+  EXPECT_LT((land.swing_pose.translation.head<2>() - p.step(2).pose.head<2>()).norm(), 1e-6);
+  EXPECT_NEAR(land.swing_pose.translation.z(), 0.0, 1e-6);
+  // continuous after the change (finite differences of the new reference)
+  for (double t = now + 0.01; t < p.touch_time(2); t += 0.013) {
+    const WalkSample s0 = p.sample(t - 1e-6), s1 = p.sample(t + 1e-6), s = p.sample(t);
+    EXPECT_LT(((s1.swing_pose.translation - s0.swing_pose.translation) / 2e-6 - s.swing_velocity.head<3>()).norm(), 1e-5) << t;
+  }
+  // the DCM reference is re-planned through the new timing: at rest on the last ZMP at the end
+  EXPECT_NEAR(p.end_time(), p.touch_time(5) + w.final_transfer, 1e-12);
+  EXPECT_FALSE(p.retime_step(2, now + 0.01, now)) << "too soon";
+  EXPECT_FALSE(p.retime_step(4, p.touch_time(4), now)) << "not in flight";
+}
+
 }  // namespace
 }  // namespace sinew::locomotion

@@ -21,14 +21,16 @@ WalkConfig talos(std::vector<WalkSegment> segments) {
   return c;
 }
 
-void expect_walked(const WalkResult& r, const std::string& what) {
+void expect_walked(const WalkResult& r, const std::string& what, bool pushed = false) {
   EXPECT_TRUE(r.success) << what << ": " << r.message;
   EXPECT_FALSE(r.fell) << what;
   EXPECT_EQ(r.steps_taken, r.steps_planned) << what;
   EXPECT_EQ(r.qp_failures, 0) << what;
   EXPECT_LT(r.max_foot_slip, 5e-3) << what;
   EXPECT_GT(r.zmp_margin_min, 0.0) << what;
-  EXPECT_LE((r.distance.head<2>() - r.commanded.head<2>()).norm(), 0.1 * std::max(0.1, r.commanded.head<2>().norm())) << what;
+  // a push moves the walk sideways to where the robot was pushed to, by tens of centimetres at most
+  const double allowed = pushed ? 0.3 : 0.1 * std::max(0.1, r.commanded.head<2>().norm());
+  EXPECT_LE((r.distance.head<2>() - r.commanded.head<2>()).norm(), allowed) << what;
 }
 
 TEST(Walk, TalosWalksTheCourse) {
@@ -78,7 +80,7 @@ TEST(Walk, TakesALateralPushInSingleSupport) {
       WalkConfig c = talos({{Vector3(0.3, 0.0, 0.0), 8}});
       c.push_force = 100.0, c.push_direction = Vector3(0.0, dir, 0.0);
       c.push_time = c.timing.hold + c.timing.initial_transfer + 3 * c.timing.period() + phase * c.timing.single_support - 0.05;
-      expect_walked(run_walk(c), "push " + std::to_string(dir) + " at " + std::to_string(phase));
+      expect_walked(run_walk(c), "push " + std::to_string(dir) + " at " + std::to_string(phase), true);
     }
 }
 
@@ -87,7 +89,7 @@ TEST(Walk, StepAdjustmentIsWhatSavesAHarderPush) {
     WalkConfig c = talos({{Vector3(0.3, 0.0, 0.0), 10}});
     c.push_force = 180.0, c.push_direction = Vector3(0.0, dir, 0.0);
     const WalkResult with = run_walk(c);
-    expect_walked(with, "180 N with step adjustment");
+    expect_walked(with, "180 N with step adjustment", true);
     EXPECT_GE(with.steps_adjusted, 1);
     c.step_adjustment = false;
     const WalkResult without = run_walk(c);

@@ -147,7 +147,7 @@ WalkResult run_walk(const WalkConfig& c, const std::function<void(double)>& prog
   int last_swing[2] = {-1, -1};        // the step each sole swung last
   int last_progress = -1;
   const double base_z0 = q0[2];
-  std::vector<int> adjusted(static_cast<std::size_t>(pattern.steps()), 0);
+  std::vector<int> adjusted(static_cast<std::size_t>(pattern.steps()), 0), retimed(adjusted);
   std::array<std::array<double, 3>, 5> wrench_window{};
   long last_touch[2] = {-100, -100};
   for (long k = 0; k < n; ++k) {
@@ -192,7 +192,8 @@ WalkResult run_walk(const WalkConfig& c, const std::function<void(double)>& prog
     limits.hull();
     if (c.step_adjustment) {
       const locomotion::StepAdjustment sa = locomotion::adjust_footstep(pattern, t, xi, limits, c.adjustment);
-      if (sa.moved && sa.step >= 0) adjusted[static_cast<std::size_t>(sa.step)] = 1;
+      if ((sa.moved || sa.retimed) && sa.step >= 0) adjusted[static_cast<std::size_t>(sa.step)] = 1;
+      if (sa.retimed && sa.step >= 0) retimed[static_cast<std::size_t>(sa.step)] = 1;
     }
     const locomotion::WalkSample wr = pattern.sample(t);  // after any adjustment
     p_cmd = tracker.compute(xi, wr.ref.dcm, wr.ref.zmp, limits, c.dt);
@@ -299,6 +300,7 @@ WalkResult run_walk(const WalkConfig& c, const std::function<void(double)>& prog
   // ---- results ----
   r.steps_planned = pattern.steps();
   for (int a : adjusted) r.steps_adjusted += a;
+  for (int a : retimed) r.steps_retimed += a;
   for (int i = 0; i < pattern.steps(); ++i) r.footsteps.push_back(pattern.step(i));
   r.start_feet[0] = start[0], r.start_feet[1] = start[1];
   forward_kinematics(model, d, sim.q());
@@ -347,10 +349,12 @@ WalkResult run_walk(const WalkConfig& c, const std::function<void(double)>& prog
     need(r.steps_taken == r.steps_planned, std::to_string(r.steps_taken) + " of " + std::to_string(r.steps_planned) + " steps landed");
     need(r.zmp_margin_min > 0.0, "the measured ZMP reached the edge of the soles (a foot tipped)");
     need(r.max_foot_slip < 5e-3, "a sole slipped " + std::to_string(1e3 * r.max_foot_slip) + " mm in stance (limit 5)");
-    need(pos_err <= 0.1 * std::max(r.commanded.head<2>().norm(), 0.1),
-         "ended " + std::to_string(pos_err) + " m from the commanded displacement (limit 10 %)");
-    need(std::abs(r.distance.z() - r.commanded.z()) <= 0.1 * std::max(std::abs(r.commanded.z()), 0.5),
-         "turned " + std::to_string(r.distance.z()) + " rad of " + std::to_string(r.commanded.z()) + " (limit 10 %)");
+    if (c.push_force == 0.0) {  // a push moves the walk to where it was pushed to: not a miss
+      need(pos_err <= 0.1 * std::max(r.commanded.head<2>().norm(), 0.1),
+           "ended " + std::to_string(pos_err) + " m from the commanded displacement (limit 10 %)");
+      need(std::abs(r.distance.z() - r.commanded.z()) <= 0.1 * std::max(std::abs(r.commanded.z()), 0.5),
+           "turned " + std::to_string(r.distance.z()) + " rad of " + std::to_string(r.commanded.z()) + " (limit 10 %)");
+    }
     r.success = why.empty();
     r.message = r.success ? "walked " + std::to_string(r.steps_taken) + " steps" : why;
   }

@@ -83,6 +83,7 @@ struct WalkResult {
   bool success = false, fell = false;
   std::string message;
   int steps_planned = 0, steps_taken = 0, steps_adjusted = 0;
+  int steps_retimed = 0;                       ///< of the adjusted steps, those that landed early
   int early_contacts = 0, late_contacts = 0;
   Vector3 distance = Vector3::Zero();          ///< final (x, y, yaw) of the feet's middle minus the start's
   Vector3 commanded = Vector3::Zero();         ///< the same for the plan

@@ -32,6 +32,12 @@ struct StepAdjustmentOptions {
   double threshold = 0.01;  ///< m of predicted DCM error at touch-down before a step moves
   double freeze = 0.1;      ///< s before touch-down after which the step stays
   bool move_later_steps = true;  ///< the later footsteps move with the adjusted one
+  /// Step timing: when the legs' reach clips the move by more than `threshold` (a crossing step,
+  /// a step longer than the legs), the swing lands early, at 2 freeze from now but no sooner than
+  /// min_swing after its lift-off: the DCM runs away for less time and the next step, which can
+  /// reach, comes sooner (WalkingPattern::retime_step). With move_later_steps only.
+  bool adapt_timing = true;
+  double min_swing = 0.3;   ///< s, the shortest swing
 };
 
 struct StepAdjustment {
@@ -39,6 +45,8 @@ struct StepAdjustment {
   int step = -1;
   Vector2 predicted_error = Vector2::Zero();  ///< xi_td - xi_ref(t_td)
   Vector2 shift = Vector2::Zero();            ///< what the footstep moved by (after the limits)
+  bool retimed = false;                       ///< the step lands earlier than planned
+  double touch_time = 0;                      ///< its touch-down time after this call
 };
 
 /// Applies the step adjustment at time t to `pattern` for the measured DCM and the ZMP limits of

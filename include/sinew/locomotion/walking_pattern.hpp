@@ -18,7 +18,12 @@
 // forces over those phases (wbc::Controller::release_contact / activate_contact).
 //
 // Step adjustment: a footstep not yet landed can be moved (adjust_step), or moved with all the
-// later ones (shift_steps); its swing and the DCM reference after it are re-planned at once.
+// later ones (shift_steps), and a swinging step can land earlier or later (retime_step, which
+// moves every later phase by the same time); its swing and the DCM reference after it are
+// re-planned at once. A swing changed in flight continues from the reference it had at that
+// instant (position, velocity and acceleration), by quintics to the new target: horizontally
+// and in yaw straight to it, vertically through the apex at the middle of the (new) swing if
+// that is still ahead, else straight down to the ground.
 #include <vector>
 
 #include "sinew/locomotion/dcm.hpp"
@@ -71,11 +76,14 @@ class WalkingPattern {
   /// stay within the limits (false otherwise). Re-plans the swing and the DCM reference. No
   /// allocation.
   bool shift_steps(int k, const Vector2& shift, double now) noexcept;
+  /// Step k, swinging at `now`, lands at `touch` instead (no earlier than `now` + 0.02 s and
+  /// than its lift-off + 0.1 s); every later phase moves by the same time. False otherwise.
+  bool retime_step(int k, double touch, double now) noexcept;
   const FootstepLimits& limits() const noexcept { return limits_; }
   /// End of the last transfer: the robot is then at rest on the final stance.
   double end_time() const noexcept;
-  double lift_time(int k) const noexcept { return t0_ + k * timing_.period(); }
-  double touch_time(int k) const noexcept { return lift_time(k) + timing_.single_support; }
+  double lift_time(int k) const noexcept { return lift_[static_cast<std::size_t>(k)]; }
+  double touch_time(int k) const noexcept { return touch_[static_cast<std::size_t>(k)]; }
   int steps() const noexcept { return static_cast<int>(steps_.size()); }
   const Footstep& step(int k) const noexcept { return steps_[static_cast<std::size_t>(k)]; }
   const WalkTiming& timing() const noexcept { return timing_; }
@@ -86,6 +94,17 @@ class WalkingPattern {
 
  private:
   void replan() noexcept;
+  // A swing changed in flight: the reference state it continues from.
+  struct SwingStart {
+    bool active = false;
+    double t = 0;
+    Vector3 p = Vector3::Zero(), v = Vector3::Zero(), a = Vector3::Zero();
+    double yaw = 0, wyaw = 0, ayaw = 0;
+  };
+  void capture_swing(int k, double now) noexcept;  // before step k's target or timing changes
+  void swing_reference(int k, double t, SE3& pose, Vector6& v, Vector6& a) const noexcept;
+  std::vector<double> lift_, touch_;
+  std::vector<SwingStart> swing_start_;
   SE3 start_[2];
   double z_ = 0;
   Vector2 p_start_;
