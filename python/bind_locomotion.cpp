@@ -13,6 +13,7 @@
 namespace sinew::python {
 
 void bind_dcm(py::module_& l);
+void bind_walk(py::module_& l);
 
 namespace {
 void check_size(ConstVectorRef x, int n, const char* name) {
@@ -200,6 +201,7 @@ void bind_locomotion(py::module_& m) {
       .def("area", &SupportPolygon::area, "The polygon's area (m^2).");
   bind_preview(l);
   bind_dcm(l);  // python/bind_locomotion_dcm.cpp
+  bind_walk(l);  // python/bind_walk.cpp
 }
 
 }  // namespace sinew::python
