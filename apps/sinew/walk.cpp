@@ -147,6 +147,10 @@ void setup_walk(CLI::App& app) {
   cmd->add_flag("--json", a->json, "the summary as JSON");
   cmd->add_flag("--quiet", a->quiet, "print nothing (the exit code tells success)");
   cmd->callback([a] {
+    // expected(3) does not hold a delimited value to three numbers: each segment's are checked here
+    // (a usage error, exit 2)
+    for (const std::vector<double>& v : a->speed)
+      if (v.size() != 3) throw CLI::ValidationError("--speed", "VX,VY,WZ: three numbers per segment, not " + std::to_string(v.size()));
     const int code = run(*a);
     if (code != 0) {
       std::cout.flush();
