@@ -84,3 +84,9 @@ endif()
 add_executable(bench_wbc bench_wbc.cpp)
 target_link_libraries(bench_wbc PRIVATE sinew_wbc sinew_control sinew_flags)
 target_compile_definitions(bench_wbc PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+# Walking controller tick (bench_walk.cpp): footsteps + DCM + WBC as run_walk times it, on the
+# TALOS walks of issue 16 in the simulator.
+add_executable(bench_walk bench_walk.cpp)
+target_link_libraries(bench_walk PRIVATE sinew_tools sinew_flags)
+target_compile_definitions(bench_walk PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -7,6 +7,9 @@
 #   scripts/bench.sh kin [args]      only bench_kinematics, with its args (e.g. --models=panda7)
 #   scripts/bench.sh dyn [args]      only bench_dynamics
 #   scripts/bench.sh wbc             the whole-body-control tick (bench_wbc), three runs on CPU 1
+#   scripts/bench.sh walk            the walking controller's tick (bench_walk: footsteps + DCM +
+#                                    WBC on the TALOS walks), three runs on CPU 1, then bench_wbc's
+#                                    WBC tick alone once for context
 #   scripts/bench.sh compare REV     this tree against the commit REV, built the same way, the two
 #                                    run alternately in one session (bench/compare.py)
 set -euo pipefail
@@ -36,6 +39,11 @@ case "$which" in
   wbc) cmake --build build-bench -j2 --target bench_wbc
        { header bench_wbc; for r in 1 2 3; do echo "## run $r, load: $(cut -d' ' -f1-3 /proc/loadavg)"
            taskset -c 1 build-bench/bench/bench_wbc; done; } | tee "bench/results/$tag-wbc.txt" ;;
+  walk) cmake --build build-bench -j2 --target bench_walk bench_wbc
+       { header bench_walk; for r in 1 2 3; do echo "## run $r, load: $(cut -d' ' -f1-3 /proc/loadavg)"
+           taskset -c 1 build-bench/bench/bench_walk; done
+         echo "## the WBC tick alone (bench_wbc, 3000 ticks), load: $(cut -d' ' -f1-3 /proc/loadavg)"
+         taskset -c 1 build-bench/bench/bench_wbc; } | tee "bench/results/$tag-walk.txt" ;;
   compare)
     rev=${2:?usage: scripts/bench.sh compare REV}
     sha=$(git rev-parse --short "$rev")
