@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // TALOS walking in the simulator through the whole stack (tools/walk.hpp): the course of issue 16
 // (forward, turning, sideways) with its verdicts, variants of speed, direction and timing, pushes
-// in single support with and without step adjustment, and bad input.
+// in single support with and without step adjustment, and bad input. Under the sanitizers (the
+// Debug job, some 25 times slower) each test walks fewer steps and fewer variants: that job looks
+// for memory and undefined-behaviour errors on the same code paths; the Release job checks the
+// figures in full.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sinew/error.hpp"
@@ -11,6 +15,14 @@
 
 namespace sinew::tools {
 namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+/// n steps, or a few under the sanitizers.
+int steps(int n) { return kSanitized ? std::min(n, 4) : n; }
 
 WalkConfig talos(std::vector<WalkSegment> segments) {
   WalkConfig c;
@@ -35,20 +47,25 @@ void expect_walked(const WalkResult& r, const std::string& what, bool pushed = f
 
 TEST(Walk, TalosWalksTheCourse) {
   // 20 steps forward at 0.3 m/s, 10 turning at 0.3 rad/s, 6 to the side, one run
-  const WalkResult r = run_walk(talos({{Vector3(0.3, 0.0, 0.0), 20}, {Vector3(0.1, 0.0, 0.3), 10}, {Vector3(0.0, 0.1, 0.0), 6}}));
+  const WalkResult r =
+      run_walk(talos({{Vector3(0.3, 0.0, 0.0), steps(20)}, {Vector3(0.1, 0.0, 0.3), steps(10)}, {Vector3(0.0, 0.1, 0.0), steps(6)}}));
   expect_walked(r, "course");
-  EXPECT_EQ(r.steps_planned, 36);
-  // the turn: 9 step periods of omega T, each foot's yaw followed by the other's
-  EXPECT_NEAR(r.distance.z(), 9 * 0.3 * 0.7, 0.1 * 9 * 0.3 * 0.7);
+  EXPECT_EQ(r.steps_planned, steps(20) + steps(10) + steps(6));
+  // the turn: (steps - 1) step periods of omega T, each foot's yaw followed by the other's
+  const double turn = (steps(10) - 1) * 0.3 * 0.7;
+  EXPECT_NEAR(r.distance.z(), turn, 0.1 * turn);
 }
 
 TEST(Walk, ForwardDistanceIsTheCommandsClosedForm) {
   // v T per step period; the first and the last step (which closes the stance) add none
-  const WalkResult r = run_walk(talos({{Vector3(0.3, 0.0, 0.0), 20}}));
+  const WalkResult r = run_walk(talos({{Vector3(0.3, 0.0, 0.0), steps(20)}}));
   expect_walked(r, "forward");
-  EXPECT_NEAR(r.distance.x(), 19 * 0.3 * 0.7, 0.1 * 19 * 0.3 * 0.7);
+  const double d = (steps(20) - 1) * 0.3 * 0.7;
+  EXPECT_NEAR(r.distance.x(), d, 0.1 * d);
   EXPECT_NEAR(r.distance.y(), 0.0, 0.02);
-  EXPECT_GT(r.mean_speed, 0.25);  // steady state 0.3 m/s, with the start and the stop in the walking time
+  if (!kSanitized) {
+    EXPECT_GT(r.mean_speed, 0.25);  // steady state 0.3 m/s, with the start and the stop in the walking time
+  }
   EXPECT_LT(r.tick_us_p50, 1e6);  // measured (no timing asserted beyond being a number)
 }
 
@@ -59,14 +76,15 @@ TEST(Walk, VariantsOfSpeedDirectionAndTiming) {
     const char* name;
   };
   const Case cases[] = {
-      {{{Vector3(0.0, 0.0, -0.4), 8}}, 0.7, 0.1, "turning in place to the right"},
+      {{{Vector3(0.0, 0.0, -0.4), steps(8)}}, 0.7, 0.1, "turning in place to the right"},
       {{{Vector3(-0.15, 0.0, 0.0), 8}}, 0.7, 0.1, "backwards"},
       {{{Vector3(0.0, -0.15, 0.0), 6}}, 0.7, 0.1, "sideways to the right"},
       {{{Vector3(0.4, 0.0, 0.0), 10}}, 0.7, 0.1, "faster, 0.28 m steps"},
       {{{Vector3(0.25, 0.05, 0.2), 10}}, 0.6, 0.1, "curved, shorter steps"},
-      {{{Vector3(0.3, 0.0, 0.0), 8}}, 1.0, 0.25, "slower steps, longer double support"},
+      {{{Vector3(0.3, 0.0, 0.0), steps(8)}}, 1.0, 0.25, "slower steps, longer double support"},
   };
   for (const Case& k : cases) {
+    if (kSanitized && &k != &cases[0] && &k != &cases[5]) continue;
     WalkConfig c = talos(k.seg);
     c.timing.single_support = k.step_time - k.double_support, c.timing.double_support = k.double_support;
     expect_walked(run_walk(c), k.name);
@@ -77,6 +95,7 @@ TEST(Walk, TakesALateralPushInSingleSupport) {
   // 100 N for 0.1 s on the pelvis, both directions, early, mid and late in step 3's single support
   for (const double dir : {1.0, -1.0})
     for (const double phase : {0.2, 0.5, 0.8}) {
+      if (kSanitized && (phase != 0.5 || dir < 0)) continue;
       WalkConfig c = talos({{Vector3(0.3, 0.0, 0.0), 8}});
       c.push_force = 100.0, c.push_direction = Vector3(0.0, dir, 0.0);
       c.push_time = c.timing.hold + c.timing.initial_transfer + 3 * c.timing.period() + phase * c.timing.single_support - 0.05;
@@ -86,6 +105,7 @@ TEST(Walk, TakesALateralPushInSingleSupport) {
 
 TEST(Walk, StepAdjustmentIsWhatSavesAHarderPush) {
   for (const double dir : {1.0, -1.0}) {
+    if (kSanitized && dir > 0) continue;
     WalkConfig c = talos({{Vector3(0.3, 0.0, 0.0), 10}});
     c.push_force = 180.0, c.push_direction = Vector3(0.0, dir, 0.0);
     const WalkResult with = run_walk(c);
