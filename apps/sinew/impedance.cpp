@@ -9,11 +9,13 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <iostream>
 
 #include "cli.hpp"
 #include "sinew/sim/arm_simulator.hpp"
 #include "sinew/control/task_impedance.hpp"
+#include "sinew/detail/atomic_write.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/analysis.hpp"
 #include "sinew/kinematics/forward.hpp"
@@ -98,12 +100,8 @@ void run(const ImpedanceArgs& a) {
   tick_us.reserve(steps);
   double peak_tau = 0;
   int saturated_ticks = 0;
-  std::ofstream csv;
-  if (!a.csv.empty()) {
-    csv.open(a.csv);
-    if (!csv) throw sinew::Error("cannot write " + a.csv);
-    csv << "t,dx,dy,dz,rx,ry,rz\n";
-  }
+  std::ostringstream csv;  // written (atomically) after the run
+  if (!a.csv.empty()) csv << "t,dx,dy,dz,rx,ry,rz\n";
   for (int k = 0; k < steps; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const bool ok = ctl.tick(sim.q(), sim.v(), ref, shaped ? F : Vector6::Zero(), zero, tau);
@@ -114,12 +112,13 @@ void run(const ImpedanceArgs& a) {
     if (!sim.step(tau)) throw sinew::Error("the simulation diverged at t = " + fmt(sim.t()) + " s");
     forward_kinematics(m, d, sim.q());
     x[k] = displacement(update_frame_placement(m, d, tip), ref.pose);
-    if (csv) {
+    if (!a.csv.empty()) {
       csv << sim.t();
       for (int i = 0; i < 6; ++i) csv << "," << x[k][i];
       csv << "\n";
     }
   }
+  if (!a.csv.empty()) sinew::detail::write_file_atomically(a.csv, csv.str());
   const Vector6 expect = F.cwiseQuotient(g.K);
   const Vector6 final = x.back();
   // settling: last time the displacement left the 2 % band around its final value

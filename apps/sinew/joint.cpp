@@ -14,6 +14,7 @@
 #include "tools/cascade_run.hpp"
 #include "tools/joint_example.hpp"
 #include "sinew/control/trajectory.hpp"
+#include "sinew/detail/atomic_write.hpp"
 #include "sinew/error.hpp"
 
 namespace sinew::cli {
@@ -77,13 +78,12 @@ void run(JointArgs& a) {
   const control::LoopSeparation sep = control::loop_separation(cc.current_bw, cc.velocity_bw, cc.position_bw);
   const control::CascadeMetrics& mc = rc.metrics;
   if (!a.csv.empty()) {
-    std::ofstream f(a.csv);
-    if (!f) throw Error("cannot write '" + a.csv + "'");
+    std::ostringstream f;
     f << "t,q_ref,q,v,i_cmd,i\n";
     f.precision(9);
     for (std::size_t k = 0; k < r.t.size(); ++k)
       f << r.t[k] << "," << r.q_ref[k] << "," << r.q[k] << "," << r.v[k] << "," << r.i_cmd[k] << "," << r.i[k] << "\n";
-    if (!f) throw Error("writing '" + a.csv + "' failed");
+    detail::write_file_atomically(a.csv, f.str());
   }
   const control::JointParams& j = c.joint;
   if (a.json) {

@@ -10,10 +10,15 @@
 //   sinew zmp-preview         ZMP preview control of the cart-table model on a straight walk
 //   sinew dcm-push            a push on the LIP under DCM tracking, standing or walking
 // Every subcommand takes --json. Errors: one line on stderr, exit code 1 (2 for usage errors).
+#include <csignal>
+
 #include "cli.hpp"
 #include "sinew/error.hpp"
 
 int main(int argc, char** argv) {
+  // Under a file-size limit a write past it fails with EFBIG and is reported, instead of the
+  // default action of SIGXFSZ (killing the process with a half-written file).
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"sinew: kinematics and dynamics of robots, from a robot description to joint torques"};
   app.require_subcommand(1);
   sinew::cli::setup_info(app);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <regex>
 #include <iostream>
 #include <sstream>
 
@@ -54,13 +55,40 @@ Model load_robot(const RobotArgs& a, std::string* path_out) {
   return load_urdf(path, UrdfOptions{a.free_flyer, a.strict});
 }
 
+namespace {
+// CLI11 writes numbers in its messages with std::to_string ("0.000000 to 10000.000000", the
+// largest double as 309 digits): each decimal number of the message in the shortest form.
+std::string tidy_numbers(const std::string& msg) {
+  static const std::regex number(R"((-?\d+\.\d+|\d{16,}))");
+  std::string out;
+  auto it = std::sregex_iterator(msg.begin(), msg.end(), number);
+  std::size_t last = 0;
+  for (; it != std::sregex_iterator(); ++it) {
+    out += msg.substr(last, static_cast<std::size_t>(it->position()) - last);
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", std::stod(it->str()));
+    out += b;
+    last = static_cast<std::size_t>(it->position() + it->length());
+  }
+  return out + msg.substr(last);
+}
+}  // namespace
+
 int run(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // CLI11 prints the message (or the help, code 0); every usage error exits 2, whatever
-    // CLI11's own code for its kind (105 for a value out of range, 109 for an extra argument)
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help: CLI11 prints it
+    // every usage error is one line and exits 2, whatever CLI11's own code for its kind
+    std::string where = "sinew", msg = e.what();
+    for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
+    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      for (const CLI::App* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
+      msg = "unknown subcommand '" + std::string(argv[1]) + "' (one of: " + names + ")";
+    }
+    std::cerr << "sinew: usage error: " << tidy_numbers(msg) << " (" << where << " --help)\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "sinew: error: " << e.what() << "\n";
     return 1;

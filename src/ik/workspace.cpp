@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <unordered_map>
 
+#include "sinew/detail/atomic_write.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/forward.hpp"
 
@@ -81,20 +83,18 @@ WorkspaceResult sample_workspace(const Model& model, int frame, const WorkspaceO
 }
 
 void write_workspace_ply(const std::string& path, const WorkspaceResult& w) {
-  std::ofstream f(path);
-  if (!f) throw Error(path + ": cannot write");
+  std::ostringstream f;
   f << "ply\nformat ascii 1.0\ncomment sinew workspace, voxel " << w.voxel << " m, volume " << w.volume << " m^3\n"
     << "element vertex " << w.points.size() << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
   for (const Vector3& p : w.points) f << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-  if (!f) throw Error(path + ": write failed");
+  detail::write_file_atomically(path, f.str());
 }
 
 void write_workspace_csv(const std::string& path, const WorkspaceResult& w) {
-  std::ofstream f(path);
-  if (!f) throw Error(path + ": cannot write");
+  std::ostringstream f;
   f << "x,y,z\n";
   for (const Vector3& p : w.points) f << p.x() << ',' << p.y() << ',' << p.z() << '\n';
-  if (!f) throw Error(path + ": write failed");
+  detail::write_file_atomically(path, f.str());
 }
 
 }  // namespace sinew

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sinew/detail/atomic_write.hpp"
 #include "sinew/error.hpp"
 #include "sinew/model/resources.hpp"
 #include "sinew/report/report.hpp"
@@ -101,12 +102,7 @@ std::string page(const std::string& title, const nlohmann::json& data, const std
          "</script>\n</body>\n</html>\n";
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw Error("cannot write '" + path + "'");
-  f << text;
-  if (!f.flush()) throw Error("writing '" + path + "' failed");
-}
+void write_file(const std::string& path, const std::string& text) { sinew::detail::write_file_atomically(path, text); }
 
 void check_finite(double x, const std::string& what) {
   if (!std::isfinite(x)) throw ArgumentError(what + " must be finite");

@@ -2,9 +2,11 @@
 // What `sinew demo` leaves behind: the trajectory as CSV, the HTML report (plots with the phases
 // marked, the summary) and the 3-D replay (include/tools/peg_in_hole.hpp).
 #include <filesystem>
+#include <sstream>
 #include <fstream>
 
 #include "tools/peg_in_hole.hpp"
+#include "sinew/detail/atomic_write.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/forward.hpp"
 #include "sinew/report/replay.hpp"
@@ -22,8 +24,7 @@ std::vector<std::string> names(const char* prefix, int n) {
 }
 
 void write_csv(const PegInHoleResult& r, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw Error("cannot write " + path);
+  std::ostringstream f;
   const int nv = static_cast<int>(r.q.cols());
   f << "t,phase";
   for (const auto& n : names("q", nv)) f << "," << n;
@@ -35,6 +36,7 @@ void write_csv(const PegInHoleResult& r, const std::string& path) {
       for (Eigen::Index j = 0; j < M->cols(); ++j) f << "," << (*M)(i, j);
     f << "\n";
   }
+  detail::write_file_atomically(path, f.str());
 }
 
 void write_report(const PegInHoleConfig& c, const PegInHoleResult& r, const std::string& path) {
