@@ -5,16 +5,25 @@
 #include <tinyxml2.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
+#include "sinew/detail/xml_depth.hpp"
 #include "sinew/error.hpp"
 #include "sinew/model/configuration.hpp"
 
 namespace sinew {
 
 std::vector<NamedConfiguration> load_srdf_configurations(const Model& model, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError(path, "file", "cannot be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string xml = text.str();
+  if (xml.size() > (std::size_t{64} << 20)) throw ModelError(path, "file", "an SRDF may be at most 64 MiB");
+  if (detail::xml_nesting_depth(xml, 64) > 64) throw ModelError(path, "<robot>", "its elements are nested more than 64 levels deep");
   tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) throw ModelError(path, "file", doc.ErrorStr());
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) throw ModelError(path, "file", doc.ErrorStr());
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw ModelError(path, "robot", "no <robot> element");
   std::vector<NamedConfiguration> out;

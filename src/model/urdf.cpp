@@ -9,6 +9,8 @@
 
 #include <console_bridge/console.h>
 #include <tinyxml2.h>
+
+#include "sinew/detail/xml_depth.hpp"
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
@@ -229,6 +231,13 @@ std::map<std::string, int> joint_document_order(const std::string& xml) {
 }  // namespace
 
 Model load_urdf_string(const std::string& xml, const UrdfOptions& options, const std::string& source) {
+  // bounds checked before the recursive parsers see the text (a robot description is a few
+  // levels deep and at most a few megabytes; the meshes are separate files)
+  constexpr std::size_t kMaxDepth = 64, kMaxBytes = std::size_t{64} << 20;
+  if (xml.size() > kMaxBytes)
+    throw ModelError(source, "file", "is " + std::to_string(xml.size() >> 20) + " MiB; a URDF may be at most 64 MiB");
+  if (detail::xml_nesting_depth(xml, kMaxDepth) > kMaxDepth)
+    throw ModelError(source, "<robot>", "its elements are nested more than 64 levels deep (a URDF needs about 6)");
   urdf::ModelInterfaceSharedPtr urdf_model;
   {
     std::lock_guard<std::mutex> lock(g_parse_mutex);  // console_bridge's handler is global
