@@ -72,14 +72,31 @@ struct Loader {
     if (in.mass < 0) fail(el, "mass " + std::to_string(in.mass) + " is negative");
     Matrix3 I;
     I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-    const Vector3 e = Eigen::SelfAdjointEigenSolver<Matrix3>(I, Eigen::EigenvaluesOnly).eigenvalues();
-    const double scale = std::max(1e-300, e.cwiseAbs().maxCoeff());
-    if (e[0] < -1e-12 * scale) {
+    // Positive semi-definiteness, with a tolerance on the scale of the inertia: a moment above
+    // -1e-9 of the largest, or above -1e-15 kg m^2 (an inertia that is zero up to rounding), is 0.
+    // A moment more negative than that but smaller in magnitude than the largest positive one (a
+    // vendor's rounding of a thin part) is repaired, with a warning: the negative principal
+    // moments set to 0, the principal axes kept (what MuJoCo's balanceinertia and Pinocchio's
+    // loaders do in spirit); strict loading refuses it. One that dominates is refused.
+    const Eigen::SelfAdjointEigenSolver<Matrix3> eig(I);
+    Vector3 e = eig.eigenvalues();
+    const double tol = std::max(1e-9 * e.cwiseAbs().maxCoeff(), 1e-15);
+    if (e.cwiseAbs().maxCoeff() <= 1e-15) {  // zero up to rounding: a point mass
+      I.setZero();
+      e.setZero();
+    }
+    if (e[0] < -tol) {
       std::ostringstream os;
       os << "inertia is not positive semi-definite (principal moments " << e.transpose() << ")";
-      fail(el, os.str());
+      if (-e[0] >= e[2]) fail(el, os.str());
+      os << ": its negative moments set to 0";
+      warn(el, os.str());
     }
-    if (e[0] + e[1] < e[2] * (1 - 1e-9)) {
+    if (e[0] < 0) {
+      e = e.cwiseMax(0.0);
+      I = eig.eigenvectors() * e.asDiagonal() * eig.eigenvectors().transpose();
+    }
+    if (e[0] + e[1] < e[2] * (1 - 1e-9) - tol) {
       std::ostringstream os;
       os << "principal moments " << e.transpose() << " violate the triangle inequality A + B >= C by "
          << 100 * (e[2] - e[0] - e[1]) / e[2] << " %";
