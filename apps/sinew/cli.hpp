@@ -23,7 +23,7 @@ std::string resolve_robot(const std::string& arg);
 Model load_robot(const RobotArgs& args, std::string* path_out = nullptr);
 
 /// q from --q values (model q order; neutral when empty): sizes, finite numbers, unit quaternions.
-VectorX configuration_arg(const Model& m, const std::vector<double>& values);
+VectorX configuration_arg(const Model& m, const std::vector<double>& values, const char* option = "--q");
 /// A velocity-sized vector from an option (zero when empty): size nv, finite numbers.
 VectorX tangent_arg(const Model& m, const std::vector<double>& values, const char* option);
 

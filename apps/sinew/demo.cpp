@@ -6,6 +6,7 @@
 // 3-D replay into --out. The exit code is 0 on success, 3 when the insertion failed.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -20,7 +21,7 @@ namespace {
 struct DemoArgs {
   double duration = 20.0;
   std::string out = "sinew-out", solver = "convex";
-  std::uint64_t seed = 0;
+  std::int64_t seed = 0;
   std::vector<double> hole{0.5, 0.0};
   bool quiet = false, json = false, no_outputs = false;
 };
@@ -29,7 +30,9 @@ int run(const DemoArgs& a) {
   demo::PegInHoleConfig c;
   c.model_path = resolve_robot("panda_peg");
   c.duration = a.duration;
-  c.seed = a.seed;
+  c.seed = static_cast<std::uint64_t>(a.seed);
+  if (!std::isfinite(a.hole[0]) || !std::isfinite(a.hole[1]) || std::abs(a.hole[0]) > 2.0 || std::abs(a.hole[1]) > 2.0)
+    throw ArgumentError("--hole must be x,y on the table, each finite and within 2 m of the robot's base");
   c.hole = Vector3(a.hole[0], a.hole[1], 0.0);
   if (a.solver == "convex") c.solver = contact::SolverType::Convex;
   else if (a.solver == "pgs") c.solver = contact::SolverType::PGS;
@@ -87,6 +90,7 @@ void setup_demo(CLI::App& app) {
   cmd->add_option("--duration", args->duration, "longest simulated time (s)")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--out", args->out, "directory for trajectory.csv, report.html and replay.html")->capture_default_str();
   cmd->add_option("--seed", args->seed, "random hole offset within 2 mm of where the robot is told it is (0: none)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--hole", args->hole, "where the robot is told the hole is: x,y on the table (m)")->delimiter(',')->expected(2);
   cmd->add_option("--solver", args->solver, "contact solver: convex or pgs")->capture_default_str();

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "sinew/error.hpp"
 #include "sinew/dynamics/aba.hpp"
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/dynamics/rnea.hpp"
@@ -33,6 +34,13 @@ void run(const DynArgs& args) {
   const VectorX g = generalized_gravity(m, d, q);
   VectorX qdd;
   if (!args.tau.empty()) qdd = aba(m, d, q, v, tangent_arg(m, args.tau, "--tau"));
+  // a result that is not a number is an error, never printed as one
+  if (!tau.allFinite() || !M.allFinite() || !h.allFinite() || !g.allFinite())
+    throw Error("the dynamics of '" + m.name + "' are not finite at this state (--q, --v, --a too large: they overflow)");
+  if (qdd.size() && !qdd.allFinite())
+    throw Error("qdd is not finite: " + std::string(M.diagonal().minCoeff() <= 0.0
+                                                        ? "the mass matrix is singular (a moving joint carries no mass or inertia)"
+                                                        : "--tau or the state is too large (the solve overflows)"));
   if (args.json) {
     nlohmann::json rows = nlohmann::json::array();
     for (Eigen::Index r = 0; r < M.rows(); ++r) rows.push_back(vector_json(M.row(r).transpose()));

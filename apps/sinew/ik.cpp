@@ -92,7 +92,7 @@ void run(const IkArgs& a) {
   if (a.mode == "position") t.mode = IkTarget::Mode::Position;
   else if (a.mode == "orientation") t.mode = IkTarget::Mode::Orientation;
   else if (a.mode != "pose") throw ArgumentError("--mode must be pose, position or orientation");
-  VectorX seed = configuration_arg(m, a.seed);
+  VectorX seed = configuration_arg(m, a.seed, "--seed");
   if (a.seed.empty())  // midpoint of the limits, as in the TRAC-IK benchmark
     for (int k = 0; k < m.nq; ++k)
       if (std::isfinite(m.lower_position_limit[k]) && std::isfinite(m.upper_position_limit[k]))

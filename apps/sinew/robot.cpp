@@ -65,9 +65,10 @@ std::string tidy_numbers(const std::string& msg) {
   std::size_t last = 0;
   for (; it != std::sregex_iterator(); ++it) {
     out += msg.substr(last, static_cast<std::size_t>(it->position()) - last);
+    const double x = std::stod(it->str());
     char b[32];
-    std::snprintf(b, sizeof b, "%g", std::stod(it->str()));
-    out += b;
+    std::snprintf(b, sizeof b, "%g", x);
+    out += std::abs(x) >= 1e300 ? (x > 0 ? "inf" : "-inf") : b;  // CLI11's "no bound" is the largest double
     last = static_cast<std::size_t>(it->position() + it->length());
   }
   return out + msg.substr(last);
@@ -121,11 +122,11 @@ VectorX finite_values(const std::vector<double>& values, const char* option) {
 }
 }  // namespace
 
-VectorX configuration_arg(const Model& m, const std::vector<double>& values) {
+VectorX configuration_arg(const Model& m, const std::vector<double>& values, const char* option) {
   if (values.empty()) return neutral(m);
-  m.check_q(static_cast<Eigen::Index>(values.size()), "--q");
-  const VectorX q = finite_values(values, "--q");
-  if (!is_normalized(m, q, 1e-6)) throw ArgumentError("--q: a quaternion (x y z w) in q does not have unit norm");
+  m.check_q(static_cast<Eigen::Index>(values.size()), option);
+  const VectorX q = finite_values(values, option);
+  if (!is_normalized(m, q, 1e-6)) throw ArgumentError(std::string(option) + ": a quaternion (x y z w) in it does not have unit norm");
   return q;
 }
 
