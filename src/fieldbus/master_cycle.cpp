@@ -52,6 +52,17 @@ std::string describe(const BusEvent& e) {
   return s;
 }
 
+int max_drives_per_frame(const DriveMapping& m) noexcept {
+  std::size_t per = 0;  // bytes of one drive's outputs and inputs
+  for (const auto* e : {&m.rx, &m.tx})
+    for (auto x : *e) per += (x & 0xff) / 8;
+  // and room in the diagnosis frame (the same datagrams) for one slave's AL status read and AL
+  // control write
+  const std::size_t fixed = kEthHeader + kEcatHeader + (kDatagramHeader + 8 + kWkcSize) + (kDatagramHeader + kWkcSize) +
+                            (kDatagramHeader + 2 + kWkcSize) + (kDatagramHeader + 6 + kWkcSize) + (kDatagramHeader + 2 + kWkcSize);
+  return per == 0 ? 65535 : static_cast<int>((kMaxFrame - fixed) / per);
+}
+
 void Master::build_cyclic_frames() {
   const auto n = slaves_.size();
   FrameBuilder fb(cyc_);

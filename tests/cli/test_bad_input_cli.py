@@ -25,6 +25,10 @@ ROWS = [
     (["nosuchcmd"], 2, "unknown subcommand 'nosuchcmd'"),
     (["walk", "--speed", "0.9,0,0"], 1, "--speed: v_x 0.9"),
     (["info", "{deep}"], 1, "nested more than 64 levels deep"),
+    # 26 bytes of process data per drive; a 1514-byte frame less 94 of headers and the DC, AL
+    # status and one slave's diagnosis datagrams holds 54 drives: refused before any scan
+    (["bus", "--drives", "55", "--duration", "20ms"], 1, "bus --drives must be between 1 and 54"),
+    (["bus", "--drives", "5000", "--duration", "20ms"], 1, "bus --drives must be between 1 and 54"),
 ]
 
 
@@ -38,3 +42,10 @@ def test_bad_input_is_one_line(tmp_path, args, code, part):
     lines = p.stderr.strip().splitlines()
     assert len(lines) == 1, p.stderr
     assert part in lines[0], lines[0]
+
+
+def test_the_largest_bus_that_fits_runs():
+    p = subprocess.run([CLI, "bus", "--drives", "54", "--duration", "20ms", "--json"], capture_output=True, text=True,
+                       timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert '"wkc_errors": 0' in p.stdout

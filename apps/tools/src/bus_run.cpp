@@ -25,7 +25,11 @@ rt::Nanos thread_cpu_ns() noexcept {
 }  // namespace
 
 BusRunResult run_bus(const BusRunOptions& o) {
-  if (o.drives < 1) throw ArgumentError("at least one drive");
+  // before the bus is scanned (seconds for a thousand slaves): its process data must fit one frame
+  const int most = max_drives_per_frame(DriveMapping{});
+  if (o.drives < 1 || o.drives > most)
+    throw ArgumentError("bus --drives must be between 1 and " + std::to_string(most) +
+                        " (the process data of one cyclic Ethernet frame), not " + std::to_string(o.drives));
   // before the loop divides by the period, and so that a run always ends
   if (o.period_ns < 50 * rt::kMicro || o.period_ns > rt::kSecond)
     throw ArgumentError("bus --period must be between 50 us and 1 s, not " + rt::format_duration(o.period_ns));

@@ -28,6 +28,12 @@ class FieldbusError : public Error {
 };
 
 /// The process data of one drive: RxPDO 0x1600 (outputs) and TxPDO 0x1A00 (inputs).
+/// The most drives whose process data (LRW) fits the cyclic frame beside its DC (FRMW) and AL
+/// status (BRD) datagrams, leaving the diagnosis frame room for one slave's AL datagrams, for
+/// this mapping: a bus is refused before it is scanned if it has more.
+struct DriveMapping;
+int max_drives_per_frame(const DriveMapping& mapping) noexcept;
+
 struct DriveMapping {
   std::vector<std::uint32_t> rx = {pdo_entry(cia402::obj::Controlword, 0, 16), pdo_entry(cia402::obj::ModesOfOperation, 0, 8),
                                    pdo_entry(cia402::obj::TargetPosition, 0, 32), pdo_entry(cia402::obj::TargetVelocity, 0, 32),
