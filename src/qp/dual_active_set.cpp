@@ -24,14 +24,34 @@
 // foot) are left out of W; they must hold at the solution to Settings::feasibility_tol x 100
 // (1e-8 by default), otherwise the problem is reported infeasible.
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <string>
 
+#include "sinew/error.hpp"
 #include "sinew/qp/solver.hpp"
 
 namespace sinew::qp {
 
+namespace {
+// Constraint codes (m_eq + m_in + n) are ints: the sizes are checked before anything is sized.
+int checked_size(int n, int m_eq, int m_in) {
+  auto range = [](const char* what, int v, int lo) {
+    return std::string("qp::Solver: ") + what + " = " + std::to_string(v) + " is out of range [" + std::to_string(lo) +
+           ", " + std::to_string(INT_MAX) + "]";
+  };
+  if (n < 1) throw ArgumentError(range("n", n, 1));
+  if (m_eq < 0) throw ArgumentError(range("m_eq", m_eq, 0));
+  if (m_in < 0) throw ArgumentError(range("m_in", m_in, 0));
+  if (static_cast<long long>(n) + m_eq + m_in > INT_MAX)
+    throw ArgumentError("qp::Solver: n + m_eq + m_in = " + std::to_string(static_cast<long long>(n) + m_eq + m_in) +
+                        " is out of range [1, " + std::to_string(INT_MAX) + "]");
+  return n;
+}
+}  // namespace
+
 Solver::Solver(int n, int m_eq, int m_in)
-    : Lw_(Matrix::Zero(n, n)), JT_(Matrix::Zero(n, n)), R_(Matrix::Zero(n, n)), max_me_(m_eq), max_mi_(m_in), gk_(Vector::Zero(n)), x_(Vector::Zero(n)), d_(Vector::Zero(n)),
+    : Lw_(Matrix::Zero(checked_size(n, m_eq, m_in), n)), JT_(Matrix::Zero(n, n)), R_(Matrix::Zero(n, n)), max_me_(m_eq), max_mi_(m_in), gk_(Vector::Zero(n)), x_(Vector::Zero(n)), d_(Vector::Zero(n)),
       zdir_(Vector::Zero(n)), r_(Vector::Zero(n)), u_(Vector::Zero(n)), Cx_(Vector::Zero(m_in)),
       xprev_(Vector::Zero(n)), tmp_(Vector::Zero(n)), act_(IndexVector::Zero(n)), side_(IndexVector::Zero(n)),
       in_ws_(IndexVector::Zero(m_eq + m_in + n)), redundant_(IndexVector::Zero(m_eq)),
@@ -39,7 +59,7 @@ Solver::Solver(int n, int m_eq, int m_in)
       ui_(Vector::Zero(m_in)), ub_(Vector::Zero(n)), f_(Vector::Zero(n)), e_(Vector::Zero(n)),
       xold_(Vector::Zero(n)), uold_(Vector::Zero(n)), xold2_(Vector::Zero(n)), uold2_(Vector::Zero(n)),
       Ax_(Vector::Zero(m_eq)), work_(Vector::Zero(std::max({n, m_eq, m_in}))),
-      Hfull_(Matrix::Zero(n, n)) {}
+      Hfull_(Matrix::Zero(n, n)), step_(Vector::Zero(n)) {}
 
 // ---- constraint access: code k, side +1 (n^T x >= lo) or -1 (-n^T x >= -up) ----
 
@@ -267,20 +287,47 @@ void Solver::fill_result(Result& r) const noexcept {
   }
 }
 
+bool Solver::recession_step(int passes) noexcept {
+  const Problem& p = *p_;
+  const int n = n_;
+  auto d = d_.head(n);
+  d = x_.head(n) - xprev_.head(n);
+  auto prev = step_.head(n);
+  const double dn = d.lpNorm<Eigen::Infinity>();
+  const bool steady = passes >= 2 && (d - prev).lpNorm<Eigen::Infinity>() <= kSteadyStep * dn;
+  prev = d;
+  if (!steady || !(dn > 0)) return false;
+  const double tol = kRecessionTolerance * dn;
+  if (!(p.g.dot(d) < -tol * p.g.lpNorm<1>())) return false;  // the cost decreases along d
+  auto Hd = zdir_.head(n);
+  Hd.noalias() = p.H.selfadjointView<Eigen::Lower>() * d;
+  if (Hd.lpNorm<Eigen::Infinity>() > tol * std::max(1.0, p.H.diagonal().cwiseAbs().maxCoeff())) return false;
+  for (int i = 0; i < me_; ++i)
+    if (std::abs(p.A.row(i).dot(d)) > tol * p.A.row(i).lpNorm<1>()) return false;
+  for (int i = 0; i < mi_; ++i) {
+    const double c = p.C.row(i).dot(d), s = tol * p.C.row(i).lpNorm<1>();
+    if ((p.l[i] > -kInf && c < -s) || (p.u[i] < kInf && c > s)) return false;
+  }
+  for (int i = 0; p.has_bounds() && i < n; ++i)
+    if ((p.x_min[i] > -kInf && d[i] < -tol) || (p.x_max[i] < kInf && d[i] > tol)) return false;
+  return true;
+}
+
 SolveStatus Solver::solve(const Problem& p, Result& r) noexcept {
+  r.iterations = r.prox_iterations = 0;
+  // Refused input leaves the workspace and the warm start of the previous solve as they were.
+  r.input = find_input_issue(p);
+  if (!r.input && p.n() == 0) r.input = {"n is 0 (g is empty)", -1};
+  if (!r.input && (p.n() > max_n() || p.m_eq() > max_m_eq() || p.m_in() > max_m_in()))
+    r.input = {"the problem does not fit the solver's workspace (n, m_eq, m_in of the constructor)", -1};
+  if (r.input) return r.status = SolveStatus::InvalidInput;
   start_ = std::chrono::steady_clock::now();
   iterations_ = 0;
-  r.iterations = r.prox_iterations = 0;
-  const bool fits = p.n() <= max_n() && p.m_eq() <= max_m_eq() && p.m_in() <= max_m_in() && p.n() > 0;
   const bool warm = settings.warm_start && warm_valid_ && p.n() == n_ && p.m_eq() == me_ && p.m_in() == mi_;
   p_ = &p;
   n_ = p.n(), me_ = p.m_eq(), mi_ = p.m_in();
   if (r.x.size() != n_ || r.y.size() != me_ || r.z.size() != mi_) r = Result(n_, me_, mi_);
   r.refinements = -1;
-  if (!fits || p.H.rows() != n_ || p.A.cols() != n_ || p.C.cols() != n_ || (p.has_bounds() && p.x_min.size() != n_)) {
-    warm_valid_ = factor_valid_ = false;
-    return r.status = SolveStatus::InvalidInput;
-  }
   if (warm && factor_valid_ && settings.max_refinements > 0 && hot_start(r)) {
     fill_result(r);
     r.status = SolveStatus::Solved;
@@ -302,6 +349,10 @@ SolveStatus Solver::solve(const Problem& p, Result& r) noexcept {
     if (rho_ == 0 || s != SolveStatus::Solved) break;
     ++r.prox_iterations;
     if (rho_ * (x_.head(n_) - xprev_.head(n_)).lpNorm<Eigen::Infinity>() <= settings.dual_tol) break;
+    if (recession_step(r.prox_iterations)) {
+      s = SolveStatus::Unbounded;
+      break;
+    }
     if (r.prox_iterations >= settings.max_prox_iterations) {
       s = SolveStatus::MaxIterations;
       break;
@@ -312,7 +363,7 @@ SolveStatus Solver::solve(const Problem& p, Result& r) noexcept {
     drop_negative_multipliers();
   }
   save_warm_set();  // the inequalities of the working set start the next solve
-  warm_valid_ = s != SolveStatus::InvalidInput && s != SolveStatus::NotConvex;
+  warm_valid_ = s != SolveStatus::NotConvex && s != SolveStatus::Unbounded;
   factor_valid_ = s == SolveStatus::Solved && rho_ == 0;
   history_ = 0;
   fill_result(r);

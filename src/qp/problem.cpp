@@ -5,6 +5,7 @@
 // Uses the caller's work vector (max(n, m_eq, m_in) entries), so nothing here allocates.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "sinew/error.hpp"
@@ -25,8 +26,59 @@ namespace {
 void expect(bool ok, const std::string& what) {
   if (!ok) throw ArgumentError("qp problem: " + what);
 }
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
 std::string dims(Eigen::Index r, Eigen::Index c) { return std::to_string(r) + " x " + std::to_string(c); }
 }  // namespace
+
+namespace {
+// First row of M holding a non-finite entry (M is known not to be all finite).
+int non_finite_row(const Matrix& M) noexcept {
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    if (!M.row(i).allFinite()) return static_cast<int>(i);
+  return -1;
+}
+int non_finite_entry(const Vector& v) noexcept {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i])) return static_cast<int>(i);
+  return -1;
+}
+// lo is finite or -inf, hi finite or +inf (NaN fails both), lo <= hi.
+InputIssue check_sides(const Vector& lo, const Vector& hi, const char* bad_lo, const char* bad_hi,
+                       const char* crossed) noexcept {
+  for (Eigen::Index i = 0; i < lo.size(); ++i) {
+    const double a = lo[i], b = hi[i];
+    if (!(a < kInf)) return {bad_lo, static_cast<int>(i)};
+    if (!(b > -kInf)) return {bad_hi, static_cast<int>(i)};
+    if (a > b) return {crossed, static_cast<int>(i)};
+  }
+  return {};
+}
+}  // namespace
+
+InputIssue find_input_issue(const Problem& p) noexcept {
+  const Eigen::Index n = p.g.size();
+  if (p.H.rows() != n || p.H.cols() != n) return {"H is not n x n (n: the entries of g)", -1};
+  if (p.A.rows() != p.b.size() || p.A.cols() != n) return {"A is not m_eq x n (m_eq: the entries of b)", -1};
+  if (p.C.rows() != p.l.size() || p.C.cols() != n) return {"C is not m_in x n (m_in: the entries of l)", -1};
+  if (p.u.size() != p.l.size()) return {"u and l differ in size", -1};
+  if (p.x_min.size() != p.x_max.size() || (p.x_min.size() != 0 && p.x_min.size() != n))
+    return {"x_min and x_max need n entries each, or none", -1};
+  // allFinite is vectorised: the entry-by-entry search runs only on the way out
+  if (!p.H.allFinite()) return {"H has a NaN or infinite entry", non_finite_row(p.H)};
+  if (!p.g.allFinite()) return {"g has a NaN or infinite entry", non_finite_entry(p.g)};
+  if (!p.A.allFinite()) return {"A has a NaN or infinite entry", non_finite_row(p.A)};
+  if (!p.b.allFinite()) return {"b has a NaN or infinite entry", non_finite_entry(p.b)};
+  if (!p.C.allFinite()) return {"C has a NaN or infinite entry", non_finite_row(p.C)};
+  if (InputIssue e = check_sides(p.l, p.u, "l is not finite (NaN or +inf; -inf: no lower side)",
+                                 "u is not finite (NaN or -inf; +inf: no upper side)", "l > u"))
+    return e;
+  return check_sides(p.x_min, p.x_max, "x_min is not finite (NaN or +inf; -inf: no lower bound)",
+                     "x_max is not finite (NaN or -inf; +inf: no upper bound)", "x_min > x_max");
+}
 
 void Problem::check() const {
   const Eigen::Index nn = g.size();
@@ -37,13 +89,27 @@ void Problem::check() const {
              std::to_string(u.size()) + " upper bounds, expected " + std::to_string(nn) + " columns");
   expect(x_min.size() == x_max.size() && (x_min.size() == 0 || x_min.size() == nn),
          "x_min and x_max need " + std::to_string(nn) + " entries each (or none)");
-  expect(H.allFinite() && g.allFinite() && A.allFinite() && b.allFinite() && C.allFinite(),
-         "H, g, A, b and C must be finite");
-  for (Eigen::Index i = 0; i < l.size(); ++i)
-    expect(!std::isnan(l[i]) && !std::isnan(u[i]) && l[i] <= u[i], "row " + std::to_string(i) + " of C has l > u");
-  for (Eigen::Index i = 0; i < x_min.size(); ++i)
-    expect(!std::isnan(x_min[i]) && !std::isnan(x_max[i]) && x_min[i] <= x_max[i],
-           "bound " + std::to_string(i) + " has x_min > x_max");
+  if (const InputIssue e = find_input_issue(*this)) {
+    const bool rows = e.what[0] != 'g' && e.what[0] != 'x';  // g, x_min, x_max: entries
+    expect(false, std::string(e.what) + (e.index >= 0 ? (rows ? " (row " : " (entry ") + std::to_string(e.index) + ")" : ""));
+  }
+  // A strict upper triangle of zeros is the lower-triangle storage; anything else is a full
+  // matrix, which must be the mirror of the lower triangle the solver reads.
+  double scale = 0, asym = 0;
+  Eigen::Index worst_i = 0, worst_j = 0;
+  bool upper_zero = true;
+  for (Eigen::Index j = 0; j < nn; ++j)
+    for (Eigen::Index i = 0; i < nn; ++i) {
+      scale = std::max(scale, std::abs(H(i, j)));
+      if (i < j) {
+        upper_zero = upper_zero && H(i, j) == 0.0;
+        if (const double d = std::abs(H(i, j) - H(j, i)); d > asym) asym = d, worst_i = i, worst_j = j;
+      }
+    }
+  expect(upper_zero || asym <= kSymmetryTolerance * scale,
+         "H is not symmetric: H(" + std::to_string(worst_i) + ", " + std::to_string(worst_j) + ") - H(" +
+             std::to_string(worst_j) + ", " + std::to_string(worst_i) + ") = " + short_number(asym) +
+             ", beyond 1e-9 x max |H_ij| (give the full symmetric matrix or only its lower triangle)");
 }
 
 const char* to_string(SolveStatus s) noexcept {
@@ -54,6 +120,7 @@ const char* to_string(SolveStatus s) noexcept {
     case SolveStatus::TimeLimit: return "time_limit";
     case SolveStatus::NotConvex: return "not_convex";
     case SolveStatus::InvalidInput: return "invalid_input";
+    case SolveStatus::Unbounded: return "unbounded";
   }
   return "unknown";
 }

@@ -4,7 +4,9 @@
 //   minimise 1/2 x^T H x + g^T x
 //   subject to  A x = b,   l <= C x <= u,   x_min <= x <= x_max
 // Any part may be absent (zero rows, or empty bound vectors); one-sided rows and bounds use
-// -inf / +inf. H is symmetric positive semidefinite; only its lower triangle is read.
+// -inf / +inf: a lower side (l, x_min) is finite or -inf, an upper side (u, x_max) finite or +inf.
+// H is symmetric positive semidefinite and stored by its lower triangle: the solver reads the
+// lower triangle only and the matrix it minimises with is that triangle mirrored (docs/qp.md).
 // Multipliers follow  H x + g + A^T y + C^T z + w = 0,  with z_i, w_i >= 0 on an active upper
 // side and <= 0 on an active lower side.
 #include <Eigen/Dense>
@@ -33,17 +35,36 @@ struct Problem {
   int m_eq() const { return static_cast<int>(b.size()); }
   int m_in() const { return static_cast<int>(l.size()); }
   bool has_bounds() const { return x_min.size() > 0; }
-  /// Throws sinew::ArgumentError naming the first block whose size or values are wrong.
+  /// Throws sinew::ArgumentError naming the first block whose size or values are wrong (the
+  /// checks of find_input_issue), or when H is a full matrix that is not symmetric: its strict
+  /// upper triangle is not all zero and differs from the lower one by more than
+  /// kSymmetryTolerance * max |H_ij|. Allocates (the message): for loaders and bindings.
   void check() const;
 };
+
+/// Relative tolerance of Problem::check's symmetry test (see there).
+inline constexpr double kSymmetryTolerance = 1e-9;
+
+/// The first defect of a problem that Solver::solve refuses (SolveStatus::InvalidInput).
+struct InputIssue {
+  const char* what = nullptr;  ///< static text naming the block and the defect; nullptr: none
+  int index = -1;              ///< row (matrices, l, u, b) or entry (g, bounds) concerned; -1: the whole block
+  explicit operator bool() const noexcept { return what != nullptr; }
+};
+
+/// Sizes consistent (H n x n, A m_eq x n, C and u with m_in rows, bounds n or none), every entry
+/// of H, g, A, b, C finite, l finite or -inf, u finite or +inf, l <= u, the same for x_min,
+/// x_max. One pass over the data, O(n^2 + (m_eq + m_in) n), no allocation, no throw.
+InputIssue find_input_issue(const Problem& p) noexcept;
 
 enum class SolveStatus {
   Solved,            ///< KKT conditions hold to the tolerances
   Infeasible,        ///< the constraints have no common point (dual ray found)
   MaxIterations,     ///< active-set or proximal iteration limit reached; x is the last iterate
   TimeLimit,         ///< time limit reached; x is the last iterate
-  NotConvex,         ///< H is not positive semidefinite (or has non-finite entries)
-  InvalidInput,      ///< the problem does not fit the workspace, or l > u somewhere
+  NotConvex,         ///< H is not positive semidefinite
+  InvalidInput,      ///< wrong sizes, NaN / inf data, l > u, or too big for the workspace (Result::input)
+  Unbounded,         ///< the objective decreases without bound on the feasible set (primal ray found)
 };
 const char* to_string(SolveStatus s) noexcept;
 
@@ -79,6 +100,7 @@ struct Result {
   double objective = 0;          ///< 1/2 x^T H x + g^T x
   double primal_residual = 0;    ///< max |A x - b|, violation of l <= C x <= u and of the bounds
   double dual_residual = 0;      ///< max |H x + g + A^T y + C^T z + w|
+  InputIssue input;              ///< with InvalidInput: what the solver refused (else what == nullptr)
 
   Result() = default;
   Result(int n, int m_eq, int m_in);

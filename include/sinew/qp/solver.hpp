@@ -22,6 +22,18 @@
 // point satisfying the KKT conditions, H is factored and the dual active-set method runs from
 // the previous working set. Result::refinements tells which.
 //
+// Input (Solver::solve, every call): find_input_issue (problem.hpp), one pass over the data, then
+// the workspace sizes; a refused problem returns InvalidInput with Result::input naming the block
+// and row, without allocating, throwing or touching the workspace and warm start. H is read by its
+// lower triangle only (the WBC controller and the hierarchy accumulate into that triangle alone),
+// so its symmetry is not a question for solve; Problem::check tests it for full matrices.
+//
+// Unbounded (semidefinite H only): when the proximal passes take the same step d twice (to
+// kSteadyStep, relative) and d is a ray of the problem, to kRecessionTolerance relative to |d|:
+//   H d = 0,  A d = 0,  C_i d >= 0 for a finite l_i, <= 0 for a finite u_i, the same for the
+//   bounds,  g^T d < 0,
+// then from the feasible iterate x the objective along x + t d is f(x) + t g^T d -> -inf.
+//
 // The factorisation is J = L^-T Q, R with  H = L L^T  and  J^T N_W = [R; 0]  (N_W: normals of
 // the working set). The workspace is sized once by the constructor; solve() does not allocate.
 #include <chrono>
@@ -32,12 +44,18 @@ namespace sinew::qp {
 
 class Solver {
  public:
-  /// Workspace for problems with at most n variables, m_eq equalities and m_in rows.
+  /// Workspace for problems with at most n variables, m_eq equalities and m_in rows. Throws
+  /// sinew::ArgumentError naming the size and its range: n >= 1, m_eq, m_in >= 0, n + m_eq + m_in
+  /// at most INT_MAX.
   Solver(int n, int m_eq, int m_in);
+  static constexpr double kSteadyStep = 1e-6;           ///< unbounded test: |d_k - d_k-1| / |d_k|
+  static constexpr double kRecessionTolerance = 1e-9;   ///< unbounded test: ray conditions, relative
   Settings settings;
 
   /// Solves p (its sizes must fit the workspace) into r (sized by Result(n, m_eq, m_in)).
   /// With settings.warm_start, starts from the previous solve's working set when sizes match.
+  /// Input the solver refuses: InvalidInput, r.input says why; of r only status, input and the
+  /// iteration counts (0) are written.
   SolveStatus solve(const Problem& p, Result& r) noexcept;
   /// Forget the previous working set (the next solve is cold).
   void reset() noexcept { warm_q_ = 0; warm_valid_ = factor_valid_ = false; }
@@ -67,6 +85,7 @@ class Solver {
   bool working_set_changes(double margin) noexcept;
   bool most_violated(int& k, int& side) const noexcept;
   bool out_of_time() const noexcept;
+  bool recession_step(int passes) noexcept;             // the last proximal step is a ray
   void fill_result(Result& r) const noexcept;
 
   const Problem* p_ = nullptr;
@@ -92,6 +111,7 @@ class Solver {
   Vector Ax_;
   Vector work_;  // kkt_residuals: max(n, m_eq, m_in)
   Matrix Hfull_;  // hot start: H with both triangles
+  Vector step_;   // unbounded test: the previous proximal step
   int iterations_ = 0;
   std::chrono::steady_clock::time_point start_;
 };
