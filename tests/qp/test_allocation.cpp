@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // No allocation during a solve: after the Solver (and Result, Problem, Hierarchy) exist, warm and
-// cold solves of a WBC sequence, a semidefinite QP, an infeasible QP and a hierarchy solve run with
+// cold solves of a WBC sequence, a semidefinite QP, an infeasible QP, a hierarchy solve, refused
+// input (each defect, also into a Result of the wrong size) and an unbounded QP run with
 // the shared counting allocator of tests/common, which sees malloc (Eigen) and operator new alike
 //.
 #include <gtest/gtest.h>
@@ -53,4 +54,35 @@ TEST(QpAllocation, SolvesDoNotAllocate) {
   const long allocations = c.count();
   EXPECT_EQ(allocations, 0);
   EXPECT_EQ(solved, 84);
+}
+
+TEST(QpAllocation, RefusedInputAndUnboundedDoNotAllocate) {
+  const Problem good = sinew::qp::test::random_problem({10, 3, 8, true, 10}, 4);
+  std::vector<Problem> bad(8, good);
+  bad[0].x_min[2] = 1, bad[0].x_max[2] = 0;
+  bad[1].l[1] = 1, bad[1].u[1] = 0;
+  bad[2].l[3] = std::numeric_limits<double>::quiet_NaN();
+  bad[3].g[4] = kInf;
+  bad[4].b[0] = std::numeric_limits<double>::quiet_NaN();
+  bad[5].H(7, 2) = std::numeric_limits<double>::quiet_NaN();
+  bad[6].C(5, 5) = -kInf;
+  bad[7].A.resize(3, 9);  // wrong size
+  const Problem too_big = sinew::qp::test::random_problem({12, 3, 8, true, 12}, 4);
+  Problem unbounded(3, 0, 0);
+  unbounded.g << 1, -1, 2;
+  Solver s(11, 3, 8), su(3, 0, 0);
+  Result r(10, 3, 8), ru(3, 0, 0), r_small(2, 0, 0);  // r_small: sizes that a valid solve would redo
+  Counter c;
+  int refused = 0, solved = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    solved += s.solve(good, r) == SolveStatus::Solved;
+    for (const Problem& p : bad) refused += s.solve(p, r) == SolveStatus::InvalidInput;
+    for (const Problem& p : bad) refused += s.solve(p, r_small) == SolveStatus::InvalidInput;
+    refused += s.solve(too_big, r) == SolveStatus::InvalidInput;
+    solved += s.solve(good, r) == SolveStatus::Solved;
+    solved += su.solve(unbounded, ru) == SolveStatus::Unbounded;
+  }
+  EXPECT_EQ(c.count(), 0);
+  EXPECT_EQ(refused, 2 * 17);
+  EXPECT_EQ(solved, 2 * 3);
 }
