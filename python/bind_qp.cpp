@@ -49,7 +49,8 @@ void bind_qp(py::module_& m) {
       .value("MAX_ITERATIONS", qp::SolveStatus::MaxIterations)
       .value("TIME_LIMIT", qp::SolveStatus::TimeLimit)
       .value("NOT_CONVEX", qp::SolveStatus::NotConvex)
-      .value("INVALID_INPUT", qp::SolveStatus::InvalidInput);
+      .value("INVALID_INPUT", qp::SolveStatus::InvalidInput)
+      .value("UNBOUNDED", qp::SolveStatus::Unbounded);
   q.attr("Status") = q.attr("SolveStatus");  // alias
 
   py::class_<qp::Settings>(q, "Settings")
@@ -97,7 +98,14 @@ void bind_qp(py::module_& m) {
       .def_readonly("status", &qp::Result::status)
       .def_readonly("objective", &qp::Result::objective)
       .def_readonly("primal_residual", &qp::Result::primal_residual)
-      .def_readonly("dual_residual", &qp::Result::dual_residual);
+      .def_readonly("dual_residual", &qp::Result::dual_residual)
+      .def_property_readonly(
+          "input_error",
+          [](const qp::Result& r) -> std::optional<std::string> {
+            if (!r.input) return std::nullopt;
+            return std::string(r.input.what) + (r.input.index >= 0 ? " (index " + std::to_string(r.input.index) + ")" : "");
+          },
+          "with INVALID_INPUT: what the solver refused; None otherwise");
 
   py::class_<qp::Solver>(q, "Solver", "workspace for problems up to (n, m_eq, m_in); warm-starts from the previous solve")
       .def(py::init<int, int, int>(), py::arg("n"), py::arg("m_eq") = 0, py::arg("m_in") = 0)
