@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `sinew bench qp FILE`: time a WBC QP sequence file warm-started and cold (bench/qp/run.hpp).
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "cli.hpp"
@@ -31,15 +32,22 @@ void run_bench_qp(const QpArgs& a) {
                                 {"ticks", seq.n_ticks}, {"passes", a.passes}, {"warm", stats_json(warm)},
                                 {"cold", stats_json(cold)}};
     std::cout << out.dump(2) << "\n";
-    return;
+  } else {
+    std::cout << "QP sequence " << a.file << " (n " << seq.n << ", m_eq " << seq.m_eq << ", m_in " << seq.m_in << ", "
+              << seq.n_ticks << " ticks; per tick the minimum of " << a.passes << " passes)\n\n";
+    std::printf("  %-5s %10s %10s %16s %9s %20s %18s\n", "start", "median_us", "p99_us", "mean_iterations", "failures",
+                "max_primal_residual", "max_dual_residual");
+    for (const auto* s : {&warm, &cold})
+      std::printf("  %-5s %10.1f %10.1f %16.2f %9d %20.2e %18.2e\n", s == &warm ? "warm" : "cold", s->median_us, s->p99_us,
+                  s->mean_iterations, s->failures, s->max_primal_residual, s->max_dual_residual);
   }
-  std::cout << "QP sequence " << a.file << " (n " << seq.n << ", m_eq " << seq.m_eq << ", m_in " << seq.m_in << ", "
-            << seq.n_ticks << " ticks; per tick the minimum of " << a.passes << " passes)\n\n";
-  std::printf("  %-5s %10s %10s %16s %9s %20s %18s\n", "start", "median_us", "p99_us", "mean_iterations", "failures",
-              "max_primal_residual", "max_dual_residual");
-  for (const auto* s : {&warm, &cold})
-    std::printf("  %-5s %10.1f %10.1f %16.2f %9d %20.2e %18.2e\n", s == &warm ? "warm" : "cold", s->median_us, s->p99_us,
-                s->mean_iterations, s->failures, s->max_primal_residual, s->max_dual_residual);
+  // ticks that did not solve: the task ran and failed
+  if (warm.failures > 0 || cold.failures > 0) {
+    std::cout.flush();
+    std::fprintf(stderr, "sinew: bench qp: %s: %d warm and %d cold ticks did not solve\n", a.file.c_str(), warm.failures,
+                 cold.failures);
+    std::exit(3);
+  }
 }
 }  // namespace
 

@@ -133,3 +133,14 @@ def test_truncated_files_name_the_field(tmp_path):
     # a header announcing more ticks than the file holds
     check(tmp_path, wbcqp(C=[[1.0, 1.0]], l=[0.0], u=[1.0], patch=dict(n_ticks=2147483647)), 1, "inside the records")
     check(tmp_path, data[:4], 1, "not a WBCQP001 file (bad magic)")
+
+
+def test_bench_qp_exits_3_when_a_tick_does_not_solve(tmp_path):
+    f = tmp_path / "q.wbcqp"
+    f.write_bytes(wbcqp(A=[[1.0, 1.0]], b=[3.0], lb=[0.0, 0.0], ub=[1.0, 1.0]))
+    p = subprocess.run([CLI, "bench", "qp", str(f), "--passes", "1"], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 3, p.stderr
+    assert p.stderr.strip().splitlines()[-1] == "sinew: bench qp: " + str(f) + ": 1 warm and 1 cold ticks did not solve"
+    ok = tmp_path / "ok.wbcqp"
+    ok.write_bytes(wbcqp(g=[-1.0, 2.0], C=[[1.0, 1.0]], l=[-INF], u=[5.0]))
+    assert subprocess.run([CLI, "bench", "qp", str(ok), "--passes", "1"], capture_output=True, timeout=120).returncode == 0
