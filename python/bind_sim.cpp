@@ -2,6 +2,8 @@
 // Python bindings of the simulator (sinew.sim): scenes from MJCF or URDF, the Simulator (step,
 // run, state, contacts, body states), trajectory logs. Errors raise as in the rest of the module
 // (ModelError and ArgumentError with sinew's message).
+#include <cmath>
+
 #include "bindings.hpp"
 #include "sinew/error.hpp"
 #include "sinew/sim/log.hpp"
@@ -18,6 +20,14 @@ contact::Geom& geom(Scene& s, const std::string& name) {
   const int g = s.find_geom(name);
   if (g < 0) throw ArgumentError("scene '" + s.name + "' has no geom '" + name + "'");
   return s.geoms[static_cast<std::size_t>(g)];
+}
+
+// A material coefficient: a finite number >= 0, else ArgumentError naming the setter.
+double coefficient(const char* setter, const std::string& g, double x) {
+  if (!std::isfinite(x) || x < 0)
+    throw ArgumentError(std::string(setter) + "('" + g + "', " + py::str(py::float_(x)).cast<std::string>() +
+                        "): expected a finite number >= 0");
+  return x;
 }
 
 int body_index(const Simulator& sim, const std::variant<int, std::string>& b) {
@@ -63,10 +73,12 @@ void bind_sim(py::module_& m) {
       .def("set_body_velocity", &Scene::set_body_velocity, py::arg("body"), py::arg("linear"), py::arg("angular"),
            "initial velocity of a free body, world frame")
       .def("set_friction", [](Scene& x, const std::string& g, double mu) {
-             geom(x, g).material.mu_static = geom(x, g).material.mu_kinetic = mu;
-           }, py::arg("geom"), py::arg("mu"))
-      .def("set_restitution", [](Scene& x, const std::string& g, double e) { geom(x, g).material.restitution = e; },
-           py::arg("geom"), py::arg("e"));
+             contact::Material& m = geom(x, g).material;
+             m.mu_static = m.mu_kinetic = coefficient("set_friction", g, mu);
+           }, py::arg("geom"), py::arg("mu"), "Coulomb coefficient (finite, >= 0; ArgumentError otherwise)")
+      .def("set_restitution", [](Scene& x, const std::string& g, double e) {
+             geom(x, g).material.restitution = coefficient("set_restitution", g, e);
+           }, py::arg("geom"), py::arg("e"), "restitution coefficient (finite, >= 0; ArgumentError otherwise)");
   s.def("load_mjcf", [](const std::string& path, const std::string& key) { return load_mjcf(path, MjcfOptions{key}); },
         py::arg("path"), py::arg("keyframe") = "", "MJCF through MuJoCo's compiler");
   s.def("scene_from_urdf", [](const std::string& path, bool free_flyer, double height) {
@@ -79,7 +91,8 @@ void bind_sim(py::module_& m) {
       .def(py::init<Scene>(), py::arg("scene"))
       .def_property_readonly("scene", &Simulator::scene, py::return_value_policy::copy)
       .def("reset", &Simulator::reset)
-      .def("set_state", &Simulator::set_state, py::arg("q"), py::arg("v"), py::arg("t") = 0.0)
+      .def("set_state", &Simulator::set_state, py::arg("q"), py::arg("v"), py::arg("t") = 0.0,
+           "finite q, v, t and unit quaternions (normalised within 1e-6); ArgumentError naming the entry otherwise")
       .def("step", [](Simulator& x, std::optional<VectorX> ctrl) {
              if (ctrl) {
                if (ctrl->size() != x.controls().size())
@@ -89,7 +102,9 @@ void bind_sim(py::module_& m) {
              }
              return std::string(to_string(x.step()));
            }, py::arg("ctrl") = py::none(), "one step; returns the status name ('running' while fine)")
-      .def("run", [](Simulator& x, double duration) { return std::string(to_string(x.run(duration))); }, py::arg("duration"))
+      .def("run", [](Simulator& x, double duration) { return std::string(to_string(x.run(duration))); }, py::arg("duration"),
+           "round(duration / dt) steps or until a failure; ArgumentError for a duration that is not finite, < 0, or "
+           "more than 1e9 steps")
       .def_property("controls", [](Simulator& x) { return VectorX(x.controls()); },
                     [](Simulator& x, VecIn u) {
                       if (u.size() != x.controls().size()) throw ArgumentError("one control per actuator");

@@ -4,7 +4,10 @@
 // ground plane with a free-flyer base) and prints a summary: final time, status, steps, wall time,
 // the largest penetration and every body's final pose and velocity (world frame).
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <iostream>
 #include <sstream>
 
@@ -22,6 +25,7 @@ namespace {
 struct SimArgs {
   std::string scene, solver = "convex", integrator, keyframe, csv, log;
   double duration = 2.0, dt = 0.0, height = 0.5;
+  bool dt_given = false;
   int log_every = 1;
   bool fixed_base = false, json = false;
   std::vector<std::string> sets;
@@ -32,13 +36,18 @@ std::vector<double> numbers(const std::string& text, const std::string& what) {
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
+    double v = 0;
     try {
       std::size_t used = 0;
-      x.push_back(std::stod(item, &used));
+      v = std::stod(item, &used);
       if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::out_of_range&) {
+      v = std::numeric_limits<double>::infinity();  // 1e999: beyond a double
     } catch (const std::exception&) {
       throw ArgumentError("--set " + what + ": '" + item + "' is not a number");
     }
+    if (!std::isfinite(v)) throw ArgumentError("--set " + what + ": '" + item + "' is not a finite number");
+    x.push_back(v);
   }
   return x;
 }
@@ -77,7 +86,7 @@ void apply_set(sim::Scene& s, const std::string& spec) {
       m.softness.time_constant = x[0], m.softness.damping_ratio = x[1];
       return;
     }
-    if (x.size() != 1 || x[0] < 0) throw ArgumentError("--set " + name + "." + field + ": expected one number >= 0");
+    if (x.size() != 1 || x[0] < 0) throw ArgumentError("--set " + name + "." + field + ": expected one finite number >= 0, got '" + value + "'");
     if (field == "friction") m.mu_static = m.mu_kinetic = x[0];
     else m.restitution = x[0];
     return;
@@ -97,7 +106,7 @@ sim::Scene load_scene(const SimArgs& a) {
     s = sim::scene_from_urdf(resolve_robot(a.scene), o);
     if (!a.keyframe.empty()) throw ArgumentError("--keyframe: URDF scenes have no keyframes");
   }
-  if (a.dt > 0) s.options.dt = a.dt;
+  if (a.dt_given) s.options.dt = a.dt;
   auto option = [](const char* name, auto parse) {  // the parse error, prefixed with the option
     try {
       return parse();
@@ -113,13 +122,31 @@ sim::Scene load_scene(const SimArgs& a) {
 
 nlohmann::json vec(const Vector3& x) { return {x.x(), x.y(), x.z()}; }
 
+std::string number(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%g", x);
+  return buf;
+}
+
+// DeepPenetration is a result of the run (the scene or the step is wrong), not a usage error:
+// exit code 3 (docs/sim.md), after the summary.
+constexpr int kExitDeepPenetration = 3;
+
 void run(const SimArgs& a) {
-  if (!(a.duration >= 0)) throw ArgumentError("--duration must be >= 0");
+  if (!std::isfinite(a.duration) || a.duration < 0)
+    throw ArgumentError("--duration " + number(a.duration) + ": expected a finite number of seconds >= 0");
+  if (a.dt_given && !(std::isfinite(a.dt) && a.dt > 0))
+    throw ArgumentError("--dt " + number(a.dt) + ": expected a finite number of seconds > 0");
   if (a.log_every < 1) throw ArgumentError("--log-every must be >= 1");
   sim::Simulator sim(load_scene(a));
+  const double dt = sim.options().dt;
+  const double steps = std::round(a.duration / dt);
+  if (!(steps <= static_cast<double>(sim::kMaxRunSteps)))
+    throw ArgumentError("--duration " + number(a.duration) + " at --dt " + number(dt) + " is " + number(steps) +
+                        " steps: at most " + number(static_cast<double>(sim::kMaxRunSteps)) + " (sim::kMaxRunSteps)");
   const bool logging = !a.csv.empty() || !a.log.empty();
   sim::TrajectoryLog log(sim);
-  const long n = std::lround(a.duration / sim.options().dt);
+  const long n = static_cast<long>(steps);
   if (logging) log.reserve(static_cast<std::size_t>(n / a.log_every + 2)), log.record(sim);
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 1; k <= n; ++k) {
@@ -167,6 +194,11 @@ void run(const SimArgs& a) {
     if (!a.csv.empty()) std::printf("trajectory: %s (%zu records)\n", a.csv.c_str(), log.size());
     if (!a.log.empty()) std::printf("binary log: %s (%zu records)\n", a.log.c_str(), log.size());
   }
+  if (sim.status() == sim::StepStatus::DeepPenetration) {
+    std::cout.flush();
+    std::cerr << "sinew: error: simulation stopped: " << status << "\n";
+    std::exit(kExitDeepPenetration);
+  }
   if (!ok) throw Error("simulation stopped: " + status);
 }
 
@@ -176,8 +208,9 @@ void setup_sim(CLI::App& app) {
   auto args = std::make_shared<SimArgs>();
   CLI::App* cmd = app.add_subcommand("sim", "run a scene (MJCF file, or URDF / bundled robot on a plane) and summarise it");
   cmd->add_option("scene", args->scene, "MJCF file (.xml), URDF file, or a bundled robot name (go2, solo12, ...)")->required();
-  cmd->add_option("--duration", args->duration, "simulated time (s, default 2)");
-  cmd->add_option("--dt", args->dt, "time step (s; default: the scene's, 1 ms for URDF)");
+  cmd->add_option("--duration", args->duration, "simulated time (s, finite, >= 0, default 2; at most 1e9 steps)");
+  cmd->add_option("--dt", args->dt, "time step (s, finite, > 0; default: the scene's, 1 ms for URDF)")
+      ->each([args](const std::string&) { args->dt_given = true; });
   cmd->add_option("--solver", args->solver, "contact solver: convex (default), pgs, lemke");
   cmd->add_option("--integrator", args->integrator, "euler (default for contacts), rk4, implicit (contact-free scenes)");
   cmd->add_option("--set", args->sets, "NAME.FIELD=VALUE: body linear_velocity / angular_velocity, geom friction / restitution / solref");

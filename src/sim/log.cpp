@@ -144,8 +144,22 @@ LogFile read_binary_log(const std::string& path) {
   f.scene = str();
   for (std::uint32_t i = 0; i < nb; ++i) f.bodies.push_back(str());
   f.record_doubles = record_size / 8;
-  if (header_size > b.size() || record_size == 0 || (b.size() - header_size) % record_size != 0)
-    throw Error(path + ": truncated records");
+  // The header's sizes must agree with each other and with the file (64-bit: no overflow).
+  const std::uint64_t expected = 8ull * (1ull + f.nq + f.nv + 7ull * nb + 1ull + 9ull * f.max_contacts);
+  if (record_size != expected)
+    throw Error(path + ": header field record_size = " + std::to_string(record_size) + " contradicts nq = " +
+                std::to_string(f.nq) + ", nv = " + std::to_string(f.nv) + ", nbodies = " + std::to_string(nb) +
+                ", max_contacts = " + std::to_string(f.max_contacts) + " (8 (1 + nq + nv + 7 nbodies + 1 + 9 max_contacts) = " +
+                std::to_string(expected) + ")");
+  if (header_size < at || header_size % 8 != 0)
+    throw Error(path + ": header field header_size = " + std::to_string(header_size) + " is not a multiple of 8 at least " +
+                std::to_string(at) + " (the end of the scene and body names)");
+  if (header_size > b.size())
+    throw Error(path + ": header field header_size = " + std::to_string(header_size) + " exceeds the file size " +
+                std::to_string(b.size()));
+  if ((b.size() - header_size) % record_size != 0)
+    throw Error(path + ": truncated records (" + std::to_string(b.size() - header_size) + " bytes after the header, not a multiple of record_size " +
+                std::to_string(record_size) + ")");
   f.records.resize((b.size() - header_size) / 8);
   std::memcpy(f.records.data(), b.data() + header_size, b.size() - header_size);
   return f;

@@ -7,13 +7,19 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
+#include <string_view>
+#include <vector>
 
 #include <unistd.h>
+
+#include <tinyxml2.h>
 
 #include "sinew/error.hpp"
 #include "sinew/model/builder.hpp"
@@ -26,6 +32,89 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 std::mutex g_mujoco_mutex;  // the XML parser and its error buffer are not re-entrant
+
+// MuJoCo's warnings during a load (its default handler prints them on stdout and appends them
+// to MUJOCO_LOG.TXT in the working directory; this one keeps them for stderr and the Scene).
+std::vector<std::string>* g_mujoco_warnings = nullptr;
+void keep_mujoco_warning(const char* msg) {
+  if (!g_mujoco_warnings) return;
+  std::string line = msg ? msg : "";
+  for (char& c : line)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  g_mujoco_warnings->push_back(line);
+}
+
+// A warning of the loader about the dynamics: on stderr at once, and in Scene::warnings.
+void warn_stderr(Scene& scene, const std::string& message) {
+  std::fprintf(stderr, "sinew: warning: %s: %s\n", scene.source.c_str(), message.c_str());
+  scene.warnings.push_back(message);
+}
+
+// ---- non-finite numbers in the XML ---------------------------------------------------------
+// MuJoCo's parser takes "nan", "inf" and overflowing numbers such as 1e999 as they are; they
+// reach the compiled model and the simulation without a word. Every attribute value is read as
+// whitespace-separated tokens; a token that is a whole number (strtod consumes all of it) and
+// not finite refuses the file. Attributes that hold names, files or keywords are skipped.
+bool text_attribute(const char* a) {
+  static const std::set<std::string> text{
+      "name", "class", "childclass", "file", "content_type", "type", "mesh", "material", "texture", "hfield",
+      "joint", "joint1", "joint2", "jointinparent", "tendon", "tendon1", "tendon2", "site", "body", "body1", "body2",
+      "geom", "geom1", "geom2", "target", "model", "meshdir", "texturedir", "assetdir", "cranksite", "slidersite",
+      "objname", "objtype", "prefix", "mode", "builtin", "mark", "fileright", "fileleft", "fileup", "filedown",
+      "filefront", "fileback", "gridlayout", "coordinate", "angle", "inertiafromgeom", "eulerseq", "key", "refsite"};
+  return text.count(a) != 0;
+}
+
+// What the scan keeps of the file: <size nconmax> when written (MuJoCo's compiled nconmax is 100
+// when it is not, which must not raise the capacity).
+struct XmlFacts {
+  int nconmax = -1;
+};
+
+void refuse_non_finite(const tinyxml2::XMLElement* e, const std::filesystem::path& file, int depth, XmlFacts& facts) {
+  if (std::string_view(e->Name()) == "size") e->QueryIntAttribute("nconmax", &facts.nconmax);
+  for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    if (text_attribute(a->Name())) continue;
+    const std::string value = a->Value();
+    std::size_t at = 0;
+    while (at < value.size()) {
+      const std::size_t b = value.find_first_not_of(" \t\r\n", at);
+      if (b == std::string::npos) break;
+      std::size_t end = value.find_first_of(" \t\r\n", b);
+      if (end == std::string::npos) end = value.size();
+      const std::string token = value.substr(b, end - b);
+      char* stop = nullptr;
+      const double x = std::strtod(token.c_str(), &stop);
+      if (stop == token.c_str() + token.size() && !std::isfinite(x)) {
+        const char* n = e->Attribute("name");
+        const std::string element = std::string("<") + e->Name() + ">" + (n ? std::string(" '") + n + "'" : "") +
+                                    " (line " + std::to_string(e->GetLineNum()) + ")";
+        throw ModelError(file.string(), element,
+                         std::string(a->Name()) + "=\"" + value + "\": '" + token + "' is not a finite number");
+      }
+      at = end;
+    }
+  }
+  for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const char* inc = std::string_view(c->Name()) == "include" ? c->Attribute("file") : nullptr;
+    if (inc && depth < 16) {
+      const std::filesystem::path sub = file.parent_path() / inc;
+      tinyxml2::XMLDocument doc;
+      if (doc.LoadFile(sub.string().c_str()) == tinyxml2::XML_SUCCESS && doc.RootElement())
+        refuse_non_finite(doc.RootElement(), sub, depth + 1, facts);  // else MuJoCo reports the include
+    }
+    refuse_non_finite(c, file, depth, facts);
+  }
+}
+
+XmlFacts refuse_non_finite(const std::string& path) {
+  XmlFacts facts;
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) return facts;  // MuJoCo's message then
+  refuse_non_finite(doc.RootElement(), path, 0, facts);
+  return facts;
+}
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -40,6 +129,7 @@ struct Converter {
   const mjModel* m;
   std::string src;
   Scene scene;
+  int nconmax = -1;  ///< <size nconmax> as written in the file (-1: absent)
 
   std::string name(mjtObj type, int id, const std::string& fallback) const {
     const char* n = mj_id2name(m, type, id);
@@ -69,6 +159,25 @@ struct Converter {
     warn("MuJoCo's solver settings (cone, impratio, iterations) are not used: the scene takes sinew's SolverOptions");
   }
 
+  // Per-joint limit softness is not converted: every limit uses SimOptions::limit_time_constant
+  // and limit_damping_ratio. A limited joint whose solreflimit / solimplimit differs from
+  // MuJoCo's default (which those options reproduce) gets one warning on stderr.
+  void limit_softness(int j, const std::string& element) {
+    const mjtNum* sr = m->jnt_solref + mjNREF * j;
+    const mjtNum* si = m->jnt_solimp + mjNIMP * j;
+    const SimOptions o;
+    const bool ref = sr[0] != o.limit_time_constant || sr[1] != o.limit_damping_ratio;
+    const bool imp = si[0] != 0.9 || si[1] != 0.95 || si[2] != 0.001 || si[3] != 0.5 || si[4] != 2;
+    if (!ref && !imp) return;
+    char buf[300];
+    std::snprintf(buf, sizeof(buf),
+                  "%s: %s is not supported and is ignored (solreflimit %g %g): limits use SimOptions::limit_time_constant "
+                  "%g and limit_damping_ratio %g",
+                  element.c_str(), ref ? (imp ? "solreflimit / solimplimit" : "solreflimit") : "solimplimit", sr[0], sr[1],
+                  o.limit_time_constant, o.limit_damping_ratio);
+    warn_stderr(scene, buf);
+  }
+
   // ---- bodies and joints -------------------------------------------------------------------
   void bodies(ModelBuilder& b, std::vector<int>& body_frame) {
     body_frame.assign(static_cast<std::size_t>(m->nbody), 0);
@@ -91,6 +200,7 @@ struct Converter {
           lim.lower = m->jnt_range[2 * j], lim.upper = m->jnt_range[2 * j + 1];
         if (m->jnt_stiffness[j] != 0 && (type == mjJNT_FREE || type == mjJNT_BALL))
           refuse(element, "stiffness on a ball or free joint");
+        if (m->jnt_limited[j] && (type == mjJNT_HINGE || type == mjJNT_SLIDE)) limit_softness(j, element);
         const Vector3 axis = vec3(m->jnt_axis + 3 * j);
         const double q0 = m->qpos0[m->jnt_qposadr[j]];
         switch (type) {
@@ -282,6 +392,7 @@ struct Converter {
       default: o.integrator = Integrator::Euler;
     }
     o.contacts = !(m->opt.disableflags & (mjDSBL_CONTACT | mjDSBL_CONSTRAINT));
+    if (nconmax > o.max_contacts) o.max_contacts = nconmax;  // an explicit <size nconmax> raises the capacity
     o.joint_limits = !(m->opt.disableflags & (mjDSBL_LIMIT | mjDSBL_CONSTRAINT));
   }
 
@@ -323,16 +434,24 @@ std::string model_name(const mjModel* m, const std::string& path) {
 
 Scene load_mjcf(const std::string& path, const MjcfOptions& options) {
   if (!std::filesystem::is_regular_file(path)) throw ModelError(path, "file", "does not exist or is not a regular file");
+  const XmlFacts facts = refuse_non_finite(path);
   std::unique_ptr<mjModel, ModelDeleter> m;
+  std::vector<std::string> mujoco_warnings;
   {
     std::lock_guard<std::mutex> lock(g_mujoco_mutex);
     char error[1000] = "";
+    void (*previous)(const char*) = mju_user_warning;
+    g_mujoco_warnings = &mujoco_warnings;
+    mju_user_warning = keep_mujoco_warning;
     m.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+    mju_user_warning = previous;
+    g_mujoco_warnings = nullptr;
     if (!m) throw ModelError(path, "MuJoCo compiler", error[0] ? error : "could not load the file");
   }
-  Converter c{m.get(), path, {}};
+  Converter c{m.get(), path, {}, facts.nconmax};
   c.scene.name = model_name(m.get(), path);
   c.scene.source = path;
+  for (const std::string& w : mujoco_warnings) warn_stderr(c.scene, "MuJoCo: " + w);
   c.convert();
   if (!options.keyframe.empty()) c.scene.apply_keyframe(options.keyframe);
   c.scene.validate();

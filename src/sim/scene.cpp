@@ -109,8 +109,29 @@ void Scene::validate() const {
     if (a.dof < 0 || a.dof >= model.nv) throw ModelError(src, "actuator '" + a.name + "'", "dof out of range");
     if (a.ctrl_min > a.ctrl_max || a.force_min > a.force_max) throw ModelError(src, "actuator '" + a.name + "'", "empty range");
   }
-  for (const contact::Geom& g : geoms)
-    if (g.body < 0 || g.body >= model.njoints()) throw ModelError(src, "geom '" + g.name + "'", "body out of range");
+  for (const contact::Geom& g : geoms) {
+    const std::string e = "geom '" + g.name + "'";
+    if (g.body < 0 || g.body >= model.njoints()) throw ModelError(src, e, "body out of range");
+    if (!g.size.allFinite() || !g.placement.translation.allFinite() || !g.placement.rotation.allFinite())
+      throw ModelError(src, e, "size or placement is not finite");
+    const contact::Material& m = g.material;
+    if (!(m.mu_static >= 0) || !(m.mu_kinetic >= 0) || !std::isfinite(m.mu_static) || !std::isfinite(m.mu_kinetic))
+      throw ModelError(src, e, "friction must be a finite number >= 0");
+    if (!(m.restitution >= 0) || !std::isfinite(m.restitution)) throw ModelError(src, e, "restitution must be a finite number >= 0");
+    const contact::Softness& k = m.softness;
+    for (double x : {k.time_constant, k.damping_ratio})
+      if (!std::isfinite(x)) throw ModelError(src, e, "solref is not finite");
+    for (double x : {k.imp_min, k.imp_max, k.width, k.midpoint, k.power})
+      if (!std::isfinite(x)) throw ModelError(src, e, "solimp is not finite");
+  }
+  for (int j = 1; j < model.njoints(); ++j) {
+    const JointModel& jm = model.joints[static_cast<std::size_t>(j)];
+    if (!jm.placement.translation.allFinite() || !jm.placement.rotation.allFinite() || !jm.axis.allFinite())
+      throw ModelError(src, "joint '" + jm.name + "'", "placement or axis is not finite");
+    const Inertia& I = model.inertias[static_cast<std::size_t>(j)];
+    if (!std::isfinite(I.mass) || !I.lever.allFinite() || !I.inertia.allFinite())
+      throw ModelError(src, "joint '" + jm.name + "'", "the body's inertia is not finite");
+  }
   if (body_names.size() != body_frames.size()) throw ModelError(src, "bodies", "names and frames differ in number");
 }
 

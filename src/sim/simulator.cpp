@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "sinew/dynamics/aba.hpp"
 #include "sinew/dynamics/cholesky.hpp"
@@ -28,12 +29,32 @@ const char* to_string(StepStatus s) {
     case StepStatus::EnergyGrowth: return "energy growth";
     case StepStatus::SolverFailure: return "contact solver failure";
     case StepStatus::TooManyContacts: return "too many contacts";
+    case StepStatus::DeepPenetration: return "deep penetration";
   }
   return "?";
 }
 
 namespace {
 int nonzero_or(int n, int fallback) { return n > 0 ? n : fallback; }
+
+double size_of(const contact::Geom& g, const std::vector<contact::ConvexMesh>& meshes) {
+  switch (g.shape) {
+    case contact::Shape::Plane: return std::numeric_limits<double>::infinity();
+    case contact::Shape::Sphere:
+    case contact::Shape::Capsule: return g.size[0];
+    case contact::Shape::Cylinder: return std::min(g.size[0], g.size[1]);
+    case contact::Shape::Box: return g.size.minCoeff();
+    case contact::Shape::Convex: {
+      if (g.mesh < 0 || g.mesh >= static_cast<int>(meshes.size())) break;
+      const auto& vs = meshes[static_cast<std::size_t>(g.mesh)].vertices;
+      if (vs.empty()) break;
+      Vector3 lo = vs.front(), hi = vs.front();
+      for (const Vector3& x : vs) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+      return 0.5 * (hi - lo).minCoeff();
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
 }  // namespace
 
 Simulator::Simulator(Scene scene)
@@ -61,6 +82,7 @@ Simulator::Simulator(Scene scene)
     const JointModel& j = m.joints[static_cast<std::size_t>(i)];
     if (j.nv == 1 && j.nq == 1) scalar_dofs_.emplace_back(j.idx_v, j.idx_q);
   }
+  for (const contact::Geom& g : scene_.geoms) geom_size_.push_back(size_of(g, scene_.meshes));
   const int nv = m.nv, nq = m.nq;
   ctrl_ = VectorX::Zero(static_cast<Eigen::Index>(scene_.actuators.size()));
   tau_user_ = VectorX::Zero(nv);
@@ -83,6 +105,7 @@ void Simulator::reset() {
   t_ = 0.0;
   steps_ = 0, failed_step_ = -1, total_contacts_ = 0, nc_ = 0;
   max_penetration_ = 0.0;
+  deep_a_ = deep_b_ = -1, deep_depth_ = 0.0;
   status_ = StepStatus::Running;
   ws_.nc = 0, ws_.nc_prev = 0;
   energy0_ = energy();
@@ -91,9 +114,42 @@ void Simulator::reset() {
 }
 
 void Simulator::set_state(ConstVectorRef q, ConstVectorRef v, double t) {
-  scene_.model.check_q(q.size());
-  scene_.model.check_v(v.size(), "v");
-  q_ = q, v_ = v, t_ = t;
+  const Model& m = scene_.model;
+  m.check_q(q.size());
+  m.check_v(v.size(), "v");
+  const auto joint_of = [&](Eigen::Index i, bool in_q) -> std::string {
+    for (int k = 1; k < m.njoints(); ++k) {
+      const JointModel& j = m.joints[static_cast<std::size_t>(k)];
+      const int start = in_q ? j.idx_q : j.idx_v, n = in_q ? j.nq : j.nv;
+      if (i >= start && i < start + n) return " (joint '" + m.joints[static_cast<std::size_t>(k)].name + "')";
+    }
+    return "";
+  };
+  const auto number = [](double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof(buf), "%g", x);
+    return std::string(buf);
+  };
+  for (Eigen::Index i = 0; i < q.size(); ++i)
+    if (!std::isfinite(q[i]))
+      throw ArgumentError("set_state: q[" + std::to_string(i) + "] is " + number(q[i]) + joint_of(i, true) + ", not a finite number");
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw ArgumentError("set_state: v[" + std::to_string(i) + "] is " + number(v[i]) + joint_of(i, false) + ", not a finite number");
+  if (!std::isfinite(t)) throw ArgumentError("set_state: t is " + number(t) + ", not a finite number");
+  VectorX qn = q;
+  for (int k = 1; k < m.njoints(); ++k) {
+    const JointModel& j = m.joints[static_cast<std::size_t>(k)];
+    if (j.type != JointType::FreeFlyer && j.type != JointType::Spherical) continue;
+    const int at = j.idx_q + (j.type == JointType::FreeFlyer ? 3 : 0);
+    const double n = qn.segment<4>(at).norm();
+    if (!(std::abs(n - 1.0) <= kQuaternionTolerance))
+      throw ArgumentError("set_state: q[" + std::to_string(at) + ".." + std::to_string(at + 3) + "], the quaternion of joint '" +
+                          m.joints[static_cast<std::size_t>(k)].name + "', has norm " + number(n) + ", not 1 (within " +
+                          number(kQuaternionTolerance) + ")");
+    qn.segment<4>(at) /= n;
+  }
+  q_ = qn, v_ = v, t_ = t;
   status_ = StepStatus::Running, failed_step_ = -1;
   energy0_ = energy();
 }
@@ -116,6 +172,13 @@ std::string Simulator::status_message() const {
   if (status_ == StepStatus::TooManyContacts)
     s += solve_status_ == contact::SolveStatus::TooManyContacts ? " (beyond the contact solver's capacity)"
                                                                 : " (beyond SimOptions::max_contacts)";
+  if (status_ == StepStatus::DeepPenetration && deep_a_ >= 0) {
+    std::snprintf(buf, sizeof(buf), ": geoms '%s' and '%s' overlap by %.4g m (bound %.4g m: SimOptions::max_penetration_ratio %g of %.4g m)",
+                  scene_.geoms[static_cast<std::size_t>(deep_a_)].name.c_str(),
+                  scene_.geoms[static_cast<std::size_t>(deep_b_)].name.c_str(), deep_depth_, penetration_bound(deep_a_, deep_b_),
+                  scene_.options.max_penetration_ratio, std::min(geom_size(deep_a_), geom_size(deep_b_)));
+    s += buf;
+  }
   if (status_ == StepStatus::EnergyGrowth) s += ": a passive scene gained more energy than SimOptions::energy_growth allows";
   return s;
 }
@@ -213,6 +276,14 @@ StepStatus Simulator::step_euler() noexcept {
     if (world_.overflowed()) return fail(StepStatus::TooManyContacts);
     total_contacts_ += nc_;
     for (int k = 0; k < nc_; ++k) max_penetration_ = std::max(max_penetration_, contacts_[static_cast<std::size_t>(k)].depth);
+    if (scene_.options.max_penetration_ratio > 0)
+      for (int k = 0; k < nc_; ++k) {
+        const contact::ContactPoint& c = contacts_[static_cast<std::size_t>(k)];
+        if (c.depth > penetration_bound(c.geom_a, c.geom_b)) {
+          deep_a_ = c.geom_a, deep_b_ = c.geom_b, deep_depth_ = c.depth;
+          return fail(StepStatus::DeepPenetration);
+        }
+      }
   }
   if (nc_ > 0 || solver_friction_) {
     const std::span<const contact::ContactPoint> cs(contacts_.data(), static_cast<std::size_t>(nc_));
@@ -266,8 +337,26 @@ StepStatus Simulator::step_implicit() noexcept {
   return StepStatus::Running;
 }
 
-StepStatus Simulator::run(double duration) noexcept {
-  const long n = std::lround(duration / scene_.options.dt);
+double Simulator::penetration_bound(int a, int b) const {
+  const double r = scene_.options.max_penetration_ratio;
+  if (!(r > 0)) return std::numeric_limits<double>::infinity();
+  return r * std::min(geom_size(a), geom_size(b));
+}
+
+StepStatus Simulator::run(double duration) {
+  if (!std::isfinite(duration) || duration < 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "Simulator::run: duration %g s is not a finite number >= 0", duration);
+    throw ArgumentError(buf);
+  }
+  const double steps = std::round(duration / scene_.options.dt);
+  if (!(steps <= static_cast<double>(kMaxRunSteps))) {
+    char buf[200];
+    std::snprintf(buf, sizeof(buf), "Simulator::run: duration %g s at dt %g s is %.3g steps, more than kMaxRunSteps (%ld)",
+                  duration, scene_.options.dt, steps, kMaxRunSteps);
+    throw ArgumentError(buf);
+  }
+  const long n = static_cast<long>(steps);
   for (long k = 0; k < n; ++k)
     if (step() != StepStatus::Running) break;
   return status_;

@@ -67,7 +67,7 @@ struct SimOptions {
   double dt = 1e-3;                  ///< time step (s)
   Integrator integrator = Integrator::Euler;
   contact::SolverOptions solver;     ///< contact solver (Convex by default)
-  int max_contacts = 64;             ///< contact capacity; more in one step stops the run
+  int max_contacts = 64;             ///< contact capacity; more in one step stops the run (MJCF <size nconmax> raises it)
   bool contacts = true;              ///< collision detection on (MJCF <flag contact="disable"/> turns it off)
   /// Joint Coulomb friction (Model::friction, MJCF frictionloss) as tau_c tanh(v / v_s).
   /// Used by the LCP solvers and the contact-free integrators; the convex solver takes the
@@ -81,6 +81,11 @@ struct SimOptions {
   /// Divergence: a passive scene (no actuator) whose total energy rises above its initial value by
   /// more than energy_growth * (|E0| + m |g| * 1 m) stops the run. <= 0 disables the check.
   double energy_growth = 0.5;
+  /// Tunnelling: a contact deeper than max_penetration_ratio times the size of the smaller geom
+  /// of its pair (Simulator::geom_size) stops the run with DeepPenetration. <= 0 disables it.
+  /// 2: deeper than the smaller geom is thick (a diameter, a box's full extent). Soft contacts sink
+  /// legitimately to nearly one size (docs/sim.md: the Go2's feet 0.97, the bouncing ball 0.66).
+  double max_penetration_ratio = 2.0;
 };
 
 struct Scene {

@@ -16,9 +16,10 @@
 // Deterministic: the same scene, state and inputs give bit-identical trajectories (no threads,
 // no time-dependent state, fixed summation order). No allocation inside step() or run().
 // Divergence stops the run: a non-finite q or v, a mass matrix that does not factorise, a
-// contact solver failure, more contacts than the capacity, or the energy of a passive scene
-// growing beyond SimOptions::energy_growth. The status then names the step and the reason, and
-// further steps do nothing.
+// contact solver failure, more contacts than the capacity, a contact deeper than
+// SimOptions::max_penetration_ratio of the smaller geom of its pair, or the energy of a passive
+// scene growing beyond SimOptions::energy_growth. The status then names the step and the reason,
+// and further steps do nothing.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -34,6 +35,9 @@
 
 namespace sinew::sim {
 
+/// Most steps one run() may take (duration / dt, rounded); a longer run is a sequence of runs.
+inline constexpr long kMaxRunSteps = 1'000'000'000;
+
 enum class StepStatus : std::uint8_t {
   Running,          ///< every step so far was fine
   NonFinite,        ///< NaN or infinity in q or v
@@ -41,6 +45,9 @@ enum class StepStatus : std::uint8_t {
   EnergyGrowth,     ///< a passive scene gained energy beyond the bound
   SolverFailure,    ///< the contact solver returned Infeasible or NumericalFailure
   TooManyContacts,  ///< more contacts than SimOptions::max_contacts
+  /// a contact deeper than SimOptions::max_penetration_ratio times the size of the smaller geom
+  /// of its pair (the step is too long or a body too fast: it has tunnelled into the other one)
+  DeepPenetration,
 };
 const char* to_string(StepStatus s);
 
@@ -57,8 +64,11 @@ class Simulator {
   const SimOptions& options() const { return scene_.options; }
   /// Back to the scene's initial state, t = 0, status Running, controls and torques zero.
   void reset();
-  /// Sets the state (throws ArgumentError on wrong sizes); the status is cleared.
+  /// Sets the state; the status is cleared. Throws ArgumentError naming the entry on wrong sizes,
+  /// a non-finite entry of q, v or t, or a quaternion of q (free-flyer or spherical joint) whose
+  /// norm differs from 1 by more than kQuaternionTolerance (within it, it is normalised).
   void set_state(ConstVectorRef q, ConstVectorRef v, double t = 0.0);
+  static constexpr double kQuaternionTolerance = 1e-6;
   /// Contact solver choice (between steps).
   void set_solver(const contact::SolverOptions& options) { scene_.options.solver = options; }
 
@@ -70,8 +80,10 @@ class Simulator {
   StepStatus step() noexcept;
   /// Sets the controls, then steps.
   StepStatus step(ConstVectorRef ctrl) noexcept;
-  /// Steps until time t + duration (rounded to whole steps) or a failure.
-  StepStatus run(double duration) noexcept;
+  /// Steps round(duration / dt) times or until a failure; returns status(). Throws ArgumentError
+  /// (before any step, state untouched) when duration is not a finite number >= 0 or the step
+  /// count exceeds kMaxRunSteps. No allocation on the valid path.
+  StepStatus run(double duration);
 
   const VectorX& q() const { return q_; }
   const VectorX& v() const { return v_; }
@@ -88,6 +100,13 @@ class Simulator {
   Vector3 contact_force(int k) const;
   /// Largest penetration depth seen since reset (0 without contacts).
   double max_penetration() const { return max_penetration_; }
+  /// DeepPenetration's bound on a contact between geoms a and b: max_penetration_ratio times the
+  /// smaller of geom_size(a), geom_size(b) (infinite when the check is off).
+  double penetration_bound(int a, int b) const;
+  /// A geom's size for that bound: the radius of a sphere or capsule, the smallest half-extent
+  /// of a box, the smaller of a cylinder's radius and half-length, half the smallest extent of a
+  /// convex mesh's bounding box; infinite for a plane.
+  double geom_size(int g) const { return geom_size_[static_cast<std::size_t>(g)]; }
   /// Sum of contacts over all steps since reset (mean = total / steps).
   long total_contacts() const { return total_contacts_; }
 
@@ -121,6 +140,9 @@ class Simulator {
   MatrixX A_;                        // Implicit: M + dt (dh/dv + D)
   Eigen::PartialPivLU<MatrixX> lu_;
   std::vector<std::pair<int, int>> scalar_dofs_;  // (dof, q index) of 1-dof joints
+  std::vector<double> geom_size_;                  // geom_size() of every scene geom
+  int deep_a_ = -1, deep_b_ = -1;                  // the pair and depth DeepPenetration names
+  double deep_depth_ = 0.0;
   double t_ = 0.0;
   long steps_ = 0, failed_step_ = -1, total_contacts_ = 0;
   int nc_ = 0;
