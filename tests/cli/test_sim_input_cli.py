@@ -60,10 +60,8 @@ def test_ball_at_a_one_second_step_is_deep_penetration():
 
 def test_box_thrown_at_a_million_metres_per_second_is_deep_penetration():
     p = sim(scene("resting_box.xml"), "--set", "box.linear_velocity=0,0,-1e6", "--duration", "0.01")
-    assert p.returncode == 3, p.stderr
-    (line,) = p.stderr.strip().splitlines()
-    assert line.startswith("sinew: error: simulation stopped: deep penetration at step 2 (t = 0.002 s): geoms 'floor' "
-                           "and 'box' overlap by 1e+03 m (bound 0.1 m"), line
+    one_line_error(p, 3, "simulation stopped: deep penetration at step 2 (t = 0.002 s): geoms 'floor' and 'box' overlap "
+                         "by 1000 m (bound 0.1 m: SimOptions::max_penetration_ratio 2 of 0.05 m)")
 
 
 @pytest.mark.parametrize("name", sorted(f for f in os.listdir(SCENES) if f.endswith(".xml")))
@@ -129,7 +127,7 @@ def test_nconmax_raises_the_contact_capacity(tmp_path):
     f = tmp_path / "stack30.xml"
     f.write_text(stack(30))
     p = sim(str(f), "--duration", "0.02")
-    one_line_error(p, 1, "simulation stopped: too many contacts at step 1 (t = 0.001 s) (beyond SimOptions::max_contacts)")
+    one_line_error(p, 1, "simulation stopped: too many contacts at step 8 (t = 0.016 s) (beyond SimOptions::max_contacts)")
     f.write_text(stack(30, '<size nconmax="200"/>'))
     out = json.loads(sim(str(f), "--duration", "0.02", "--json").stdout)
-    assert out["status"] == "ok" and out["steps"] == 20
+    assert out["status"] == "ok" and out["steps"] == 10  # MuJoCo's default step, 2 ms
