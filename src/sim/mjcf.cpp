@@ -160,21 +160,17 @@ struct Converter {
   }
 
   // Per-joint limit softness is not converted: every limit uses SimOptions::limit_time_constant
-  // and limit_damping_ratio. A limited joint whose solreflimit / solimplimit differs from
-  // MuJoCo's default (which those options reproduce) gets one warning on stderr.
+  // and limit_damping_ratio, MuJoCo's default solreflimit. A limited joint whose solreflimit
+  // differs gets one warning on stderr (solimplimit is ignored as before, without one).
   void limit_softness(int j, const std::string& element) {
     const mjtNum* sr = m->jnt_solref + mjNREF * j;
-    const mjtNum* si = m->jnt_solimp + mjNIMP * j;
     const SimOptions o;
-    const bool ref = sr[0] != o.limit_time_constant || sr[1] != o.limit_damping_ratio;
-    const bool imp = si[0] != 0.9 || si[1] != 0.95 || si[2] != 0.001 || si[3] != 0.5 || si[4] != 2;
-    if (!ref && !imp) return;
+    if (sr[0] == o.limit_time_constant && sr[1] == o.limit_damping_ratio) return;
     char buf[300];
     std::snprintf(buf, sizeof(buf),
-                  "%s: %s is not supported and is ignored (solreflimit %g %g): limits use SimOptions::limit_time_constant "
-                  "%g and limit_damping_ratio %g",
-                  element.c_str(), ref ? (imp ? "solreflimit / solimplimit" : "solreflimit") : "solimplimit", sr[0], sr[1],
-                  o.limit_time_constant, o.limit_damping_ratio);
+                  "%s: solreflimit is not supported and is ignored (solreflimit %g %g): limits use "
+                  "SimOptions::limit_time_constant %g and limit_damping_ratio %g",
+                  element.c_str(), sr[0], sr[1], o.limit_time_constant, o.limit_damping_ratio);
     warn_stderr(scene, buf);
   }
 
