@@ -442,7 +442,15 @@ Scene load_mjcf(const std::string& path, const MjcfOptions& options) {
     m.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
     mju_user_warning = previous;
     g_mujoco_warnings = nullptr;
-    if (!m) throw ModelError(path, "MuJoCo compiler", error[0] ? error : "could not load the file");
+    if (!m) {
+      // MuJoCo's message spans lines ("XML Error: ...\nElement 'body', line 2"): one line here
+      std::string msg = error[0] ? error : "could not load the file";
+      for (char& ch : msg)
+        if (ch == '\n' || ch == '\r') ch = ' ';
+      while (!msg.empty() && msg.back() == ' ') msg.pop_back();
+      for (std::size_t k; (k = msg.find("  ")) != std::string::npos;) msg.erase(k, 1);
+      throw ModelError(path, "MuJoCo compiler", msg);
+    }
   }
   Converter c{m.get(), path, {}, facts.nconmax};
   c.scene.name = model_name(m.get(), path);

@@ -12,8 +12,8 @@ CLI = os.environ["SINEW_CLI"]
 SCENES = os.path.join(os.environ["SINEW_MODELS_DIR"], "scenes")
 
 
-def sim(*args):
-    return subprocess.run([CLI, "sim", *args], capture_output=True, text=True, timeout=300)
+def sim(*args, cwd=None):
+    return subprocess.run([CLI, "sim", *args], capture_output=True, text=True, timeout=300, cwd=cwd)
 
 
 def scene(name):
@@ -78,10 +78,17 @@ BALL = """<mujoco><worldbody><geom name="floor" type="plane" size="0 0 1"/>
 def test_non_finite_mjcf_number_is_refused_and_stdout_stays_clean(tmp_path):
     f = tmp_path / "nan_ball.xml"
     f.write_text(BALL.format(pos="nan 0 0"))
-    p = sim(str(f), "--json")
+    p = sim(str(f), "--json", cwd=tmp_path)
     one_line_error(p, 1, f"{f}: <body> 'ball' (line 2): pos=\"nan 0 0\": 'nan' is not a finite number")
     assert p.stdout == ""  # no MuJoCo warning on stdout
-    assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
+    assert not (tmp_path / "MUJOCO_LOG.TXT").exists()  # nor in MuJoCo's log file in the working directory
+
+
+def test_mujoco_compiler_error_is_one_line(tmp_path):
+    f = tmp_path / "bad_pos.xml"
+    f.write_text(BALL.format(pos="0 0 1nan"))  # not a number at all: MuJoCo's own refusal
+    one_line_error(sim(str(f), cwd=tmp_path), 1,
+                   f"{f}: MuJoCo compiler: XML Error: problem reading attribute 'pos' Element 'body', line 2")
 
 
 @pytest.mark.parametrize("setting, message", [
