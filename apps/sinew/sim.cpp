@@ -3,6 +3,7 @@
 //  [--csv FILE] [--log FILE] [--json]`: runs a scene (an MJCF file, or a URDF / bundled robot on a
 // ground plane with a free-flyer base) and prints a summary: final time, status, steps, wall time,
 // the largest penetration and every body's final pose and velocity (world frame).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -147,7 +148,8 @@ void run(const SimArgs& a) {
   const bool logging = !a.csv.empty() || !a.log.empty();
   sim::TrajectoryLog log(sim);
   const long n = static_cast<long>(steps);
-  if (logging) log.reserve(static_cast<std::size_t>(n / a.log_every + 2)), log.record(sim);
+  // reserved up to a million records; a longer log grows as it records
+  if (logging) log.reserve(static_cast<std::size_t>(std::min<long>(n / a.log_every + 2, 1'000'000))), log.record(sim);
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 1; k <= n; ++k) {
     if (sim.step() != sim::StepStatus::Running) break;
