@@ -5,8 +5,10 @@
 #include <bit>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <iomanip>
 
+#include "sinew/detail/atomic_write.hpp"
 #include "sinew/error.hpp"
 
 namespace sinew::sim {
@@ -53,8 +55,7 @@ void TrajectoryLog::record(Simulator& sim) {
 }
 
 void TrajectoryLog::write_csv(const std::string& path) const {
-  std::ofstream out(path);
-  if (!out) throw Error(path + ": cannot open for writing");
+  std::ostringstream out;  // written atomically at the end (detail/atomic_write.hpp)
   out << "t";
   for (int i = 0; i < nq_; ++i) out << ",q" << i;
   for (int i = 0; i < nv_; ++i) out << ",v" << i;
@@ -69,7 +70,7 @@ void TrajectoryLog::write_csv(const std::string& path) const {
     for (std::size_t j = 0; j < record_doubles_; ++j) out << (j ? "," : "") << r[j];
     out << "\n";
   }
-  if (!out) throw Error(path + ": write failed");
+  detail::write_file_atomically(path, out.str());
 }
 
 namespace {
@@ -97,11 +98,8 @@ void TrajectoryLog::write_binary(const std::string& path) const {
   h.resize((h.size() + 7) / 8 * 8, '\0');
   const auto size = static_cast<std::uint32_t>(h.size());
   std::memcpy(h.data() + 12, &size, 4);
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw Error(path + ": cannot open for writing");
-  out.write(h.data(), static_cast<std::streamsize>(h.size()));
-  out.write(reinterpret_cast<const char*>(data_.data()), static_cast<std::streamsize>(8 * count_ * record_doubles_));
-  if (!out) throw Error(path + ": write failed");
+  h.append(reinterpret_cast<const char*>(data_.data()), 8 * count_ * record_doubles_);
+  detail::write_file_atomically(path, h);
 }
 
 LogFile read_binary_log(const std::string& path) {

@@ -19,12 +19,17 @@ CASES = [
     ("demo trajectory", ["demo", "--out", "{d}"], "{d}/trajectory.csv"),
     ("report example", ["report-example", "--out", "{d}"], "{d}/report.html"),
     ("walk report", ["walk", "--steps", "2", "--out", "{d}"], "{d}/report.html"),
+    ("sim csv", ["sim", "{scene}", "--duration", "1", "--csv", "{f}"], "{f}"),
+    ("sim log", ["sim", "{scene}", "--duration", "1", "--log", "{f}"], "{f}"),
 ]
+
+
+SCENE = os.path.join(os.path.dirname(__file__), "..", "..", "models", "scenes", "sliding_box.xml")
 
 
 def expand(args, tmp):
     f, d = str(tmp / "out.file"), str(tmp / "outdir")
-    return [a.format(f=f, d=d) for a in args]
+    return [a.format(f=f, d=d, scene=SCENE) for a in args]
 
 
 @pytest.mark.skipif(shutil.which("prlimit") is None, reason="prlimit (util-linux) is missing")
