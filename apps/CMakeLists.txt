@@ -4,7 +4,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 add_library(sinew_cli_common OBJECT sinew/robot.cpp)
-target_link_libraries(sinew_cli_common PUBLIC sinew sinew_flags CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sinew_cli_common PUBLIC sinew sinew_tools sinew_flags CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(sinew_cli sinew/main.cpp sinew/info.cpp sinew/fk.cpp sinew/dyn.cpp sinew/ik.cpp sinew/workspace.cpp
   sinew/singularity.cpp sinew/qp.cpp sinew/rt_check.cpp sinew/bus.cpp sinew/joint.cpp sinew/report_example.cpp

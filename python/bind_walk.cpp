@@ -5,64 +5,20 @@
 // on request.
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <limits>
 #include <optional>
 #include <regex>
 
 #include "bindings.hpp"
 #include "sinew/error.hpp"
-#include "sinew/model/resources.hpp"
+#include "tools/robots.hpp"
 #include "tools/walk.hpp"
 
 namespace sinew::python {
 
 namespace {
 
-namespace fs = std::filesystem;
-
 using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// The directories holding the bundled robots, in the order the command line searches them.
-std::vector<fs::path> model_dirs() {
-  std::vector<fs::path> dirs;
-  if (const char* env = std::getenv("SINEW_MODELS"); env && *env) dirs.emplace_back(env);
-  dirs.emplace_back(resource_dir("models"));
-  return dirs;
-}
-
-// robot= as `sinew walk --robot` takes it: mujoco-humanoid, an MJCF (.xml) path, a URDF path or
-// the name of a bundled URDF (name, name.urdf, name_robot.urdf); a URDF's SRDF beside it gives the
-// start posture.
-void resolve_robot(const std::string& arg, tools::WalkConfig& c) {
-  if (arg == "mujoco-humanoid") {
-    c.robot = "/usr/share/mujoco/model/humanoid/humanoid.xml";  // Debian's libmujoco-samples
-    if (!fs::exists(c.robot)) throw ArgumentError("robot mujoco-humanoid: " + c.robot + " is missing (install libmujoco-samples)");
-    return;
-  }
-  if (fs::path(arg).extension() == ".xml") {
-    if (!fs::is_regular_file(arg)) throw ArgumentError("robot: no MJCF file '" + arg + "'");
-    c.robot = arg;
-    return;
-  }
-  c.robot.clear();
-  if (fs::is_regular_file(arg)) c.robot = arg;
-  for (const fs::path& dir : model_dirs())
-    for (const std::string& cand : {arg, arg + ".urdf", arg + "_robot.urdf"})
-      if (c.robot.empty() && !arg.empty() && fs::is_regular_file(dir / cand)) c.robot = (dir / cand).string();
-  if (c.robot.empty()) {
-    std::string names;
-    for (const fs::path& dir : model_dirs()) {
-      std::error_code ec;
-      for (const auto& e : fs::directory_iterator(dir, ec))
-        if (e.path().extension() == ".urdf") names += (names.empty() ? "" : ", ") + e.path().stem().string();
-      if (!names.empty()) break;
-    }
-    throw ArgumentError("robot: '" + arg + "' is neither a file nor a bundled model (bundled: " + names + ")");
-  }
-  const fs::path srdf = fs::path(c.robot).replace_extension(".srdf");
-  if (fs::exists(srdf)) c.srdf = srdf.string();
-}
 
 // speed=: one (vx, vy, wz) triple or a sequence of them, one per segment.
 std::vector<Vector3> speeds(const py::object& speed) {
@@ -168,7 +124,8 @@ py::dict walk(const std::string& robot, const py::object& speed, const py::objec
               const Eigen::VectorXd& push_direction, bool step_adjustment, bool record, const py::object& out,
               const std::string& posture, const std::string& left_foot, const std::string& right_foot) {
   tools::WalkConfig c;
-  resolve_robot(robot, c);
+  const tools::BipedRobot found = tools::find_biped(robot, "robot");
+  c.robot = found.path, c.srdf = found.srdf;
   c.posture = posture, c.left_foot = left_foot, c.right_foot = right_foot;
   const std::vector<Vector3> v = speeds(speed);
   const std::vector<int> k = step_counts(steps);

@@ -10,8 +10,8 @@
 #include "cli.hpp"
 #include "sinew/error.hpp"
 #include "sinew/model/configuration.hpp"
-#include "sinew/model/resources.hpp"
 #include "sinew/model/urdf.hpp"
+#include "tools/robots.hpp"
 
 namespace sinew::cli {
 
@@ -25,29 +25,7 @@ void add_robot_args(CLI::App& cmd, RobotArgs& a) {
   cmd.add_flag("--json", a.json, "machine-readable output");
 }
 
-namespace {
-std::vector<fs::path> model_dirs() {
-  std::vector<fs::path> dirs;
-  if (const char* env = std::getenv("SINEW_MODELS")) dirs.emplace_back(env);
-  dirs.emplace_back(resource_dir("models"));
-  return dirs;
-}
-}  // namespace
-
-std::string resolve_robot(const std::string& arg) {
-  if (fs::exists(arg)) return arg;
-  for (const auto& dir : model_dirs())
-    for (const std::string& cand : {arg, arg + ".urdf", arg + "_robot.urdf"})
-      if (fs::is_regular_file(dir / cand)) return (dir / cand).string();
-  std::string names;
-  for (const auto& dir : model_dirs()) {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.path().extension() == ".urdf") names += (names.empty() ? "" : ", ") + e.path().stem().string();
-    if (!names.empty()) break;
-  }
-  throw Error("'" + arg + "' is neither a file nor a bundled model (bundled: " + names + ")");
-}
+std::string resolve_robot(const std::string& arg) { return tools::find_robot(arg); }
 
 Model load_robot(const RobotArgs& a, std::string* path_out) {
   const std::string path = resolve_robot(a.robot);

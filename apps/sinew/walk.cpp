@@ -13,6 +13,7 @@
 
 #include "cli.hpp"
 #include "sinew/error.hpp"
+#include "tools/robots.hpp"
 #include "tools/walk.hpp"
 
 namespace sinew::cli {
@@ -32,18 +33,8 @@ nlohmann::json v3(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
 
 int run(const WalkArgs& a) {
   tools::WalkConfig c;
-  const bool mjcf = a.robot == "mujoco-humanoid" || std::filesystem::path(a.robot).extension() == ".xml";
-  if (a.robot == "mujoco-humanoid") {
-    c.robot = "/usr/share/mujoco/model/humanoid/humanoid.xml";  // Debian's libmujoco-samples
-    if (!std::filesystem::exists(c.robot)) throw Error("--robot mujoco-humanoid: " + c.robot + " is missing (install libmujoco-samples)");
-  } else if (mjcf) {
-    if (!std::filesystem::is_regular_file(a.robot)) throw Error("--robot: no MJCF file '" + a.robot + "'");
-    c.robot = a.robot;
-  } else {
-    c.robot = resolve_robot(a.robot);
-    const std::filesystem::path srdf = std::filesystem::path(c.robot).replace_extension(".srdf");
-    if (std::filesystem::exists(srdf)) c.srdf = srdf.string();
-  }
+  const tools::BipedRobot robot = tools::find_biped(a.robot, "--robot");
+  c.robot = robot.path, c.srdf = robot.srdf;
   c.posture = a.posture, c.left_foot = a.left_foot, c.right_foot = a.right_foot;
   const std::size_t nseg = std::max<std::size_t>({a.speed.size(), a.steps.size(), 1});
   if (a.speed.size() > 1 && a.steps.size() > 1 && a.speed.size() != a.steps.size())

@@ -13,6 +13,7 @@
 
 #include "cli.hpp"
 #include "sinew/error.hpp"
+#include "tools/robots.hpp"
 #include "tools/wbc_scenarios.hpp"
 
 namespace sinew::cli {
@@ -56,19 +57,9 @@ int run_sweep(const WbcArgs& a, const tools::WbcScenarioConfig& c) {
 int run(const WbcArgs& a) {
   tools::WbcScenarioConfig c;
   c.scenario = a.scenario;
-  const bool mjcf = a.robot == "mujoco-humanoid" || std::filesystem::path(a.robot).extension() == ".xml";
-  if (a.robot == "mujoco-humanoid") {
-    c.urdf = "/usr/share/mujoco/model/humanoid/humanoid.xml";  // Debian's libmujoco-samples
-    if (!std::filesystem::exists(c.urdf))
-      throw Error("--robot mujoco-humanoid: " + c.urdf + " is missing (install libmujoco-samples)");
-  } else if (mjcf) {
-    if (!std::filesystem::is_regular_file(a.robot)) throw Error("--robot: no MJCF file '" + a.robot + "'");
-    c.urdf = a.robot;
-  } else {
-    c.urdf = resolve_robot(a.robot);
-    const std::filesystem::path srdf = std::filesystem::path(c.urdf).replace_extension(".srdf");
-    if (std::filesystem::exists(srdf)) c.srdf = srdf.string();
-  }
+  const tools::BipedRobot robot = tools::find_biped(a.robot, "--robot");
+  const bool mjcf = robot.mjcf;
+  c.urdf = robot.path, c.srdf = robot.srdf;
   if (a.solver == "weighted") c.formulation = wbc::Formulation::Weighted;
   else if (a.solver == "hierarchy") c.formulation = wbc::Formulation::Hierarchy;
   else throw ArgumentError("--solver must be weighted or hierarchy, not '" + a.solver + "'");

@@ -150,6 +150,7 @@ WalkResult run_walk(const WalkConfig& c, const std::function<void(double)>& prog
   std::vector<int> adjusted(static_cast<std::size_t>(pattern.steps()), 0), retimed(adjusted);
   std::array<std::array<double, 3>, 5> wrench_window{};
   long last_touch[2] = {-100, -100};
+  std::vector<Vector3> pts, fs;  // the simulator's contact points and forces (measures)
   for (long k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * c.dt;
     const auto t0 = std::chrono::steady_clock::now();
@@ -240,7 +241,7 @@ WalkResult run_walk(const WalkConfig& c, const std::function<void(double)>& prog
     // ---- measures ----
     forward_kinematics(model, d, sim.q());
     measured.clear();
-    std::vector<Vector3> pts, fs;
+    pts.clear(), fs.clear();
     for (int j = 0; j < sim.ncontacts(); ++j) {
       const contact::ContactPoint& cp = sim.contacts()[static_cast<std::size_t>(j)];
       Vector3 f = sim.contact_force(j);
