@@ -3,3 +3,4 @@ sinew_add_test(test_locomotion test_zmp.cpp test_preview_control.cpp test_dcm.cp
 target_include_directories(test_locomotion PRIVATE ../common)
 sinew_add_test(test_walk test_walk.cpp LIBS sinew_tools)
 sinew_add_test(test_dcm_push test_dcm_push.cpp LIBS sinew_tools)
+sinew_add_test(test_convex_mpc test_convex_mpc.cpp ../common/alloc_counter.cpp LIBS sinew_locomotion)
