@@ -90,3 +90,8 @@ target_compile_definitions(bench_wbc PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_
 add_executable(bench_walk bench_walk.cpp)
 target_link_libraries(bench_walk PRIVATE sinew_tools sinew_flags)
 target_compile_definitions(bench_walk PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+# Convex MPC solve (bench_mpc.cpp): the Go2 trotting at 1 m/s, condensed N = 10 and 16, sparse N = 10.
+add_executable(bench_mpc bench_mpc.cpp)
+target_link_libraries(bench_mpc PRIVATE sinew sinew_flags)
+target_compile_definitions(bench_mpc PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -14,6 +14,7 @@ namespace sinew::python {
 
 void bind_dcm(py::module_& l);
 void bind_walk(py::module_& l);
+void bind_mpc(py::module_& l);  // python/bind_locomotion_mpc.cpp
 
 namespace {
 void check_size(ConstVectorRef x, int n, const char* name) {
@@ -202,6 +203,7 @@ void bind_locomotion(py::module_& m) {
   bind_preview(l);
   bind_dcm(l);  // python/bind_locomotion_dcm.cpp
   bind_walk(l);  // python/bind_walk.cpp
+  bind_mpc(l);
 }
 
 }  // namespace sinew::python

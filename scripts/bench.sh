@@ -10,6 +10,8 @@
 #   scripts/bench.sh walk            the walking controller's tick (bench_walk: footsteps + DCM +
 #                                    WBC on the TALOS walks), three runs on CPU 1, then bench_wbc's
 #                                    WBC tick alone once for context
+#   scripts/bench.sh mpc             the convex MPC's solve (bench_mpc: Go2 trot at 1 m/s, condensed
+#                                    N = 10 and 16, sparse N = 10), three runs on CPU 1
 #   scripts/bench.sh compare REV     this tree against the commit REV, built the same way, the two
 #                                    run alternately in one session (bench/compare.py)
 set -euo pipefail
@@ -44,6 +46,9 @@ case "$which" in
            taskset -c 1 build-bench/bench/bench_walk; done
          echo "## the WBC tick alone (bench_wbc, 3000 ticks), load: $(cut -d' ' -f1-3 /proc/loadavg)"
          taskset -c 1 build-bench/bench/bench_wbc; } | tee "bench/results/$tag-walk.txt" ;;
+  mpc) cmake --build build-bench -j2 --target bench_mpc
+       { header bench_mpc; for r in 1 2 3; do echo "## run $r, load: $(cut -d' ' -f1-3 /proc/loadavg)"
+           taskset -c 1 build-bench/bench/bench_mpc; done; } | tee "bench/results/$tag-mpc.txt" ;;
   compare)
     rev=${2:?usage: scripts/bench.sh compare REV}
     sha=$(git rev-parse --short "$rev")
