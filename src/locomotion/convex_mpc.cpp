@@ -202,8 +202,7 @@ ConvexMpc::ConvexMpc(double mass, const Matrix3& inertia, int nfeet, ConvexMpcOp
       }
     }
   }
-  last_p_ = &problems_.back();
-  last_r_ = &results_.back();
+  last_ = problems_.size() - 1;
 }
 
 bool ConvexMpc::set_reference(int k, const Vector12& x_ref) noexcept {
@@ -564,7 +563,7 @@ MpcStatus ConvexMpc::solve(const SrbState& x0) noexcept {
     diag_.qp_us = us_since(t1);
     diag_.iterations = r.iterations;
     diag_.variables = p.n(), diag_.equalities = p.m_eq(), diag_.rows = p.m_in();
-    last_p_ = &p, last_r_ = &r;
+    last_ = idx;
     solved = diag_.qp_status == qp::SolveStatus::Solved && r.x.allFinite();
     if (solved) extract(h, r);
   }

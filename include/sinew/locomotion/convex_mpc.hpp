@@ -146,8 +146,8 @@ class ConvexMpc {
   int feet() const noexcept { return nf_; }
   double mass() const noexcept { return mass_; }
   /// The QP of the last solve that reached the solver, and its result (tests: KKT residuals).
-  const qp::Problem& last_problem() const noexcept { return *last_p_; }
-  const qp::Result& last_result() const noexcept { return *last_r_; }
+  const qp::Problem& last_problem() const noexcept { return problems_[last_]; }
+  const qp::Result& last_result() const noexcept { return results_[last_]; }
   /// The deadline monitor's budget from the next solve on (> 0, inf: none); false (unchanged) otherwise.
   bool set_budget_us(double budget_us) noexcept;
   /// Forget the QP's warm start and the previous solution (the next solve is cold).
@@ -200,8 +200,7 @@ class ConvexMpc {
   std::vector<qp::Problem> problems_;    // condensed: by contact count c; sparse: by horizon
   std::vector<qp::Result> results_;
   qp::Solver solver_;
-  const qp::Problem* last_p_;
-  const qp::Result* last_r_;
+  std::size_t last_ = 0;               // the QP of the last solve that reached the solver
   Diagnostics diag_;
 };
 
