@@ -4,8 +4,9 @@
 // from that posture, a trot (diagonal pairs, 0.15 s stance, 0.3 s period) with Raibert footholds
 // along a straight line, and 2000 consecutive solves, each from the previous solve's predicted
 // state plus noise (a warm-up of 100 solves first, not counted). Timed around ConvexMpc::solve
-// with the steady clock; prints the median, p90, p99 and max per formulation and horizon against
-// the targets (condensed, horizon 10: median <= 150 us, p99 <= 500 us: PASS / FAIL, never
+// with the steady clock; prints the median, p90, p99 and max per formulation and horizon (and, for
+// context, the same trot with tight friction and force limits, and four feet always in contact)
+// against the targets (condensed, horizon 10: median <= 150 us, p99 <= 500 us: PASS / FAIL, never
 // an exit code), with the mean build and QP parts and the QP's active-set changes.
 //   bench_mpc [--models DIR] [--solves N]
 #include <algorithm>
@@ -78,9 +79,9 @@ struct Run {
 
 // The trot: absolute MPC step j, foot a in stance when (j % 10 < 5) for FL, RR and otherwise for
 // FR, RL; the stance starting at step s lands at the hip's position under the reference at s + 2.5.
-Run trot(const Robot& robot, MpcFormulation f, int horizon, int solves, int warmup) {
+Run trot(const Robot& robot, MpcFormulation f, int horizon, int solves, int warmup, bool stand, double mu, double f_max) {
   ConvexMpcOptions o;
-  o.horizon = horizon, o.formulation = f;
+  o.horizon = horizon, o.formulation = f, o.mu = mu, o.f_max = f_max;
   ConvexMpc mpc(robot.mass, robot.inertia, 4, o);
   const double v = 1.0, dt = o.dt;
   std::mt19937 rng(42);
@@ -97,7 +98,7 @@ Run trot(const Robot& robot, MpcFormulation f, int horizon, int solves, int warm
       const Vector3 com(v * (j + 0.5) * dt, 0, robot.height);
       for (int a = 0; a < 4; ++a) {
         const bool pair_a = a == 0 || a == 3;
-        const bool stance = pair_a ? phase < 5 : phase >= 5;
+        const bool stance = stand || (pair_a ? phase < 5 : phase >= 5);
         const int start = j - (phase % 5);
         const Vector3 hip_at(v * (start + 2.5) * dt, 0, robot.height);
         mpc.set_contact(k, a, stance);
@@ -153,21 +154,27 @@ int main(int argc, char** argv) {
     const char* name;
     MpcFormulation f;
     int horizon;
-    bool target;
+    bool target, stand;
+    double mu, f_max;
   };
-  const Case cases[] = {{"condensed, horizon 10", MpcFormulation::Condensed, 10, true},
-                        {"condensed, horizon 16", MpcFormulation::Condensed, 16, false},
-                        {"sparse, horizon 10", MpcFormulation::Sparse, 10, false}};
+  const Case cases[] = {{"condensed, horizon 10", MpcFormulation::Condensed, 10, true, false, 0.6, 500},
+                        {"condensed, horizon 16", MpcFormulation::Condensed, 16, false, false, 0.6, 500},
+                        {"sparse, horizon 10", MpcFormulation::Sparse, 10, false, false, 0.6, 500},
+                        {"condensed 10, tight*", MpcFormulation::Condensed, 10, false, false, 0.15, 70},
+                        {"condensed 10, 4 feet**", MpcFormulation::Condensed, 10, false, true, 0.6, 500}};
   std::printf("%-24s %8s %8s %8s %8s %8s %8s %6s %5s %9s  %s\n", "solve (us)", "median", "p90", "p99", "max", "build", "qp", "iters", "n",
               "fallback", "targets (median <= 150, p99 <= 500 us)");
   for (const Case& c : cases) {
-    const Run r = trot(robot, c.f, c.horizon, solves, 100);
+    const Run r = trot(robot, c.f, c.horizon, solves, 100, c.stand, c.mu, c.f_max);
     const double m = pct(r.us, 0.5), p99 = pct(r.us, 0.99);
-    std::printf("%-24s %8.1f %8.1f %8.1f %8.1f %8.1f %8.1f %6.2f %5d %9ld  median %s, p99 %s%s\n", c.name, m, pct(r.us, 0.9), p99,
-                pct(r.us, 1.0), mean(r.build_us), mean(r.qp_us), r.iterations, r.variables_max, r.fallbacks,
-                m <= kMedianTarget ? "PASS" : "FAIL", p99 <= kP99Target ? "PASS" : "FAIL", c.target ? "" : " (context: the targets are for condensed N = 10)");
+    std::printf("%-24s %8.1f %8.1f %8.1f %8.1f %8.1f %8.1f %6.2f %5d %9ld  ", c.name, m, pct(r.us, 0.9), p99, pct(r.us, 1.0),
+                mean(r.build_us), mean(r.qp_us), r.iterations, r.variables_max, r.fallbacks);
+    if (c.target) std::printf("median %s, p99 %s\n", m <= kMedianTarget ? "PASS" : "FAIL", p99 <= kP99Target ? "PASS" : "FAIL");
+    else std::printf("(context, no target)\n");
   }
-  std::printf("\nbuild, qp: means of the model + QP construction and of qp::Solver::solve; iters: mean active-set changes;\n"
+  std::printf("\n* mu 0.15, f_max 70 N (two feet cannot carry the weight): bounds and friction rows in the working set (timing only: the body sinks).\n"
+              "** every foot in contact on every step, 120 variables: the size a QP keeping the feet in the air would have.\n");
+  std::printf("build, qp: means of the model + QP construction and of qp::Solver::solve; iters: mean active-set changes;\n"
               "n: the largest QP (variables). No reference QP solver is linked in this process (docs/mpc.md).\n");
   return 0;
 }
