@@ -59,6 +59,17 @@ using Matrix12X = Eigen::Matrix<double, 12, Eigen::Dynamic>;
 enum class MpcFormulation : std::uint8_t { Condensed, Sparse };
 const char* to_string(MpcFormulation f) noexcept;
 
+/// The QP settings the MPC starts from: qp::Settings with the working-set warm start on and the
+/// hot start (iterative refinement with the previous factor) off. Consecutive MPC Hessians differ
+/// too much for the old factor to converge, so the hot start only delays the refactorisation:
+/// bench_mpc measured 36.0 -> 31.6 us (median, condensed N = 10) without it (docs/mpc.md).
+inline qp::Settings default_mpc_qp_settings() noexcept {
+  qp::Settings s;
+  s.warm_start = true;
+  s.max_refinements = 0;
+  return s;
+}
+
 struct ConvexMpcOptions {
   int horizon = 10;                 ///< N steps (1..64)
   double dt = 0.03;                 ///< step of the horizon (s, > 0)
@@ -71,7 +82,7 @@ struct ConvexMpcOptions {
   MpcFormulation formulation = MpcFormulation::Condensed;
   double budget_us = std::numeric_limits<double>::infinity();  ///< a slower solve shortens the next horizon
   int min_horizon = 4;              ///< the monitor never goes below (1..horizon)
-  qp::Settings qp;                  ///< warm_start on by default
+  qp::Settings qp = default_mpc_qp_settings();  ///< warm start on, hot start off (see above)
 };
 
 /// The single rigid body's state (the MPC's x0). Z-Y-X Euler angles (yaw about world z).
