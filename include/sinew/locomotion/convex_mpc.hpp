@@ -38,9 +38,10 @@
 // kGrowAfter consecutive solves faster than budget_us / 2 the horizon grows back by one step.
 //
 // Fallback (the QP did not return Solved, or its solution is not finite): per step k of the
-// horizon, the previous solution's step k + 1 when the previous solve was Optimal and planned the
-// same feet in contact there, else the weight m |g| shared among the feet in contact (fz clamped
-// to [f_min, f_max], fx = fy = 0). Status Fallback, counted in Diagnostics::fallbacks.
+// horizon, the previous plan's step k + 1 when it planned the same feet in contact there, else
+// the weight m |g| shared among the feet in contact (fz clamped to [f_min, f_max], fx = fy = 0).
+// The previous plan is the last solve's forces, Optimal or Fallback (an InvalidInput solve clears
+// it). Status Fallback, counted in Diagnostics::fallbacks.
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -197,7 +198,7 @@ class ConvexMpc {
   std::vector<Vector12> xfree_;          // N + 1: the free response (no force)
   std::vector<int> col_, nc_;            // N: first variable and number of feet in contact per step
   Matrix3X F_;                           // 3 x N nf: the forces
-  Matrix3X Fprev_;                       // the previous Optimal solve's forces
+  Matrix3X Fprev_;                       // the previous plan (the last solve's forces)
   std::vector<unsigned char> cprev_;     // and its contacts
   int hprev_ = 0;
   Matrix12X X_;                          // 12 x N: predicted states x_1..x_N
