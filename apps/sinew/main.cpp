@@ -7,6 +7,7 @@
 //   sinew joint --example     the worked single-joint control example
 //   sinew demo                a simulated Panda finds a hole by touch and inserts a peg
 //   sinew walk                a biped walking in the simulator: footsteps, DCM, whole-body control
+//   sinew trot                a quadruped in the simulator: gait, footholds, convex MPC, whole-body control
 //   sinew zmp-preview         ZMP preview control of the cart-table model on a straight walk
 //   sinew dcm-push            a push on the LIP under DCM tracking, standing or walking
 // Every subcommand takes --json. Errors: one line on stderr, exit code 1 (2 for usage errors).
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   sinew::cli::setup_demo(app);
   sinew::cli::setup_wbc(app);
   sinew::cli::setup_walk(app);
+  sinew::cli::setup_trot(app);
   sinew::cli::setup_zmp_preview(app);
   sinew::cli::setup_dcm_push(app);
   sinew::cli::setup_report_example(app);

@@ -344,6 +344,17 @@ void push_base(sim::Simulator& sim, const Vector3& force) noexcept {
   sim.joint_torque().head<3>() += qb.toRotationMatrix().transpose() * force;
 }
 
+double body_normal_force(const sim::Simulator& sim, int body) noexcept {
+  double fz = 0;
+  for (int j = 0; j < sim.ncontacts(); ++j) {
+    const contact::ContactPoint& cp = sim.contacts()[static_cast<std::size_t>(j)];
+    const Vector3 f = sim.contact_force(j);  // on geom b
+    if (cp.body_b == body) fz += f.z();
+    else if (cp.body_a == body) fz -= f.z();
+  }
+  return fz;
+}
+
 void add_collision_shapes(report::Replay& rep, const std::vector<contact::Geom>& geoms, int first) {
   for (const contact::Geom& g : geoms) {
     if (g.body == 0) continue;

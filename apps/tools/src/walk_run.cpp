@@ -44,18 +44,6 @@ void check_config(const WalkConfig& c) {
   if (c.width >= 0 && !(c.width > 0.05 && c.width < 1.0)) throw ArgumentError("--width must be in (0.05, 1) m, not " + std::to_string(c.width));
 }
 
-// Vertical force the simulated contacts put on the body (N).
-double body_normal_force(const sim::Simulator& sim, int body) {
-  double fz = 0;
-  for (int j = 0; j < sim.ncontacts(); ++j) {
-    const contact::ContactPoint& cp = sim.contacts()[static_cast<std::size_t>(j)];
-    const Vector3 f = sim.contact_force(j);  // on geom b
-    if (cp.body_b == body) fz += f.z();
-    else if (cp.body_a == body) fz -= f.z();
-  }
-  return fz;
-}
-
 }  // namespace
 
 WalkResult run_walk(const WalkConfig& c, const std::function<void(double)>& progress) {

@@ -87,6 +87,10 @@ class BipedActuation {
 /// to whatever apply() set.
 void push_base(sim::Simulator& sim, const Vector3& force) noexcept;
 
+/// The vertical force the simulated contacts put on the body carrying joint `body` (N): what a
+/// foot's force sensor measures.
+double body_normal_force(const sim::Simulator& sim, int body) noexcept;
+
 /// The robot's collision geoms (boxes, spheres, capsules, cylinders) as see-through shapes of the
 /// replay's robot bodies, whose first body is `first` (report::add_robot's return).
 void add_collision_shapes(report::Replay& replay, const std::vector<contact::Geom>& geoms, int first);
