@@ -95,3 +95,9 @@ target_compile_definitions(bench_walk PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE
 add_executable(bench_mpc bench_mpc.cpp)
 target_link_libraries(bench_mpc PRIVATE sinew sinew_flags)
 target_compile_definitions(bench_mpc PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+# Quadruped controller (bench_trot.cpp): the MPC solve and the WBC tick as run_trot times them, on
+# Go2 (trot forward, lateral, turning; bound) and solo12 in the simulator.
+add_executable(bench_trot bench_trot.cpp)
+target_link_libraries(bench_trot PRIVATE sinew_tools sinew_flags)
+target_compile_definitions(bench_trot PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -12,6 +12,8 @@
 #                                    WBC tick alone once for context
 #   scripts/bench.sh mpc             the convex MPC's solve (bench_mpc: Go2 trot at 1 m/s, condensed
 #                                    N = 10 and 16, sparse N = 10), three runs on CPU 1
+#   scripts/bench.sh trot            the quadruped controller (bench_trot: MPC solve and WBC tick on
+#                                    Go2 and solo12 in the simulator), three runs on CPU 1
 #   scripts/bench.sh compare REV     this tree against the commit REV, built the same way, the two
 #                                    run alternately in one session (bench/compare.py)
 set -euo pipefail
@@ -46,6 +48,9 @@ case "$which" in
            taskset -c 1 build-bench/bench/bench_walk; done
          echo "## the WBC tick alone (bench_wbc, 3000 ticks), load: $(cut -d' ' -f1-3 /proc/loadavg)"
          taskset -c 1 build-bench/bench/bench_wbc; } | tee "bench/results/$tag-walk.txt" ;;
+  trot) cmake --build build-bench -j2 --target bench_trot
+       { header bench_trot; for r in 1 2 3; do echo "## run $r, load: $(cut -d' ' -f1-3 /proc/loadavg)"
+           taskset -c 1 build-bench/bench/bench_trot; done; } | tee "bench/results/$tag-trot.txt" ;;
   mpc) cmake --build build-bench -j2 --target bench_mpc
        { header bench_mpc; for r in 1 2 3; do echo "## run $r, load: $(cut -d' ' -f1-3 /proc/loadavg)"
            taskset -c 1 build-bench/bench/bench_mpc; done; } | tee "bench/results/$tag-mpc.txt" ;;

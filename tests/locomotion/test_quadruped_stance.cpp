@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "alloc_counter.hpp"
 #include "sinew/dynamics/crba.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/center_of_mass.hpp"
@@ -106,6 +107,66 @@ TEST(QuadrupedStance, TorqueValidatorNamesTheWeakJoint) {
   } catch (const ArgumentError& e) {
     EXPECT_NE(std::string(e.what()).find("RR_calf_joint"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace sinew::locomotion
+
+namespace sinew::locomotion {
+namespace {
+
+TEST(QuadrupedController, BodyInertiaIsTheLockedRobotsCompositeInertia) {
+  const Model go2 = load("go2.urdf");
+  const VectorX q = quadruped_stance(go2, kGo2Feet, 0.3, 0.022);
+  QuadrupedOptions o;
+  o.feet = kGo2Feet, o.foot_radius = 0.022;
+  QuadrupedController c(go2, q, 0.0, gait_by_name("trot"), o);
+  EXPECT_NEAR(c.mass(), go2.total_mass(), 1e-12);
+  // the CRBA's base block about the base origin in base axes, moved to the CoM
+  Data d(go2);
+  crba(go2, d, q);
+  const Matrix6 Mb = d.M.topLeftCorner<6, 6>().selfadjointView<Eigen::Upper>();
+  const double m = Mb(0, 0);
+  const Vector3 mc(Mb(2, 4), Mb(0, 5), Mb(1, 3));  // m [c]x in the linear-angular block
+  const Vector3 cb = mc / m;
+  const Matrix3 Ic = Mb.bottomRightCorner<3, 3>() - m * (cb.squaredNorm() * Matrix3::Identity() - cb * cb.transpose());
+  EXPECT_LT((c.body_inertia() - Ic).norm(), 1e-9 * Ic.norm()) << c.body_inertia() << "\n" << Ic;
+  EXPECT_GT(c.reach(), 0.1);
+  EXPECT_GT(c.max_speed(gait_by_name("trot")), 1.0);
+  EXPECT_EQ(c.max_speed(gait_by_name("stand")), 0.0);
+}
+
+TEST(QuadrupedController, TicksWithoutAllocatingThroughSwingsAndTouchDowns) {
+  const Model go2 = load("go2.urdf");
+  const VectorX q = quadruped_stance(go2, kGo2Feet, 0.3, 0.022);
+  QuadrupedOptions o;
+  o.feet = kGo2Feet, o.foot_radius = 0.022;
+  QuadrupedController c(go2, q, 0.0, gait_by_name("stand"), o);
+  c.request_gait(gait_by_name("trot"));
+  c.set_command(Vector3(0.5, 0.1, 0.2));
+  const VectorX v = VectorX::Zero(go2.nv);
+  const double share = go2.total_mass() * 9.81 / 4;
+  std::array<double, kLegs> f{share, share, share, share};
+  c.compute(q, v, f);
+  long allocations = 0;
+  int swings = 0;
+  for (int k = 0; k < 1500; ++k) {
+    for (int i = 0; i < kLegs; ++i) f[static_cast<std::size_t>(i)] = c.leg_state(i) == LegState::Stance || k % 7 ? share : 0.0;
+    test::Counter counter;
+    c.compute(q, v, f);
+    allocations += counter.count();
+    EXPECT_TRUE(c.tau().allFinite());
+    for (int i = 0; i < kLegs; ++i) swings += c.leg_state(i) == LegState::Swing;
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(swings, 500);
+  EXPECT_GT(c.diagnostics().touchdowns, 10);
+  EXPECT_GT(c.diagnostics().mpc_solves, 100);
+  // a non-finite state: finite (zero) torques, never NaN
+  VectorX bad = q;
+  bad[8] = std::nan("");
+  c.compute(bad, v, f);
+  EXPECT_TRUE(c.tau().allFinite());
 }
 
 }  // namespace
