@@ -348,7 +348,9 @@ void QuadrupedController::update_legs(const std::array<double, kLegs>& force) no
         L.state = LegState::Swing, L.t0 = t_, L.duration = gait_.time_left(i);
         L.lift = Vector3(L.foot.x(), L.foot.y(), std::max(L.foot.z() - o_.foot_radius, ground_z_));
       } else if (sensed && (s >= o_.early_contact)) {
-        if (s < 1.0 && !sched) ++diag_.early_contacts;
+        // early: before the swing's own landing, touch_depth above its end at touch_velocity
+        const double planned = L.duration - o_.touch_depth / std::max(o_.touch_velocity, 1e-3) - 0.01;
+        if (t_ - L.t0 < planned && L.state == LegState::Swing) ++diag_.early_contacts;
         if (L.state == LegState::Late) ++diag_.late_contacts;
         ++diag_.touchdowns;
         L.state = LegState::Stance;

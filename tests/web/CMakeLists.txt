@@ -16,6 +16,11 @@ if(SINEW_NODE)
             --web ${PROJECT_SOURCE_DIR}/web --out ${CMAKE_BINARY_DIR}/web-test-wbc
             --screenshots ${CMAKE_BINARY_DIR}/web-screenshots/wbc --command wbc)
   set_tests_properties(web_browser_wbc PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  add_test(NAME web_browser_trot  # the quadruped's report and replay (Go2, 3 s)
+    COMMAND ${SINEW_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs --sinew $<TARGET_FILE:sinew_cli>
+            --web ${PROJECT_SOURCE_DIR}/web --out ${CMAKE_BINARY_DIR}/web-test-trot
+            --screenshots ${CMAKE_BINARY_DIR}/web-screenshots/trot --command trot)
+  set_tests_properties(web_browser_trot PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 else()
   add_test(NAME web_browser COMMAND sh -c "echo 'web_browser: node not found (scripts/bootstrap.sh installs nodejs)'; exit 1")
 endif()

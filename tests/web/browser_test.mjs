@@ -7,7 +7,8 @@
 // only when /usr/bin/chromium is absent.
 //   node browser_test.mjs --sinew PATH --web WEB_DIR --out DIR --screenshots DIR [--command demo]
 // --command names the sinew subcommand that writes the pages (report-example by default; `demo`
-// for the main job's report and replay; `wbc` for the x-y chart of `sinew wbc com-shift`).
+// for the main job's report and replay; `wbc` for the x-y chart of `sinew wbc com-shift`; `trot` for
+// the quadruped's report: gait diagram, forces, the x-y chart of the base path and footholds).
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -34,7 +35,8 @@ const check = (ok, what) => {
 
 // Fills the output directory with report.html and replay.html.
 const command = args.command || 'report-example';
-const extra = { demo: ['--seed', '1', '--quiet'], wbc: ['com-shift', '--duration', '2', '--quiet'] };
+const extra = { demo: ['--seed', '1', '--quiet'], wbc: ['com-shift', '--duration', '2', '--quiet'],
+  trot: ['--speed', '0.8,0,0.3', '--duration', '3', '--quiet'] };
 execFileSync(args.sinew, [command, '--out', args.out, ...(extra[command] || [])],
   { stdio: 'inherit' });
 mkdirSync(args.screenshots, { recursive: true });
@@ -146,6 +148,15 @@ await section('report', async () => {
     check(xy !== null && xy.polygons === 3, `report: x-y chart with the soles and the support polygon (${JSON.stringify(xy)})`);
     check(xy !== null && xy.paths.length === 2 && Math.min(...xy.paths) > 100,
       `report: x-y chart with the CoM and ZMP paths (points: ${xy && xy.paths.join(', ')})`);
+  }
+  if (command === 'trot') {  // the x-y chart: the base path and the four legs' footholds
+    const xy = await page.evaluate(() => {
+      const svg = document.querySelector('.sinew-xy svg');
+      if (!svg) return null;
+      return Array.from(svg.querySelectorAll('polyline')).map((e) => e.getAttribute('points').trim().split(/\s+/).length);
+    });
+    check(xy !== null && xy.length === 5 && xy[0] > 300 && Math.min(...xy.slice(1)) >= 5,
+      `report: x-y chart with the base path and four legs' footholds (points: ${xy && xy.join(', ')})`);
   }
   const rows = await page.evaluate(() => document.querySelectorAll('.sinew-summary tr').length);
   check(rows > 0, `report: summary table (${rows} rows)`);

@@ -38,7 +38,7 @@ void write_report(const TrotResult& r, const std::string& path) {
   rep.add_plot("Gait diagram: each leg high while in stance (FL top, RR bottom)", "leg", {"FL", "FR", "RL", "RR"}, t, gait);
   rep.add_plot("Feet: sensed normal force", "N", {"FL", "FR", "RL", "RR"}, t, force);
   rep.add_plot("Base height", "mm", {"z"}, t, height);
-  rep.add_plot("MPC solve (when one ran) and WBC tick", "us", {"MPC", "WBC"}, t, times);
+  rep.add_plot("MPC solve (the last one) and WBC tick", "us", {"MPC", "WBC"}, t, times);
   {
     report::XYPlot& xy = rep.add_xy_plot("Base path and footholds (x-y, world)", "mm");
     std::vector<double> bx, by;

@@ -150,6 +150,7 @@ TrotResult run_trot(const TrotConfig& c, const std::function<void(double)>& prog
   Vector3 vsum = Vector3::Zero();
   long vcount = 0;
   std::vector<double> mpc_us, wbc_us;
+  double last_mpc_us = 0.0;
   mpc_us.reserve(static_cast<std::size_t>(n / std::max(1, qo.mpc_every) + 2));
   wbc_us.reserve(static_cast<std::size_t>(n));
   const Vector3 start(sim.q()[0], sim.q()[1], 0.0);
@@ -179,7 +180,7 @@ TrotResult run_trot(const TrotConfig& c, const std::function<void(double)>& prog
     actuation.before_tick(sim, cmodel);
     ctrl.compute(sim.q(), sim.v(), force);
     const locomotion::QuadrupedDiagnostics& dg = ctrl.diagnostics();
-    if (dg.mpc_solved) mpc_us.push_back(dg.mpc_us);
+    if (dg.mpc_solved) mpc_us.push_back(dg.mpc_us), last_mpc_us = dg.mpc_us;
     wbc_us.push_back(dg.wbc_us);
     actuation.apply(sim, ctrl.tau());
     if (c.push_force > 0 && t >= push_t0 && t < push_t0 + c.push_duration) push_base(sim, c.push_force * push_dir);
@@ -204,7 +205,7 @@ TrotResult run_trot(const TrotConfig& c, const std::function<void(double)>& prog
         smp.force[static_cast<std::size_t>(i)] = force[static_cast<std::size_t>(i)];
         smp.foothold[static_cast<std::size_t>(i)] = ctrl.foothold(i);
       }
-      smp.mpc_us = dg.mpc_us, smp.wbc_us = dg.wbc_us;
+      smp.mpc_us = last_mpc_us, smp.wbc_us = dg.wbc_us;
       r.samples.push_back(smp);
       r.q.push_back(sim.q());
     }

@@ -53,7 +53,7 @@ struct TrotSample {
   std::array<bool, 4> stance{};                              ///< the controller's contacts
   std::array<double, 4> force{};                              ///< sensed normal forces (N)
   std::array<Vector3, 4> foothold{};
-  double mpc_us = 0, wbc_us = 0;
+  double mpc_us = 0, wbc_us = 0;   ///< the last MPC solve's time, this tick's WBC time
 };
 
 struct TrotResult {
