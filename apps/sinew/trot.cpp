@@ -59,7 +59,7 @@ int run(const TrotArgs& a) {
   c.push_direction = Vector3(a.push_direction[0], a.push_direction[1], 0.0);
   c.controller.mpc.horizon = a.horizon;
   c.period = a.period;
-  if (a.swing_height > 0) c.controller.swing_height = a.swing_height;
+  c.swing_height = a.swing_height;
   c.controller.use_mpc = !a.no_mpc;
   c.controller.use_wbc = !a.no_wbc;
   if (a.no_mpc && a.no_wbc) throw ArgumentError("--no-mpc and --no-wbc: without both nothing computes the stance forces; keep one");
@@ -134,8 +134,8 @@ void setup_trot(CLI::App& app) {
       ->expected(3)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--duration", a->duration, "seconds of each segment (default 10)")->check(CLI::Range(0.01, 3600.0));
-  cmd->add_option("--period", a->period, "gait period (s); default: the gait's (trot 0.3)")->check(CLI::Range(0.1, 5.0));
-  cmd->add_option("--swing-height", a->swing_height, "apex of the swing feet above the ground (m)")->check(CLI::Range(0.005, 0.5));
+  cmd->add_option("--period", a->period, "gait period (s); default: the gait's (trot 0.3 s at Go2's 0.32 m), scaled by sqrt(height / 0.32)")->check(CLI::Range(0.1, 5.0));
+  cmd->add_option("--swing-height", a->swing_height, "apex of the swing feet above the ground (m); default 0.25 of the standing height")->check(CLI::Range(0.005, 0.5));
   cmd->add_option("--horizon", a->horizon, "MPC horizon, steps of 30 ms")->check(CLI::Range(2, 40))->capture_default_str();
   cmd->add_option("--tolerance", a->tolerance, "largest velocity error that counts as tracked")->check(CLI::Range(0.0, 10.0))->capture_default_str();
   cmd->add_option("--push-force", a->push_force, "push on the base (N)")->check(CLI::Range(0.0, 1e4));

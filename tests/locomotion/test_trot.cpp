@@ -51,7 +51,7 @@ TEST(Trot, Go2AtOneMeterPerSecond) {
   if (!kSanitized) {
     EXPECT_NEAR(r.distance.x(), 1.0 * (20.0 - 0.5), 0.5);
   }
-  EXPECT_GT(r.touchdowns, 100);
+  EXPECT_GT(r.touchdowns, kSanitized ? 10 : 100);
   EXPECT_GT(r.mpc_solves, 0);
 }
 
@@ -116,6 +116,11 @@ TEST(Trot, Solo12FromItsUrdfAlone) {
     const TrotResult r = run_trot(robot("solo12", {{"trot", v, seconds(6.0)}}));
     expect_tracked(r, v, 0.1, "solo12");
     EXPECT_LT(r.mass, 5.0);
+    if (kSanitized) break;
+  }
+  for (const char* g : {"pace", "bound", "pronk", "walk"}) {
+    const TrotResult r = run_trot(robot("solo12", {{g, Vector3(0.5, 0.0, 0.0), seconds(6.0)}}));
+    expect_tracked(r, Vector3(0.5, 0.0, 0.0), 0.1, std::string("solo12 ") + g);
     if (kSanitized) break;
   }
 }

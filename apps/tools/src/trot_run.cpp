@@ -34,6 +34,9 @@ void check_config(const TrotConfig& c) {
   if (!std::isfinite(c.push_time)) throw ArgumentError("--push-time must be finite");
   if (c.push_force > 0 && c.push_direction.head<2>().norm() < 1e-9) throw ArgumentError("--push-direction must be a non-zero x,y direction");
   if (!(c.mu_ground > 0.0 && c.mu_ground <= 2.0)) throw ArgumentError("ground friction must be in (0, 2], not " + std::to_string(c.mu_ground));
+  if (c.period >= 0 && !(c.period >= 0.1 && c.period <= 5.0)) throw ArgumentError("--period must be in [0.1, 5] s, not " + std::to_string(c.period));
+  if (c.swing_height >= 0 && !(c.swing_height > 0.0 && c.swing_height <= 0.5))
+    throw ArgumentError("--swing-height must be in (0, 0.5] m, not " + std::to_string(c.swing_height));
   if (!(c.dt > 0) || c.dt > 0.005) throw ArgumentError("dt must be in (0, 0.005] s, not " + std::to_string(c.dt));
 }
 
@@ -123,12 +126,18 @@ TrotResult run_trot(const TrotConfig& c, const std::function<void(double)>& prog
   Model cmodel = model;
   locomotion::QuadrupedOptions qo = c.controller;
   qo.feet = feet, qo.foot_radius = radius, qo.dt = c.dt;
+  qo.swing_height = c.swing_height > 0 ? c.swing_height : 0.25 * height;
+  const double time_scale = std::sqrt(height / 0.32);
+  auto gait_of = [&](const std::string& name) {
+    locomotion::Gait g = locomotion::gait_by_name(name);
+    g.period = c.period > 0 ? c.period : g.period * time_scale;
+    return g;
+  };
   locomotion::QuadrupedController ctrl(cmodel, q0, ground_z, locomotion::gait_by_name("stand"), qo);
   r.mass = ctrl.mass(), r.height = height, r.foot_radius = radius;
   // the commands the robot can reach
   for (const TrotSegment& s : c.segments) {
-    locomotion::Gait g = locomotion::gait_by_name(s.gait);
-    if (c.period > 0) g.period = c.period;
+    const locomotion::Gait g = gait_of(s.gait);
     const double vmax = ctrl.max_speed(g);
     const double v = s.speed.head<2>().norm() + std::abs(s.speed.z()) * 0.5 * (ctrl.reach());
     if (g.standing() && s.speed.norm() > 0)
@@ -167,9 +176,7 @@ TrotResult run_trot(const TrotConfig& c, const std::function<void(double)>& prog
     while (segment + 1 < static_cast<int>(starts.size()) && t >= starts[static_cast<std::size_t>(segment + 1)]) {
       ++segment;
       cmd_from = cmd;
-      locomotion::Gait g = locomotion::gait_by_name(c.segments[static_cast<std::size_t>(segment)].gait);
-      if (c.period > 0) g.period = c.period;
-      ctrl.request_gait(g);
+      ctrl.request_gait(gait_of(c.segments[static_cast<std::size_t>(segment)].gait));
     }
     if (segment >= 0) {
       const double a = c.ramp > 0 ? std::clamp((t - starts[static_cast<std::size_t>(segment)]) / c.ramp, 0.0, 1.0) : 1.0;

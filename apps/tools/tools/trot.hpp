@@ -33,7 +33,10 @@ struct TrotConfig {
   double height = -1.0;                           ///< base height standing (m); < 0: the robot's default
   double foot_radius = -1.0;                      ///< m; < 0: the URDF's foot sphere, else 0.02
   std::vector<TrotSegment> segments = {TrotSegment{}};
-  double period = -1.0;                           ///< gait period (s); < 0: each gait's own
+  /// Gait period (s); < 0: each gait's own, scaled by sqrt(height / 0.32 m) (the table's periods
+  /// are Go2's; robots of one Froude number move alike, Alexander 1984)
+  double period = -1.0;
+  double swing_height = -1.0;                     ///< swing apex (m); < 0: 0.25 of the standing height
   double ramp = 1.0;                              ///< s over which a segment's command is reached
   double stand = 0.5;                             ///< s standing before the first segment
   double push_force = 0.0;                        ///< N; 0: none
