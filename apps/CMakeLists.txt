@@ -8,7 +8,7 @@ target_link_libraries(sinew_cli_common PUBLIC sinew sinew_tools sinew_flags CLI1
 
 add_executable(sinew_cli sinew/main.cpp sinew/info.cpp sinew/fk.cpp sinew/dyn.cpp sinew/ik.cpp sinew/workspace.cpp
   sinew/singularity.cpp sinew/qp.cpp sinew/rt_check.cpp sinew/bus.cpp sinew/joint.cpp sinew/report_example.cpp
-  sinew/impedance.cpp sinew/sim.cpp sinew/demo.cpp sinew/wbc.cpp sinew/walk.cpp sinew/zmp_preview.cpp sinew/dcm_push.cpp sinew/bench_forward.cpp)
+  sinew/impedance.cpp sinew/sim.cpp sinew/demo.cpp sinew/wbc.cpp sinew/walk.cpp sinew/hop.cpp sinew/zmp_preview.cpp sinew/dcm_push.cpp sinew/bench_forward.cpp)
 set_target_properties(sinew_cli PROPERTIES OUTPUT_NAME sinew)
 target_link_libraries(sinew_cli PRIVATE sinew_cli_common sinew_tools)
 install(TARGETS sinew_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -53,6 +53,7 @@ void setup_impedance(CLI::App& app);  ///< `sinew impedance` (apps/sinew/impedan
 void setup_demo(CLI::App& app);  ///< `sinew demo` (apps/sinew/demo.cpp)
 void setup_wbc(CLI::App& app);   ///< `sinew wbc` (apps/sinew/wbc.cpp)
 void setup_walk(CLI::App& app);  ///< `sinew walk` (apps/sinew/walk.cpp)
+void setup_hop(CLI::App& app);   ///< `sinew hop` (apps/sinew/hop.cpp)
 void setup_zmp_preview(CLI::App& app);  ///< `sinew zmp-preview` (apps/sinew/zmp_preview.cpp)
 void setup_dcm_push(CLI::App& app);  ///< `sinew dcm-push` (apps/sinew/dcm_push.cpp)
 void setup_report_example(CLI::App& app);  ///< `sinew report-example` (apps/sinew/report_example.cpp)

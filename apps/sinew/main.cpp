@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   sinew::cli::setup_demo(app);
   sinew::cli::setup_wbc(app);
   sinew::cli::setup_walk(app);
+  sinew::cli::setup_hop(app);
   sinew::cli::setup_zmp_preview(app);
   sinew::cli::setup_dcm_push(app);
   sinew::cli::setup_report_example(app);

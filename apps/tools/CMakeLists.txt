@@ -13,6 +13,6 @@ add_library(sinew_tools STATIC
   src/report_example.cpp
   src/peg_in_hole_scene.cpp src/peg_in_hole_task.cpp src/peg_in_hole_run.cpp src/peg_in_hole_outputs.cpp
   src/biped_scene.cpp src/wbc_scenarios.cpp src/wbc_outputs.cpp src/walk_run.cpp src/walk_outputs.cpp src/zmp_preview.cpp
-  src/dcm_push.cpp src/robots.cpp)
+  src/dcm_push.cpp src/robots.cpp src/hop_run.cpp src/hop_outputs.cpp)
 target_include_directories(sinew_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_tools PUBLIC sinew sinew_wbcqp PRIVATE sinew_flags)

@@ -3,3 +3,5 @@ sinew_add_test(test_locomotion test_zmp.cpp test_preview_control.cpp test_dcm.cp
 target_include_directories(test_locomotion PRIVATE ../common)
 sinew_add_test(test_walk test_walk.cpp LIBS sinew_tools)
 sinew_add_test(test_dcm_push test_dcm_push.cpp LIBS sinew_tools)
+sinew_add_test(test_hopper test_hopper.cpp ../common/alloc_counter.cpp LIBS sinew_tools)
+target_include_directories(test_hopper PRIVATE ../common)
