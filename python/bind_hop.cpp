@@ -159,7 +159,7 @@ void bind_hop(py::module_& m) {
 Keyword arguments:
   speeds    forward speed commands (m/s, each in [0, 2]), one segment each
   segment   seconds per speed, in (0, 600]
-  height    hop height command (m, in [0.05, 0.5]): the body's apex above its touch-down height
+  height    hop height command (m, in [0.05, 0.4]): the body's apex above its touch-down height
   sweep     also sweep 0.05..0.5 m/s for the lowest trackable speed
   record    keep the time series (every 10 ms)
   out       directory for report.html and replay.html

@@ -97,7 +97,7 @@ void setup_hop(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--segment", a->segment, "seconds per speed, in (0, 600]")->capture_default_str();
-  cmd->add_option("--height", a->height, "hop height command (m, in [0.05, 0.5]): the body's apex above its touch-down height")
+  cmd->add_option("--height", a->height, "hop height command (m, in [0.05, 0.4]): the body's apex above its touch-down height")
       ->capture_default_str();
   cmd->add_flag("--no-sweep", a->no_sweep, "skip the sweep for the lowest trackable speed");
   cmd->add_option("--out", a->out, "directory for report.html and replay.html");
@@ -111,8 +111,8 @@ void setup_hop(CLI::App& app) {
       throw CLI::ValidationError("--segment", "must be in (0, 600] s, not " + std::to_string(a->segment));
     if (!(a->segment * static_cast<double>(a->speeds.size()) <= 3600.0))
       throw CLI::ValidationError("--segment", "times the number of speeds must be at most 3600 s");
-    if (!(a->height >= 0.05 && a->height <= 0.5))
-      throw CLI::ValidationError("--height", "must be in [0.05, 0.5] m, not " + std::to_string(a->height));
+    if (!(a->height >= 0.05 && a->height <= 0.4))
+      throw CLI::ValidationError("--height", "must be in [0.05, 0.4] m, not " + std::to_string(a->height));
     const int code = run(*a);
     if (code != 0) {
       std::cout.flush();

@@ -7,6 +7,7 @@
 //   sinew joint --example     the worked single-joint control example
 //   sinew demo                a simulated Panda finds a hole by touch and inserts a peg
 //   sinew walk                a biped walking in the simulator: footsteps, DCM, whole-body control
+//   sinew hop                 Raibert's planar one-legged hopper in the simulator
 //   sinew zmp-preview         ZMP preview control of the cart-table model on a straight walk
 //   sinew dcm-push            a push on the LIP under DCM tracking, standing or walking
 // Every subcommand takes --json. Errors: one line on stderr, exit code 1 (2 for usage errors).

@@ -433,7 +433,7 @@ TEST(HopperScenario, RefusesBadInput) {
   EXPECT_NE(message(scenario({NAN}, 5, 0.15)).find("--speeds"), std::string::npos);
   EXPECT_NE(message(scenario({}, 5, 0.15)).find("--speeds"), std::string::npos);
   EXPECT_NE(message(scenario({0.3}, 0.0, 0.15)).find("--segment"), std::string::npos);
-  EXPECT_NE(message(scenario({0.3}, 5, 0.01)).find("--height must be in [0.05, 0.5] m"), std::string::npos);
+  EXPECT_NE(message(scenario({0.3}, 5, 0.01)).find("--height must be in [0.05, 0.4] m"), std::string::npos);
   tools::HopConfig c = scenario({0.3}, 5, 0.15);
   c.controller.speed_gain = -1.0;
   EXPECT_NE(message(c).find("speed_gain"), std::string::npos);

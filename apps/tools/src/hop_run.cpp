@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 using locomotion::HopperPhase;
 
 constexpr double kMaxSpeed = 2.0;                   // m/s, the commands' range
-constexpr double kMinHeight = 0.05, kMaxHeight = 0.5;  // m
+constexpr double kMinHeight = 0.05, kMaxHeight = 0.4;  // m
 constexpr double kMaxSegment = 600.0, kMaxDuration = 3600.0;  // s
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 

@@ -43,7 +43,7 @@ struct HopConfig {
   double max_pitch = 0.1;                  ///< rad, the acceptance bound (reported against)
   double max_height_error = 0.1;           ///< the acceptance bound on height_error
   double contact_force = 1.0;              ///< N of normal force that closes the foot's contact switch
-  double fall_height = 0.6, fall_pitch = 0.6;  ///< m, rad
+  double fall_height = 0.45, fall_pitch = 0.6;  ///< m (below the leg's travel), rad
   locomotion::HopperOptions controller;    ///< its height and speed are set from the commands
   // the lowest trackable speed
   bool sweep = true;
