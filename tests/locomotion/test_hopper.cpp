@@ -357,9 +357,12 @@ TEST(HopperScenario, HopsInPlaceForSixtySeconds) {
   const tools::HopResult r = tools::run_hop(c);
   expect_accepted(r, c, "in place");
   EXPECT_NEAR(r.duration, c.segment, 2e-3);
-  // hop period: the stance and a flight of 2 sqrt(2 h / g)
-  const double period = 0.42 + 2 * std::sqrt(2 * 0.15 / 9.81);
-  EXPECT_NEAR(r.hops, c.segment / period, 0.2 * c.segment / period);
+  // hop period: the spring-mass stance landing at sqrt(2 g h) and a flight of 2 sqrt(2 h / g)
+  const double period = spring_mass_stance_time(10.0, 1000.0, 9.81, std::sqrt(2 * 9.81 * 0.15)) + 2 * std::sqrt(2 * 0.15 / 9.81);
+  ASSERT_GE(r.hops, 2);
+  const double mean = (r.hop_list.back().t_next - r.hop_list.front().t_touchdown) / r.hops;
+  EXPECT_NEAR(mean, period, 0.05 * period);
+  EXPECT_GE(r.hops, static_cast<int>(c.segment / period) - 2);
   if (!kSanitized) {
     EXPECT_NEAR(r.height_mean, 0.15, 0.015);
     EXPECT_LT(r.max_slip, 0.01);
