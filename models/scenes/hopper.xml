@@ -15,16 +15,17 @@
      limit (q >= -0.5) is the bottom of the leg's travel.
      Actuators: the hip torque (N m, on the leg, its reaction on the body) and the leg thrust (N
      along the leg, positive lengthening, in series with nothing: it adds to the spring's force).
-     The slide x and z coordinates are the world position of the body's centre of mass (the body
-     frame is at the origin), pitch its angle about y (positive: nose down, x towards -z). -->
+     The slide x and z coordinates are the world position of the body's centre of mass (the z
+     slide's ref is the body's height, so qpos z is the height), pitch its angle about y (positive:
+     nose down, x towards -z). qpos0 hangs the hopper at rest with the foot 0.15 m above the floor. -->
 <mujoco model="hopper">
   <compiler angle="radian"/>
   <option timestep="0.001" gravity="0 0 -9.81"/>
   <worldbody>
     <geom name="floor" type="plane" size="0 0 1" friction="1 0.005 0.0001"/>
-    <body name="body" pos="0 0 0">
+    <body name="body" pos="0 0 1.18">
       <joint name="x" type="slide" axis="1 0 0"/>
-      <joint name="z" type="slide" axis="0 0 1"/>
+      <joint name="z" type="slide" axis="0 0 1" ref="1.18"/>
       <joint name="pitch" type="hinge" axis="0 1 0"/>
       <inertial pos="0 0 0" mass="10" diaginertia="10 10 10"/>
       <geom name="body" type="box" size="0.25 0.1 0.08" mass="0"/>
