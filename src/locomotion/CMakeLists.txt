@@ -4,5 +4,5 @@
 # controller.
 sinew_add_layer(locomotion
   SOURCES zmp.cpp preview_control.cpp dcm.cpp footstep_planner.cpp swing.cpp walking_pattern.cpp step_adjustment.cpp srb_model.cpp convex_mpc.cpp
-          gait_scheduler.cpp foothold.cpp quadruped_controller.cpp
+          gait_scheduler.cpp foothold.cpp quadruped_controller.cpp raibert_hopper.cpp
   DEPS wbc)
