@@ -16,6 +16,7 @@ void bind_report(pybind11::module_& m);  // python/bind_report.cpp: sinew.report
 void bind_sim(pybind11::module_& m);  // python/bind_sim.cpp: sinew.sim
 void bind_wbc(pybind11::module_& m);  // python/bind_wbc.cpp: sinew.wbc
 void bind_locomotion(pybind11::module_& m);  // python/bind_locomotion.cpp: sinew.locomotion
+void bind_quadruped(pybind11::module_& m);  // python/bind_quadruped.cpp, bind_trot.cpp: sinew.locomotion (quadruped, trot)
 
 int frame_index(const Model& m, const FrameArg& f) {
   if (const auto* s = std::get_if<std::string>(&f)) return m.frame_id(*s);
@@ -70,6 +71,7 @@ PYBIND11_MODULE(sinew, m) {
   sinew::python::bind_sim(m);
   sinew::python::bind_wbc(m);
   sinew::python::bind_locomotion(m);
+  sinew::python::bind_quadruped(m);
   m.def("_buffer_address", [](sinew::python::VecIn x) { return reinterpret_cast<std::uintptr_t>(x.data()); },
         py::arg("x"),
         "Address of the memory a binding reads a vector argument from: the array's own buffer when it is "
