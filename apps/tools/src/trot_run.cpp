@@ -77,6 +77,7 @@ TrotResult run_trot(const TrotConfig& c, const std::function<void(double)>& prog
   TrotResult r;
   std::array<std::string, 4> feet = c.feet;
   if (feet[0].empty()) feet = default_feet(m0);
+  for (const std::string& f : feet) if (!has_frame(m0, f)) throw ArgumentError("--feet: the robot has no frame '" + f + "' (give its four foot frames FL,FR,RL,RR)");
   const double height = c.height > 0 ? c.height : default_height(m0, feet);
   // the foot radius: the URDF's collision sphere on the foot's body, centred at the foot frame
   double radius = c.foot_radius;
