@@ -173,7 +173,12 @@ py::dict trot(const std::string& robot, const std::optional<std::vector<std::str
     throw py::error_already_set();
   }
   // the verdict against this tolerance, as `sinew trot --tolerance` decides it
-  if (!r.fell) r.success = r.velocity_error <= tolerance;
+  if (!r.fell) {
+    const bool tracked = r.velocity_error <= tolerance;
+    // run_trot words its message against its own 0.1 tolerance
+    if (tracked != r.success) r.message = (tracked ? "tracked" : "missed the command") + r.message.substr(r.message.find(':'));
+    r.success = tracked;
+  }
   py::dict d;
   d["robot"] = robot, d["success"] = r.success, d["fell"] = r.fell, d["gait"] = r.gait;
   d["mean_velocity"] = r.mean_velocity, d["velocity_error"] = r.velocity_error, d["commanded"] = c.segments.back().speed;

@@ -338,6 +338,7 @@ def test_trot_tolerance_and_progress():
     seen = []
     r = L.trot(speed=(0.3, 0, 0), duration=1.5, tolerance=0.0, progress=seen.append)
     assert not r["fell"] and not r["success"]  # a zero tolerance is never met
+    assert r["message"].startswith("missed the command") and r["velocity_error"] > 0
     assert seen == sorted(seen) and seen[-1] == pytest.approx(1.0) and len(seen) > 10
 
     def stop(f):
