@@ -380,3 +380,21 @@ def test_trot_bad_input_names_the_argument(kwargs, name):
         L.trot(**{**({"duration": 0.5} if "segments" not in kwargs else {}), **kwargs})
     msg = str(e.value)
     assert name in msg and "--" not in msg, msg
+
+
+def test_trot_releases_the_gil():
+    """Another Python thread runs while the scenario does (it would wait out the whole run if the GIL
+    were held)."""
+    import threading
+    import time
+
+    done = []
+    th = threading.Thread(target=lambda: done.append(L.trot(speed=(0.3, 0, 0), duration=2.0)))
+    ticks = 0
+    th.start()
+    while th.is_alive():
+        ticks += 1
+        time.sleep(1e-3)
+    th.join()
+    assert done and not done[0]["fell"]
+    assert ticks > 10
