@@ -59,20 +59,19 @@ int run(const TrotArgs& a) {
   c.push_direction = Vector3(a.push_direction[0], a.push_direction[1], 0.0);
   c.controller.mpc.horizon = a.horizon;
   c.period = a.period;
+  c.tolerance = a.tolerance;
   c.swing_height = a.swing_height;
   c.controller.use_mpc = !a.no_mpc;
   c.controller.use_wbc = !a.no_wbc;
   if (a.no_mpc && a.no_wbc) throw ArgumentError("--no-mpc and --no-wbc: without both nothing computes the stance forces; keep one");
   c.record = !a.out.empty();
   const bool bar = !a.quiet && !a.json && isatty(STDERR_FILENO);
-  tools::TrotResult r = tools::run_trot(c, [&](double f) {
+  const tools::TrotResult r = tools::run_trot(c, [&](double f) {
     if (!bar) return;
     const int n = static_cast<int>(f * 40);
     std::fprintf(stderr, "\r  [%.*s%*s] %3.0f %%", n, "########################################", 40 - n, "", 100 * f);
     if (f >= 1.0) std::fprintf(stderr, "\r%60s\r", "");
   });
-  if (!r.fell && r.velocity_error > a.tolerance) r.success = false;
-  if (!r.fell && r.velocity_error <= a.tolerance) r.success = true;
   std::vector<std::string> outputs;
   if (!a.out.empty()) outputs = tools::write_trot_outputs(c, r, a.out);
   if (a.json) {

@@ -33,6 +33,7 @@ void check_config(const TrotConfig& c) {
   nonneg(c.ramp, "ramp"), nonneg(c.stand, "stand time"), nonneg(c.push_force, "--push-force"), nonneg(c.push_duration, "--push-duration");
   if (!std::isfinite(c.push_time)) throw ArgumentError("--push-time must be finite");
   if (c.push_force > 0 && c.push_direction.head<2>().norm() < 1e-9) throw ArgumentError("--push-direction must be a non-zero x,y direction");
+  if (!(c.tolerance >= 0.0 && c.tolerance <= 10.0)) throw ArgumentError("--tolerance must be in [0, 10], not " + std::to_string(c.tolerance));
   if (!(c.mu_ground > 0.0 && c.mu_ground <= 2.0)) throw ArgumentError("ground friction must be in (0, 2], not " + std::to_string(c.mu_ground));
   if (c.period >= 0 && !(c.period >= 0.1 && c.period <= 5.0)) throw ArgumentError("--period must be in [0.1, 5] s, not " + std::to_string(c.period));
   if (c.swing_height >= 0 && !(c.swing_height > 0.0 && c.swing_height <= 0.5))
@@ -80,6 +81,7 @@ TrotResult run_trot(const TrotConfig& c, const std::function<void(double)>& prog
   TrotResult r;
   std::array<std::string, 4> feet = c.feet;
   if (feet[0].empty()) feet = default_feet(m0);
+  for (const std::string& f : feet) if (!has_frame(m0, f)) throw ArgumentError("--feet: the robot has no frame '" + f + "' (give its four foot frames FL,FR,RL,RR)");
   const double height = c.height > 0 ? c.height : default_height(m0, feet);
   // the foot radius: the URDF's collision sphere on the foot's body, centred at the foot frame
   double radius = c.foot_radius;
@@ -241,7 +243,7 @@ TrotResult run_trot(const TrotConfig& c, const std::function<void(double)>& prog
   r.torque_ratio_max = actuation.torque_ratio_max;
   r.model = model;
   if (!r.fell) {
-    r.success = r.velocity_error <= 0.1;
+    r.success = r.velocity_error <= c.tolerance;
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s: mean velocity (%.3f, %.3f, %.3f) for (%.3f, %.3f, %.3f) commanded, error %.3f",
                   r.success ? "tracked" : "missed the command", r.mean_velocity.x(), r.mean_velocity.y(), r.mean_velocity.z(),

@@ -43,6 +43,7 @@ struct TrotConfig {
   double push_time = -1.0;                        ///< s; < 0: the middle of the run
   double push_duration = 0.1;                     ///< s
   Vector3 push_direction = Vector3::UnitY();
+  double tolerance = 0.1;                         ///< largest velocity error that counts as tracked
   double mu_ground = 1.0;
   double dt = 1e-3;
   locomotion::QuadrupedOptions controller;        ///< feet, foot radius and dt are set from the above
