@@ -5,6 +5,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -160,19 +161,40 @@ struct Converter {
   }
 
   // Per-joint limit softness is not converted: every limit uses SimOptions::limit_time_constant
-  // and limit_damping_ratio, MuJoCo's default solreflimit. A limited joint whose solreflimit
-  // differs gets one warning on stderr (solimplimit is ignored as before, without one).
+  // and limit_damping_ratio, MuJoCo's default solreflimit, and MuJoCo's default impedance. A
+  // limited joint whose solreflimit differs gets one warning on stderr; the joints whose
+  // solimplimit differs get one for all of them (warn_solimplimit).
   void limit_softness(int j, const std::string& element) {
     const mjtNum* sr = m->jnt_solref + mjNREF * j;
     const SimOptions o;
-    if (sr[0] == o.limit_time_constant && sr[1] == o.limit_damping_ratio) return;
-    char buf[300];
-    std::snprintf(buf, sizeof(buf),
-                  "%s: solreflimit is not supported and is ignored (solreflimit %g %g): limits use "
-                  "SimOptions::limit_time_constant %g and limit_damping_ratio %g",
-                  element.c_str(), sr[0], sr[1], o.limit_time_constant, o.limit_damping_ratio);
-    warn_stderr(scene, buf);
+    char buf[400];
+    if (sr[0] != o.limit_time_constant || sr[1] != o.limit_damping_ratio) {
+      std::snprintf(buf, sizeof(buf),
+                    "%s: solreflimit is not supported and is ignored (solreflimit %g %g): limits use "
+                    "SimOptions::limit_time_constant %g and limit_damping_ratio %g",
+                    element.c_str(), sr[0], sr[1], o.limit_time_constant, o.limit_damping_ratio);
+      warn_stderr(scene, buf);
+    }
+    // MuJoCo's default solimp: d0 0.9, d_width 0.95, width 0.001, midpoint 0.5, power 2
+    const mjtNum* si = m->jnt_solimp + mjNIMP * j;
+    const mjtNum def[5] = {0.9, 0.95, 0.001, 0.5, 2.0};
+    bool same = true;
+    for (int k = 0; k < 5; ++k) same = same && std::abs(si[k] - def[k]) <= 1e-12 * std::max(1.0, std::abs(def[k]));
+    if (!same && solimp_joints_++ == 0) {
+      std::snprintf(buf, sizeof(buf), "%s (solimplimit %g %g %g %g %g)", element.c_str(), si[0], si[1], si[2], si[3], si[4]);
+      solimp_first_ = buf;
+    }
   }
+  // One warning for every joint whose solimplimit is not MuJoCo's default (a default class
+  // usually sets it for all of them), naming the first.
+  void warn_solimplimit() {
+    if (solimp_joints_ == 0) return;
+    warn_stderr(scene, "solimplimit is not supported and is ignored on " + std::to_string(solimp_joints_) + " joint" +
+                           (solimp_joints_ > 1 ? "s" : "") + ", the first " + solimp_first_ +
+                           ": limits use MuJoCo's default impedance 0.9 0.95 0.001 0.5 2");
+  }
+  int solimp_joints_ = 0;
+  std::string solimp_first_;
 
   // ---- bodies and joints -------------------------------------------------------------------
   void bodies(ModelBuilder& b, std::vector<int>& body_frame) {
@@ -397,6 +419,7 @@ struct Converter {
     ModelBuilder b(scene.name, src);
     std::vector<int> body_frame;
     bodies(b, body_frame);
+    warn_solimplimit();
     Model model = b.build();
     model.name = scene.name;
     model.gravity = Motion((m->opt.disableflags & mjDSBL_GRAVITY) ? Vector3::Zero() : vec3(m->opt.gravity), Vector3::Zero());
@@ -452,7 +475,7 @@ Scene load_mjcf(const std::string& path, const MjcfOptions& options) {
       throw ModelError(path, "MuJoCo compiler", msg);
     }
   }
-  Converter c{m.get(), path, {}, facts.nconmax};
+  Converter c{m.get(), path, {}, facts.nconmax, 0, {}};
   c.scene.name = model_name(m.get(), path);
   c.scene.source = path;
   for (const std::string& w : mujoco_warnings) warn_stderr(c.scene, "MuJoCo: " + w);
@@ -463,15 +486,23 @@ Scene load_mjcf(const std::string& path, const MjcfOptions& options) {
 }
 
 Scene load_mjcf_string(const std::string& xml, const MjcfOptions& options) {
-  const auto dir = std::filesystem::temp_directory_path();
+  // MuJoCo's compiler reads files: the string goes through a temporary one
+  std::error_code ec;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path(ec);
+  if (ec) throw Error("MJCF string: no temporary directory to write it to (" + ec.message() + "; set TMPDIR)");
   std::string path;
   for (int k = 0;; ++k) {
     path = (dir / ("sinew_mjcf_" + std::to_string(::getpid()) + "_" + std::to_string(k) + ".xml")).string();
-    if (!std::filesystem::exists(path)) break;
+    if (!std::filesystem::exists(path, ec)) break;
   }
   {
     std::ofstream out(path);
     out << xml;
+    out.close();
+    if (!out) {
+      std::filesystem::remove(path, ec);
+      throw Error("MJCF string: cannot write the temporary file " + path + " (set TMPDIR to a writable directory)");
+    }
   }
   try {
     Scene s = load_mjcf(path, options);

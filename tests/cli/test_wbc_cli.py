@@ -174,7 +174,9 @@ def test_humanoid_by_its_short_name_and_its_report(tmp_path):
 @pytest.mark.parametrize("option,body", [("--left-foot", "torso"), ("--right-foot", "right_hand")])
 def test_a_contact_that_does_not_touch_the_ground_is_one_line_error(option, body):
     p = run("stand", "--robot", HUMANOID, option, body, "--duration", "0.1")
-    assert p.returncode == 1 and p.stderr.count("\n") == 1, p.stderr
+    # one error line (the scene's own warnings, such as its unsupported solimplimit, aside)
+    errors = [line for line in p.stderr.splitlines() if not line.startswith("sinew: warning:")]
+    assert p.returncode == 1 and len(errors) == 1, p.stderr
     assert f"{option}: body '{body}' is " in p.stderr and " m above the ground" in p.stderr
     height = float(re.search(r"is ([0-9.]+) m above", p.stderr).group(1))
     assert 0.9 < height < 1.5

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -295,6 +296,49 @@ TEST(MjcfLimits, ANonDefaultSolreflimitIsWarnedOnStderrOncePerJoint) {
   const Scene d = load_mjcf_string(limited_hinge(""));
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
   for (const auto& w : d.warnings) EXPECT_FALSE(has(w, "solreflimit")) << w;
+}
+
+TEST(MjcfLimits, ANonDefaultSolimplimitIsWarnedToo) {
+  testing::internal::CaptureStderr();
+  const Scene s = load_mjcf_string(limited_hinge(R"(solimplimit="0.5 0.9 0.01 0.5 2")"));
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_TRUE(has(err, "solimplimit is not supported and is ignored on 1 joint, the first joint 'j' of body 'arm' "
+                       "(solimplimit 0.5 0.9 0.01 0.5 2)"))
+      << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;  // not solreflimit's warning as well
+  int n = 0;
+  for (const auto& w : s.warnings) n += has(w, "solimplimit");
+  EXPECT_EQ(n, 1);
+  // a default class for every joint: one warning for all of them
+  testing::internal::CaptureStderr();
+  const Scene h = load_mjcf("/usr/share/mujoco/model/humanoid/humanoid.xml");
+  const std::string herr = testing::internal::GetCapturedStderr();
+  int lines = 0;
+  for (const auto& w : h.warnings) lines += has(w, "solimplimit");
+  EXPECT_EQ(lines, 1) << herr;
+  EXPECT_TRUE(has(herr, "solimplimit is not supported and is ignored on 21 joints")) << herr;
+  // MuJoCo's default written out is no warning
+  testing::internal::CaptureStderr();
+  load_mjcf_string(limited_hinge(R"(solimplimit="0.9 0.95 0.001 0.5 2")"));
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
+TEST(MjcfString, AnUnwritableTemporaryDirectoryIsNamed) {
+  const char* old = std::getenv("TMPDIR");
+  const std::string saved = old ? old : "";
+  auto restore = [&] {
+    if (old) ::setenv("TMPDIR", saved.c_str(), 1);
+    else ::unsetenv("TMPDIR");
+  };
+  ::setenv("TMPDIR", "/nonexistent-sinew-tmp", 1);
+  std::string msg = message_of<Error>([&] { load_mjcf_string(limited_hinge("")); });
+  EXPECT_TRUE(has(msg, "no temporary directory")) << msg;
+  EXPECT_TRUE(has(msg, "TMPDIR")) << msg;
+  ::setenv("TMPDIR", "/proc", 1);  // a directory nobody can create files in, root included
+  msg = message_of<Error>([&] { load_mjcf_string(limited_hinge("")); });
+  EXPECT_TRUE(has(msg, "cannot write the temporary file /proc/sinew_mjcf_")) << msg;
+  restore();
+  EXPECT_NO_THROW(load_mjcf_string(limited_hinge("")));
 }
 
 std::string box_stack(int n, const std::string& size) {

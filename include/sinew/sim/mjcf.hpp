@@ -40,8 +40,9 @@
 // cameras, lights, materials and textures; geoms with contype = conaffinity = 0 (visual only);
 // geom condim (treated as 3: sliding friction only); geom priority and solmix are converted;
 // joint-limit solref / solimp (one soft-limit setting per scene, SimOptions; a non-default
-// solreflimit is also warned on stderr, once per joint). Every number of the file must be finite:
-// "nan", "inf" or an overflowing value refuse the file naming the element, attribute and value.
+// solreflimit is also warned on stderr, once per joint; a non-default solimplimit once for all joints). Every number of the
+// file must be finite: "nan", "inf" or an overflowing value refuse the file naming the element,
+// attribute and value.
 // <size nconmax="N"> raises SimOptions::max_contacts to N (never lowers it). MuJoCo's own
 // warnings go to stderr and Scene::warnings, never to stdout.
 #include <string>
