@@ -3,6 +3,7 @@
 // Shared pieces of the `sinew` command: robot lookup and the subcommand entry points.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <functional>
 #include <string>
 
 #include "sinew/model/model.hpp"
@@ -33,6 +34,9 @@ int run(CLI::App& app, int argc, char** argv);
 
 nlohmann::json vector_json(const Eigen::Ref<const VectorX>& v);
 std::string fmt(double x, int precision = 6);
+/// A progress callback (fraction 0..1) drawing a 40-character bar on stderr when `enabled` and
+/// stderr is a terminal, cleared at 1; otherwise it does nothing.
+std::function<void(double)> progress_bar(bool enabled);
 
 void setup_info(CLI::App& app);
 void setup_fk(CLI::App& app);

@@ -3,8 +3,6 @@
 // Raibert's planar one-legged hopper in the simulator (tools/hop.hpp): hops at each speed for S
 // seconds, then the sweep for the lowest trackable speed. Exit 0 when it hopped without falling
 // and tracked every speed within 10 hops, 3 when it fell or missed a speed, 2 for bad options.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -30,13 +28,7 @@ int run(const HopArgs& a) {
   c.speeds = a.speeds, c.segment = a.segment, c.height = a.height;
   c.sweep = !a.no_sweep;
   c.record = !a.out.empty();
-  const bool bar = !a.quiet && !a.json && isatty(STDERR_FILENO);
-  const tools::HopResult r = tools::run_hop(c, [&](double f) {
-    if (!bar) return;
-    const int n = static_cast<int>(f * 40);
-    std::fprintf(stderr, "\r  [%.*s%*s] %3.0f %%", n, "########################################", 40 - n, "", 100 * f);
-    if (f >= 1.0) std::fprintf(stderr, "\r%60s\r", "");
-  });
+  const tools::HopResult r = tools::run_hop(c, progress_bar(!a.quiet && !a.json));
   std::vector<std::string> outputs;
   if (!a.out.empty()) outputs = tools::write_hop_outputs(c, r, a.out);
   if (a.json) {

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Robot lookup for the command line: a path, or the name of a bundled model.
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <regex>
@@ -112,6 +115,15 @@ VectorX tangent_arg(const Model& m, const std::vector<double>& values, const cha
   if (values.empty()) return VectorX::Zero(m.nv);
   m.check_v(static_cast<Eigen::Index>(values.size()), option);
   return finite_values(values, option);
+}
+
+std::function<void(double)> progress_bar(bool enabled) {
+  if (!enabled || !isatty(STDERR_FILENO)) return [](double) {};
+  return [](double f) {
+    const int n = static_cast<int>(f * 40);
+    std::fprintf(stderr, "\r  [%.*s%*s] %3.0f %%", n, "########################################", 40 - n, "", 100 * f);
+    if (f >= 1.0) std::fprintf(stderr, "\r%60s\r", "");
+  };
 }
 
 }  // namespace sinew::cli

@@ -4,8 +4,6 @@
 // simulator through gait, footholds, convex MPC and whole-body control (tools/trot.hpp).
 // Repeated --gait / --speed / --duration chain segments (gait switches while moving). Exit 0 when
 // it tracked the command, 3 when it fell or missed it.
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -65,13 +63,7 @@ int run(const TrotArgs& a) {
   c.controller.use_wbc = !a.no_wbc;
   if (a.no_mpc && a.no_wbc) throw ArgumentError("--no-mpc and --no-wbc: without both nothing computes the stance forces; keep one");
   c.record = !a.out.empty();
-  const bool bar = !a.quiet && !a.json && isatty(STDERR_FILENO);
-  const tools::TrotResult r = tools::run_trot(c, [&](double f) {
-    if (!bar) return;
-    const int n = static_cast<int>(f * 40);
-    std::fprintf(stderr, "\r  [%.*s%*s] %3.0f %%", n, "########################################", 40 - n, "", 100 * f);
-    if (f >= 1.0) std::fprintf(stderr, "\r%60s\r", "");
-  });
+  const tools::TrotResult r = tools::run_trot(c, progress_bar(!a.quiet && !a.json));
   std::vector<std::string> outputs;
   if (!a.out.empty()) outputs = tools::write_trot_outputs(c, r, a.out);
   if (a.json) {

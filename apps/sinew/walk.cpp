@@ -4,8 +4,6 @@
 // walking in the simulator through footsteps, the DCM and the whole-body controller
 // (tools/walk.hpp). Repeated --speed / --steps pairs chain segments. Exit 0 when it walked as
 // commanded, 3 when it fell or missed the command.
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -59,13 +57,7 @@ int run(const WalkArgs& a) {
   c.push_direction = Vector3(a.push_direction[0], a.push_direction[1], 0.0);
   c.step_adjustment = !a.no_adjustment;
   c.record = !a.out.empty();
-  const bool bar = !a.quiet && !a.json && isatty(STDERR_FILENO);
-  const tools::WalkResult r = tools::run_walk(c, [&](double f) {
-    if (!bar) return;
-    const int n = static_cast<int>(f * 40);
-    std::fprintf(stderr, "\r  [%.*s%*s] %3.0f %%", n, "########################################", 40 - n, "", 100 * f);
-    if (f >= 1.0) std::fprintf(stderr, "\r%60s\r", "");
-  });
+  const tools::WalkResult r = tools::run_walk(c, progress_bar(!a.quiet && !a.json));
   std::vector<std::string> outputs;
   if (!a.out.empty()) outputs = tools::write_walk_outputs(c, r, a.out);
   if (a.json) {

@@ -4,8 +4,6 @@
 //  [--hand F] [--sole X,Y] [--posture NAME] [--json] [--out DIR]`: a humanoid (URDF, or MJCF scene)
 // under whole-body control in the simulator (tools/wbc_scenarios.hpp). Prints the verdict and
 // the measures; exit code 0 when the scenario passed, 3 when it ran and failed.
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -30,13 +28,7 @@ struct WbcArgs {
 };
 
 int run_sweep(const WbcArgs& a, const tools::WbcScenarioConfig& c) {
-  const bool bar = !a.quiet && !a.json && isatty(STDERR_FILENO);
-  const tools::PushSweepResult s = tools::push_sweep(c, 8, 2000.0, 10.0, [&](double f) {
-    if (!bar) return;
-    const int n = static_cast<int>(f * 40);
-    std::fprintf(stderr, "\r  [%.*s%*s] %3.0f %%", n, "########################################", 40 - n, "", 100 * f);
-    if (f >= 1.0) std::fprintf(stderr, "\r%60s\r", "");
-  });
+  const tools::PushSweepResult s = tools::push_sweep(c, 8, 2000.0, 10.0, progress_bar(!a.quiet && !a.json));
   if (a.json) {
     nlohmann::json rows = nlohmann::json::array();
     for (std::size_t i = 0; i < s.direction.size(); ++i)
@@ -79,13 +71,7 @@ int run(const WbcArgs& a) {
     if (a.scenario != "push") throw ArgumentError("--sweep is for the push scenario, not '" + a.scenario + "'");
     return run_sweep(a, c);
   }
-  const bool bar = !a.quiet && !a.json && isatty(STDERR_FILENO);
-  const tools::WbcScenarioResult r = tools::run_wbc_scenario(c, [&](double f) {
-    if (!bar) return;
-    const int n = static_cast<int>(f * 40);
-    std::fprintf(stderr, "\r  [%.*s%*s] %3.0f %%", n, "########################################", 40 - n, "", 100 * f);
-    if (f >= 1.0) std::fprintf(stderr, "\r%60s\r", "");
-  });
+  const tools::WbcScenarioResult r = tools::run_wbc_scenario(c, progress_bar(!a.quiet && !a.json));
   std::vector<std::string> outputs;
   if (!a.out.empty()) outputs = tools::write_wbc_outputs(c, r, a.out);
   if (a.json) {

@@ -228,8 +228,8 @@ QuadrupedController::QuadrupedController(const Model& model, const VectorX& q_st
     const std::vector<int> joints = leg_joints(model, L.frame);
     const Vector3 pf = update_frame_placement(model, data_, L.frame).translation;
     L.foot = L.target = L.lift = Vector3(pf.x(), pf.y(), ground_z);
-    const SE3& B = data_.oMi[1];
-    L.hip_offset = B.actInv(Vector3(pf.x(), pf.y(), B.translation.z()));
+    // the foot's place relative to the CoM (the footholds are laid out around it), base axes
+    L.hip_offset = data_.oMi[1].rotation.transpose() * Vector3(pf.x() - com0.x(), pf.y() - com0.y(), 0.0);
     L.hip_offset.z() = 0.0;
     // horizontal reach: the thigh-to-foot length with the knee straight, at the thigh's height
     const int thigh = joints[joints.size() - 2], knee = joints.back();

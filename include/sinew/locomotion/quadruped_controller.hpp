@@ -21,7 +21,8 @@
 // reference the WBC may leave where the full-body dynamics, the torque limits or the contact
 // set differ from the rigid body's.
 //
-// Contacts: a leg lifts off when its scheduled stance ends (never early). A swinging leg touches
+// Contacts: a leg lifts off when its scheduled stance ends (never early), unless a leg scheduled
+// in stance has not landed yet: then it waits, up to `max_lift_delay` of a swing. A swinging leg touches
 // down when its foot's sensed normal force exceeds `touch_force` of the weight once past
 // `early_contact` of its swing (an early contact: the stance starts there), or at the end of the
 // swing when the force is there. A foot not in contact at the end of its swing keeps descending
@@ -139,13 +140,13 @@ class QuadrupedController {
 
  private:
   struct Leg {
-    int frame = -1, hip_frame = -1, contact = -1, swing_task = -1, force_task = -1;
+    int frame = -1, contact = -1, swing_task = -1, force_task = -1;
     LegState state = LegState::Stance;
     bool scheduled_stance = true;  // the scheduler's state last tick
     bool lift_due = false;         // its stance ended; waiting for a late leg to land
     double t0 = 0.0, duration = 0.1;
     Vector3 lift = Vector3::Zero(), target = Vector3::Zero(), foot = Vector3::Zero(), vfoot = Vector3::Zero();
-    Vector3 hip_offset = Vector3::Zero();  // the hip's x, y in the base frame, stance
+    Vector3 hip_offset = Vector3::Zero();  // the stance foot's x, y relative to the CoM, base axes
     Vector3 f_mpc = Vector3::Zero();
   };
   void update_legs(const std::array<double, kLegs>& foot_force) noexcept;
